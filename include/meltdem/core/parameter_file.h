@@ -1,0 +1,62 @@
+#ifndef meltdem_core_parameter_file_h
+#define meltdem_core_parameter_file_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <meltdem/core/tensor_utilities.h>
+
+#include <string>
+#include <vector>
+
+namespace MeltDEM
+{
+  /**
+   * Read @p filename into @p prm. deal.II's parse errors (unknown entry or
+   * subsection, value not matching its pattern, unbalanced subsections) come
+   * back as InputError whose message names the file, the line and what is
+   * allowed. With @p skip_undefined, entries not declared in @p prm are
+   * ignored (used for the first of the two passes that size the lists of
+   * materials and walls).
+   */
+  void
+  parse_parameter_file(ParameterHandler & prm,
+                       const std::string &filename,
+                       const bool         skip_undefined = false);
+
+  /// Pattern of a vector parameter: a comma separated list of 1 to 3 numbers.
+  Patterns::List
+  vector_pattern();
+
+  /**
+   * Read a vector parameter (see vector_pattern()). In 3D exactly three
+   * values are required; in 2D two values, or three with a zero third value
+   * (so that the 3D defaults "0, 0, 0" serve both).
+   *
+   * @param parameter  full path of the parameter, for the error message.
+   */
+  template <int dim>
+  Tensor<1, dim>
+  parse_vector(const std::string &text, const std::string &parameter);
+
+  /**
+   * Read an axial vector parameter (angular velocity): three values in 3D;
+   * in 2D the single out-of-plane value, or three values of which only the
+   * third may be nonzero.
+   */
+  template <int dim>
+  AngularVector<dim>
+  parse_axial_vector(const std::string &text, const std::string &parameter);
+
+  /// @p path as given if absolute or empty, else relative to the directory
+  /// of @p parameter_file (input files named in a parameter file are found
+  /// beside it, wherever the run starts).
+  std::string
+  resolve_input_path(const std::string &path, const std::string &parameter_file);
+
+  /// Split a comma separated list into trimmed entries (empty list for an
+  /// empty or blank string).
+  std::vector<std::string>
+  split_list(const std::string &text, const char separator = ',');
+} // namespace MeltDEM
+
+#endif

@@ -1,0 +1,215 @@
+#ifndef meltdem_dem_contact_kernels_h
+#define meltdem_dem_contact_kernels_h
+
+#include <meltdem/core/tensor_utilities.h>
+#include <meltdem/dem/contact_properties.h>
+
+#include <algorithm>
+#include <cmath>
+
+/**
+ * @file
+ * The contact law as functions of the two states of a contact and the pair's
+ * history. Formulas and sources: doc/contact_model.md. All SI units.
+ */
+
+namespace MeltDEM::DEM
+{
+  /**
+   * Kinematics of one contact between particle i and a partner j (particle
+   * or wall) at the end of a step, t + dt. The caller (pair or wall loop)
+   * builds it from the two states.
+   */
+  template <int dim>
+  struct ContactKinematics
+  {
+    /// Unit normal from the centre of i towards j (into the wall).
+    Tensor<1, dim> normal;
+    /// delta = R_i + R_j - |x_j - x_i| [m]; negative: a gap (cohesion only).
+    double overlap;
+    /// 1/R_e = 1/R_i + 1/R_j [m]; R_e = R_i for a wall.
+    double effective_radius;
+    /// 1/m_e = 1/m_i + 1/m_j [kg]; m_e = m_i for a wall.
+    double effective_mass;
+    /// Distances from the centres to the contact point, which lies in the
+    /// middle of the overlap: l = R - delta/2. They sum to |x_j - x_i|, so
+    /// that contact torques conserve angular momentum exactly.
+    double lever_i, lever_j;
+    /// Velocity of the contact point of i relative to that of j at t + dt/2,
+    /// v_i - v_j + (l_i omega_i + l_j omega_j) x n: integrates the spring.
+    Tensor<1, dim> relative_velocity_midstep;
+    /// The same at t + dt (predicted velocities): drives the dashpots.
+    Tensor<1, dim> relative_velocity;
+    /// omega_i - omega_j at t + dt.
+    AngularVector<dim> relative_angular_velocity;
+    /// 1/I_i + 1/I_j [1/(kg m^2)] (limits the constant rolling torque).
+    double inverse_inertia_sum;
+  };
+
+  /// Load of one contact.
+  template <int dim>
+  struct ContactLoad
+  {
+    /// Force on i; j receives its negative.
+    Tensor<1, dim> force;
+    /// Torques on i and on j.
+    AngularVector<dim> torque_i, torque_j;
+    /// Repulsive part of the normal contact force, max(f_n, 0) [N].
+    double normal_force = 0;
+  };
+
+  /**
+   * Attraction of the cohesion model of Meier et al. (2019) at gap g >= 0
+   * (g <= 0 in contact) [N]: the DMT pull-off force F_po = 4 pi gamma R_e up
+   * to g0, the van der Waals tail A R_e / (6 g^2) up to g*, zero beyond.
+   */
+  inline double
+  cohesion_force(const double            gap,
+                 const double            effective_radius,
+                 const PairCoefficients &p)
+  {
+    if (p.pull_off_per_radius == 0 || gap >= p.cohesion_outer_gap)
+      return 0;
+    if (gap <= p.cohesion_inner_gap)
+      return p.pull_off_per_radius * effective_radius;
+    return p.hamaker_sixth * effective_radius / (gap * gap);
+  }
+
+  /**
+   * The contact law. With @p with_tangential, @p spring holds the tangential
+   * displacement of the pair from the last step and is updated.
+   *
+   * - normal: f_n = k_n delta + eta_n v_n, k_n = 4/3 Y_e sqrt(R_e delta),
+   *   eta_n = c_n sqrt(k_n m_e) (c_n from the restitution, see
+   *   normal_damping_for_restitution()); force on i -f_n n; clipped at zero
+   *   for the non-attractive model.
+   * - tangential (Golshan et al. 2022): the stored displacement is rotated
+   *   into the current tangent plane keeping its length, incremented by
+   *   v_t(t + dt/2) dt; F_t = -k_t delta_t - eta_t v_t, k_t = 8 G_e
+   *   sqrt(R_e delta); if |F_t| > mu max(f_n, 0) it is scaled to that limit
+   *   and delta_t reset so that the limit holds exactly.
+   * - torques: M_i = l_i n x F_t, M_j = l_j n x F_t.
+   * - rolling (Meier et al. 2019): M_r = -mu_r max(f_n, 0) R_e omega_c
+   *   (viscous) or its constant-torque variant on omega_c / |omega_c|,
+   *   omega_c = omega_r - (omega_r . n) n; on i +M_r, on j -M_r.
+   * - cohesion: cohesion_force() along +n.
+   */
+  template <int dim,
+            bool                   with_tangential,
+            RollingResistanceModel rolling,
+            bool                   with_cohesion>
+  inline ContactLoad<dim>
+  contact_load(const ContactKinematics<dim> &c,
+               const PairCoefficients &      p,
+               const double                  dt,
+               Tensor<1, dim> *              spring)
+  {
+    ContactLoad<dim>      load;
+    const Tensor<1, dim> &n = c.normal;
+    if (c.overlap <= 0)
+      {
+        if constexpr (with_tangential)
+          *spring = Tensor<1, dim>();
+        if constexpr (with_cohesion)
+          load.force = cohesion_force(-c.overlap, c.effective_radius, p) * n;
+        return load;
+      }
+
+    const double root_rd  = std::sqrt(c.effective_radius * c.overlap);
+    const double k_n      = (4. / 3.) * p.youngs_modulus * root_rd;
+    const double v_normal = c.relative_velocity * n;
+    double       f_n      = k_n * c.overlap +
+                 p.normal_damping * std::sqrt(k_n * c.effective_mass) * v_normal;
+    if (p.non_attractive && f_n < 0)
+      f_n = 0;
+    const double f_repulsive = std::max(f_n, 0.);
+    load.force               = -f_n * n;
+    load.normal_force        = f_repulsive;
+
+    if constexpr (with_cohesion)
+      load.force += cohesion_force(0., c.effective_radius, p) * n;
+
+    if constexpr (with_tangential)
+      {
+        if (p.sliding_friction > 0)
+          {
+            Tensor<1, dim> s            = *spring;
+            const double   s_normal     = s * n;
+            if (s_normal != 0)
+              {
+                const double length2 = s.norm_square();
+                s -= s_normal * n;
+                const double projected2 = s.norm_square();
+                if (projected2 > 0)
+                  s *= std::sqrt(length2 / projected2);
+              }
+            const Tensor<1, dim> &u_mid = c.relative_velocity_midstep;
+            s += dt * (u_mid - (u_mid * n) * n);
+
+            const double         k_t = 8. * p.shear_modulus * root_rd;
+            const double         eta_t =
+              p.tangential_damping * std::sqrt(k_t * c.effective_mass);
+            const Tensor<1, dim> v_t = c.relative_velocity - v_normal * n;
+            Tensor<1, dim>       f_t = -k_t * s - eta_t * v_t;
+            const double         limit  = p.sliding_friction * f_repulsive;
+            const double         f_t2   = f_t.norm_square();
+            if (f_t2 > limit * limit)
+              {
+                f_t *= limit / std::sqrt(f_t2);
+                s = -(1. / k_t) * (f_t + eta_t * v_t);
+              }
+            *spring = s;
+            load.force += f_t;
+            const AngularVector<dim> n_cross_f = cross(n, f_t);
+            load.torque_i                      = c.lever_i * n_cross_f;
+            load.torque_j                      = c.lever_j * n_cross_f;
+          }
+        else
+          *spring = Tensor<1, dim>();
+      }
+
+    if constexpr (rolling != RollingResistanceModel::none)
+      {
+        const AngularVector<dim> w_c =
+          tangential_part<dim>(c.relative_angular_velocity, n);
+        const double scale = p.rolling_friction * f_repulsive * c.effective_radius;
+        AngularVector<dim> m_r;
+        if constexpr (rolling == RollingResistanceModel::viscous)
+          m_r = -scale * w_c;
+        else
+          {
+            const double w_norm = w_c.norm();
+            if (w_norm > 0)
+              {
+                // Never more than what stops the relative rotation in one step.
+                const double magnitude =
+                  std::min(scale, w_norm / (dt * c.inverse_inertia_sum));
+                m_r = (-magnitude / w_norm) * w_c;
+              }
+          }
+        load.torque_i += m_r;
+        load.torque_j -= m_r;
+      }
+    return load;
+  }
+
+  /**
+   * Elastic energy stored in a contact [J]: 8/15 Y_e sqrt(R_e) delta^{5/2}
+   * (Hertz) plus 1/2 k_t |delta_t|^2 (tangential spring).
+   */
+  template <int dim>
+  inline double
+  contact_elastic_energy(const double            overlap,
+                         const double            effective_radius,
+                         const PairCoefficients &p,
+                         const Tensor<1, dim> &  spring)
+  {
+    if (overlap <= 0)
+      return 0;
+    const double root_rd = std::sqrt(effective_radius * overlap);
+    return (8. / 15.) * p.youngs_modulus * root_rd * overlap * overlap +
+           0.5 * 8. * p.shear_modulus * root_rd * spring.norm_square();
+  }
+} // namespace MeltDEM::DEM
+
+#endif

@@ -1,0 +1,97 @@
+#ifndef meltdem_dem_dem_scene_h
+#define meltdem_dem_dem_scene_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <meltdem/dem/dem_solver.h>
+#include <meltdem/dem/material.h>
+#include <meltdem/dem/particle_insertion.h>
+#include <meltdem/dem/time_step.h>
+#include <meltdem/dem/wall.h>
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace MeltDEM::DEM
+{
+  /// Output of a DEM run, subsection "Output".
+  struct DEMOutputData
+  {
+    std::string directory            = "output";
+    std::string base_name            = "particles";
+    double      particle_interval    = 0;  ///< VTU frames every [s]; 0: none
+    double      statistics_interval  = 0;  ///< statistics.csv rows every [s]; 0: none
+    std::string history_ids          = ""; ///< ids followed in history.csv
+    double      history_interval     = 0;  ///< history.csv rows every [s]
+    double      progress_interval    = 5;  ///< progress line every [s] of wall time
+    bool        timer_summary        = true;
+
+    void
+    add_parameters(ParameterHandler &prm);
+  };
+
+  /// Everything a DEM-only scene reads from the parameter file.
+  struct DEMSceneData
+  {
+    TimeStepData time;
+    std::string  domain_lower   = "0, 0, 0";
+    std::string  domain_upper   = "1, 1, 1";
+    std::string  gravity        = "0, 0, 0";
+    double       disk_thickness = 0;
+
+    std::vector<MaterialData>                  materials;
+    std::vector<std::vector<MaterialPairData>> pairs;
+    ContactModelData                           contact;
+    double                                     skin          = 0;
+    double                                     overlap_limit = 0.5;
+    unsigned int                               sort_interval = 1;
+
+    std::vector<WallData> walls;
+    InsertionData         insertion;
+    DEMOutputData         output;
+
+    /// Declare all parameters for @p n_materials materials and @p n_walls
+    /// walls (the counts are read in a first pass, see
+    /// Core::read_scene_parameters()).
+    void
+    add_parameters(ParameterHandler &prm, const unsigned int n_materials, const unsigned int n_walls);
+  };
+
+  /**
+   * A DEM-only scene: builds the solver, walls and particles from
+   * DEMSceneData (every input check happens in the constructor, before any
+   * output is written) and runs it to the end time with outputs, progress
+   * and a timer summary.
+   */
+  template <int dim>
+  class DEMScene
+  {
+  public:
+    DEMScene(const DEMSceneData &data, std::ostream &log);
+
+    void
+    run();
+
+    DEMSolver<dim> &
+    solver()
+    {
+      return *dem;
+    }
+
+    const TimeStepChoice &
+    time_step() const
+    {
+      return dt_choice;
+    }
+
+  private:
+    const DEMSceneData              data;
+    std::ostream &                  log;
+    std::unique_ptr<DEMSolver<dim>> dem;
+    TimeStepChoice                  dt_choice;
+    std::vector<ParticleId>         history_ids;
+  };
+} // namespace MeltDEM::DEM
+
+#endif

@@ -1,0 +1,198 @@
+#ifndef meltdem_dem_dem_solver_h
+#define meltdem_dem_dem_solver_h
+
+#include <meltdem/core/section_timer.h>
+#include <meltdem/dem/contact_detection.h>
+#include <meltdem/dem/contact_properties.h>
+#include <meltdem/dem/particle_load_source.h>
+#include <meltdem/dem/particle_store.h>
+#include <meltdem/dem/wall.h>
+
+#include <memory>
+#include <vector>
+
+namespace MeltDEM::DEM
+{
+  /// Settings of a DEMSolver that are not material properties.
+  template <int dim>
+  struct DEMSolverSettings
+  {
+    /// Gravitational acceleration [m/s^2].
+    Tensor<1, dim> gravity;
+    /// Verlet skin [m]; 0: a tenth of the largest particle diameter.
+    double skin = 0;
+    /// Stop with an error when an overlap exceeds this fraction of the
+    /// smaller radius of the pair.
+    double overlap_limit = 0.5;
+    /// Particles leaving this box are removed (counted in n_lost()).
+    bool       use_domain = false;
+    Point<dim> domain_lower, domain_upper;
+    /// Sort the particles by bin at every k-th list build (0: never).
+    unsigned int sort_interval = 1;
+  };
+
+  /// Sums over all owned particles and contacts at the current time.
+  template <int dim>
+  struct DEMStatistics
+  {
+    double             translational_kinetic_energy = 0; ///< sum 1/2 m v^2 [J]
+    double             rotational_kinetic_energy    = 0; ///< sum 1/2 I w^2 [J]
+    double             gravitational_energy         = 0; ///< -sum m g.x [J]
+    double             elastic_energy               = 0; ///< Hertz + springs [J]
+    Tensor<1, dim>     linear_momentum;                  ///< sum m v
+    AngularVector<dim> angular_momentum; ///< sum x x m v + I w, about 0
+    unsigned int       n_particles        = 0;
+    unsigned int       n_pair_contacts    = 0;
+    unsigned int       n_wall_contacts    = 0;
+    double             max_overlap_ratio  = 0; ///< max delta / min(R_i, R_j)
+  };
+
+  /**
+   * The discrete element solver: particle store, contact detection, contact
+   * kernels and velocity Verlet time integration of positions, velocities
+   * and rotations.
+   *
+   * One step of size dt (velocity Verlet, forces never one step late):
+   *   v(t+dt/2) = v(t) + dt/2 a(t),  x(t+dt) = x(t) + dt v(t+dt/2),
+   *   forces at t+dt from x(t+dt), with the dashpots seeing the predicted
+   *   v(t+dt) ~ v(t+dt/2) + dt/2 a(t) and the springs integrated with
+   *   v(t+dt/2) (both second order),
+   *   v(t+dt) = v(t+dt/2) + dt/2 a(t+dt);
+   * the same for the angular velocity with the torques.
+   */
+  template <int dim>
+  class DEMSolver
+  {
+  public:
+    DEMSolver(const ContactProperties &       properties,
+              const DEMSolverSettings<dim> &  settings,
+              const double                    disk_thickness = 0);
+
+    ParticleStore<dim> &
+    particles()
+    {
+      return store;
+    }
+    const ParticleStore<dim> &
+    particles() const
+    {
+      return store;
+    }
+
+    void
+    add_wall(std::unique_ptr<Wall<dim>> wall);
+
+    const std::vector<std::unique_ptr<Wall<dim>>> &
+    walls() const
+    {
+      return wall_list;
+    }
+
+    /// Register an outside load model (not owned).
+    void
+    add_load_source(ParticleLoadSource<dim> &source);
+
+    /// Build the contact lists and evaluate the forces at @p start_time.
+    void
+    initialize(const double start_time = 0);
+
+    /// Advance by one step of size @p dt.
+    void
+    step(const double dt);
+
+    double
+    time() const
+    {
+      return current_time;
+    }
+
+    unsigned long
+    n_steps() const
+    {
+      return steps;
+    }
+
+    /// Particles removed because they left the domain.
+    unsigned long
+    n_lost() const
+    {
+      return lost_particles;
+    }
+
+    const ContactDetection<dim> &
+    contact_detection() const
+    {
+      return *detection;
+    }
+
+    const ContactProperties &
+    contact_properties() const
+    {
+      return properties;
+    }
+
+    const DEMSolverSettings<dim> &
+    get_settings() const
+    {
+      return settings;
+    }
+
+    /// Energies, momenta and contact counts now.
+    DEMStatistics<dim>
+    statistics() const;
+
+    /// Number of contacts (overlap > 0) of each owned particle.
+    std::vector<unsigned int>
+    contacts_per_particle() const;
+
+    /// Force the particles exert on each wall in the last evaluation [N].
+    const std::vector<Tensor<1, dim>> &
+    wall_forces() const
+    {
+      return wall_force;
+    }
+
+    /// Time the parts of a step (contact detection, forces, integration).
+    void
+    set_timer(SectionTimer &timer);
+
+    /// Bytes held by the particles, the lists and the bins.
+    std::size_t
+    memory_consumption() const;
+
+  private:
+    template <bool tangential, RollingResistanceModel rolling, bool cohesion>
+    void
+    compute_contact_forces(const double dt);
+
+    void
+    evaluate_forces(const double dt);
+
+    void
+    update_contact_lists(const double max_displacement);
+
+    const ContactProperties                 properties;
+    DEMSolverSettings<dim>                  settings;
+    ParticleStore<dim>                      store;
+    std::vector<std::unique_ptr<Wall<dim>>> wall_list;
+    std::unique_ptr<ContactDetection<dim>>  detection;
+    std::vector<ParticleLoadSource<dim> *>  load_sources;
+    std::vector<ParticleLoad<dim>>          external_loads;
+    std::vector<Tensor<1, dim>>             wall_force;
+    SectionTimer *                          timer = nullptr;
+
+    double        current_time   = 0;
+    unsigned long steps          = 0;
+    unsigned long lost_particles = 0;
+    bool          initialized    = false;
+    bool          tangential     = false;
+
+    // from the last force evaluation
+    unsigned int n_pair_contacts   = 0;
+    unsigned int n_wall_contacts   = 0;
+    double       max_overlap_ratio = 0;
+    ParticleId   max_overlap_particle = 0;
+  };
+} // namespace MeltDEM::DEM
+
+#endif

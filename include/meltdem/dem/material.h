@@ -1,0 +1,106 @@
+#ifndef meltdem_dem_material_h
+#define meltdem_dem_material_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <meltdem/core/exceptions.h>
+
+#include <string>
+
+namespace MeltDEM::DEM
+{
+  using namespace dealii;
+
+  /**
+   * Elastic properties and density of one material (particles or walls).
+   * Declared in a subsection "material N" of "Materials".
+   */
+  struct MaterialData
+  {
+    std::string name           = "material";
+    double      youngs_modulus = 1e7;  ///< E [Pa]
+    double      poisson_ratio  = 0.3;  ///< nu [-], -1 < nu < 0.5
+    double      density        = 2500; ///< rho [kg/m^3]
+
+    void
+    add_parameters(ParameterHandler &prm);
+
+    /// Throw InputError naming @p section unless the values are physical.
+    void
+    check(const std::string &section) const;
+
+    /// G = E / (2 (1 + nu)) [Pa]
+    double
+    shear_modulus() const
+    {
+      return youngs_modulus / (2. * (1. + poisson_ratio));
+    }
+  };
+
+  /**
+   * Properties that belong to a pair of materials, not to one particle.
+   * Declared in a subsection "pair I J" of "Contact".
+   */
+  struct MaterialPairData
+  {
+    double restitution      = 0.5; ///< e in (0, 1]
+    double sliding_friction = 0.3; ///< mu >= 0
+    /// mu_r: dimensionless for the constant-torque model, [s] for the
+    /// viscous model (Meier et al. 2019).
+    double rolling_friction = 0.0;
+    double surface_energy   = 0.0; ///< gamma [J/m^2], used with cohesion
+
+    void
+    add_parameters(ParameterHandler &prm);
+
+    void
+    check(const std::string &section) const;
+  };
+
+  /// How the normal force of a contact is formed.
+  enum class NormalForceModel
+  {
+    /// Hertz spring with restitution-derived dashpot; the force may turn
+    /// attractive at the end of a damped contact. Restitution exact.
+    hertz,
+    /// Same, but the total normal force is clipped at zero; the dashpot is
+    /// recalibrated so that the restitution stays exact.
+    hertz_non_attractive
+  };
+
+  /// Rolling resistance model.
+  enum class RollingResistanceModel
+  {
+    none,
+    /// M = -mu_r |F_n| R_e omega_c, mu_r in [s] (Meier et al. 2019)
+    viscous,
+    /// M = -mu_r |F_n| R_e omega_c / |omega_c|, mu_r dimensionless
+    constant_torque
+  };
+
+  /// Choice of the contact model, in subsection "Contact".
+  struct ContactModelData
+  {
+    NormalForceModel       normal_force       = NormalForceModel::hertz;
+    RollingResistanceModel rolling_resistance = RollingResistanceModel::none;
+    bool                   cohesion           = false;
+    double hamaker_constant = 4e-19; ///< A [J] of the van der Waals tail
+    /// c: the van der Waals tail is cut where it drops to c F_po.
+    double cohesion_cutoff_fraction = 0.01;
+
+    void
+    add_parameters(ParameterHandler &prm);
+
+    void
+    check(const std::string &section) const;
+  };
+
+  using MeltDEM::to_string;
+
+  std::string
+  to_string(const NormalForceModel model);
+  std::string
+  to_string(const RollingResistanceModel model);
+} // namespace MeltDEM::DEM
+
+#endif

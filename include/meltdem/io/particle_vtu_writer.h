@@ -1,0 +1,44 @@
+#ifndef meltdem_io_particle_vtu_writer_h
+#define meltdem_io_particle_vtu_writer_h
+
+#include <meltdem/dem/particle_store.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace MeltDEM::IO
+{
+  /**
+   * Writes the owned particles as a VTK unstructured grid of vertices (.vtu,
+   * base64 binary) with the point data id, radius, material, velocity,
+   * angular velocity, force, torque and number of contacts, and keeps a
+   * ParaView .pvd series of all files written. Every file is written
+   * atomically (see write_file_atomically()).
+   */
+  template <int dim>
+  class ParticleVTUWriter
+  {
+  public:
+    /// Files go to "<directory>/<base_name>_NNNNN.vtu" and "<base_name>.pvd".
+    ParticleVTUWriter(const std::string &directory, const std::string &base_name);
+
+    /// Write one frame at @p time and update the .pvd file.
+    void
+    write(const DEM::ParticleStore<dim> &  particles,
+          const std::vector<unsigned int> &contacts_per_particle,
+          const double                     time);
+
+  private:
+    std::string                                directory;
+    std::string                                base_name;
+    std::vector<std::pair<double, std::string>> frames;
+  };
+
+  /// Write a ParaView collection file listing (time, file) pairs, atomically.
+  void
+  write_pvd(const std::string &                                path,
+            const std::vector<std::pair<double, std::string>> &frames);
+} // namespace MeltDEM::IO
+
+#endif

@@ -1,0 +1,168 @@
+#include <deal.II/base/mpi.h>
+
+#include <meltdem/core/application.h>
+#include <meltdem/core/atomic_file.h>
+#include <meltdem/core/exceptions.h>
+#include <meltdem/core/parameter_file.h>
+#include <meltdem/dem/dem_scene.h>
+
+#include <iostream>
+#include <sstream>
+
+namespace MeltDEM::Core
+{
+  void
+  ProblemData::add_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Problem");
+    prm.add_parameter("dimension", dimension, "Space dimension, 2 or 3.", Patterns::Integer(2, 3));
+    prm.add_parameter("scene",
+                      scene,
+                      "Which components the scene builds: dem (particles, "
+                      "walls, contacts; no mesh).",
+                      Patterns::Selection("dem"));
+    prm.leave_subsection();
+  }
+
+
+
+  namespace
+  {
+    /// List sizes read in a first pass over the file.
+    struct ListSizes
+    {
+      unsigned int n_materials = 1;
+      unsigned int n_walls     = 0;
+    };
+
+    ListSizes
+    read_list_sizes(const std::string &filename)
+    {
+      ListSizes        sizes;
+      ParameterHandler prm;
+      prm.enter_subsection("Materials");
+      prm.add_parameter("number of materials", sizes.n_materials, "", Patterns::Integer(1, 255));
+      prm.leave_subsection();
+      prm.enter_subsection("Walls");
+      prm.add_parameter("number of walls", sizes.n_walls, "", Patterns::Integer(0, 1000));
+      prm.leave_subsection();
+      parse_parameter_file(prm, filename, true);
+      return sizes;
+    }
+
+    struct AllParameters
+    {
+      ProblemData       problem;
+      DEM::DEMSceneData dem;
+
+      void
+      declare(ParameterHandler &prm, const ListSizes &sizes)
+      {
+        problem.add_parameters(prm);
+        dem.add_parameters(prm, sizes.n_materials, sizes.n_walls);
+      }
+    };
+
+    void
+    print_usage(std::ostream &out)
+    {
+      out << "usage: meltdem PARAMETER_FILE.prm\n"
+             "       meltdem --print-parameters [PARAMETER_FILE.prm]\n"
+             "The first runs the scene of the file. The second prints every parameter with\n"
+             "its default, allowed values and documentation (for the numbers of materials\n"
+             "and walls of the file, if given; else one material and one wall).\n";
+    }
+
+    int
+    run_scene(const std::string &filename, std::ostream &out)
+    {
+      const ListSizes  sizes = read_list_sizes(filename);
+      ParameterHandler prm;
+      AllParameters    parameters;
+      parameters.declare(prm, sizes);
+      parse_parameter_file(prm, filename);
+      parameters.dem.insertion.file = resolve_input_path(parameters.dem.insertion.file, filename);
+
+      const auto &problem = parameters.problem;
+      if (problem.dimension == 2)
+        {
+          DEM::DEMScene<2> scene(parameters.dem, out);
+          create_directories(parameters.dem.output.directory);
+          write_file_atomically(parameters.dem.output.directory + "/parameters.prm",
+                                [&](std::ostream &o) {
+                                  prm.print_parameters(o, ParameterHandler::OutputStyle::ShortPRM);
+                                });
+          scene.run();
+        }
+      else
+        {
+          DEM::DEMScene<3> scene(parameters.dem, out);
+          create_directories(parameters.dem.output.directory);
+          write_file_atomically(parameters.dem.output.directory + "/parameters.prm",
+                                [&](std::ostream &o) {
+                                  prm.print_parameters(o, ParameterHandler::OutputStyle::ShortPRM);
+                                });
+          scene.run();
+        }
+      return 0;
+    }
+  } // namespace
+
+
+
+  int
+  run_application(int argc, char **argv, std::ostream &out, std::ostream &err)
+  {
+    try
+      {
+        const std::vector<std::string> args(argv + 1, argv + argc);
+        if (args.empty() || args[0] == "--help" || args[0] == "-h")
+          {
+            print_usage(args.empty() ? err : out);
+            return args.empty() ? 1 : 0;
+          }
+        if (args[0] == "--print-parameters")
+          {
+            ListSizes sizes;
+            sizes.n_walls = 1;
+            if (args.size() > 1)
+              sizes = read_list_sizes(args[1]);
+            ParameterHandler prm;
+            AllParameters    parameters;
+            parameters.declare(prm, sizes);
+            if (args.size() > 1)
+              parse_parameter_file(prm, args[1]);
+            prm.print_parameters(out, ParameterHandler::OutputStyle::PRM);
+            return 0;
+          }
+        if (args.size() != 1 || args[0].rfind("-", 0) == 0)
+          {
+            print_usage(err);
+            return 1;
+          }
+        return run_scene(args[0], out);
+      }
+    catch (const InputError &e)
+      {
+        err << "\nMeltDEM: input error\n  " << e.what() << "\nNothing was run." << std::endl;
+        return 2;
+      }
+    catch (const SimulationError &e)
+      {
+        err << "\nMeltDEM: the simulation stopped\n  " << e.what() << std::endl;
+        return 3;
+      }
+    catch (const ExceptionBase &e)
+      {
+        std::ostringstream info;
+        e.print_info(info);
+        err << "\nMeltDEM: error\n  " << info.str() << std::endl;
+        return 1;
+      }
+    catch (const std::exception &e)
+      {
+        err << "\nMeltDEM: error\n  " << e.what() << std::endl;
+        return 1;
+      }
+  }
+} // namespace MeltDEM::Core

@@ -1,0 +1,204 @@
+#include <meltdem/core/exceptions.h>
+#include <meltdem/core/parameter_file.h>
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace MeltDEM
+{
+  std::string
+  input_error_message(const std::string &where,
+                      const std::string &problem,
+                      const std::string &allowed)
+  {
+    std::string message = where + ": " + problem;
+    if (!allowed.empty())
+      message += ". Allowed: " + allowed;
+    return message;
+  }
+
+
+
+  std::string
+  to_string(const double value)
+  {
+    std::ostringstream s;
+    s << std::setprecision(6) << value;
+    return s.str();
+  }
+
+
+
+  void
+  parse_parameter_file(ParameterHandler & prm,
+                       const std::string &filename,
+                       const bool         skip_undefined)
+  {
+    {
+      std::ifstream probe(filename);
+      check_input(static_cast<bool>(probe),
+                  "parameter file '" + filename + "'",
+                  "cannot be opened for reading",
+                  "the path of an existing, readable .prm file");
+    }
+    try
+      {
+        prm.parse_input(filename, "", skip_undefined);
+      }
+    catch (const ExceptionBase &e)
+      {
+        std::ostringstream info;
+        e.print_info(info);
+        std::string text = info.str();
+        while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+          text.pop_back();
+        text.erase(0, text.find_first_not_of(" \n"));
+        throw InputError(
+          text +
+          "\n  (`meltdem --print-parameters` lists every parameter with its "
+          "allowed values)");
+      }
+  }
+
+
+
+  std::string
+  resolve_input_path(const std::string &path, const std::string &parameter_file)
+  {
+    if (path.empty() || path[0] == '/')
+      return path;
+    const auto slash = parameter_file.find_last_of('/');
+    if (slash == std::string::npos)
+      return path;
+    return parameter_file.substr(0, slash + 1) + path;
+  }
+
+
+
+  Patterns::List
+  vector_pattern()
+  {
+    return Patterns::List(Patterns::Double(), 1, 3, ",");
+  }
+
+
+
+  std::vector<std::string>
+  split_list(const std::string &text, const char separator)
+  {
+    std::vector<std::string> entries;
+    if (text.find_first_not_of(" \t") == std::string::npos)
+      return entries;
+    std::stringstream stream(text);
+    std::string       entry;
+    while (std::getline(stream, entry, separator))
+      {
+        const auto begin = entry.find_first_not_of(" \t\r");
+        const auto end   = entry.find_last_not_of(" \t\r");
+        entries.push_back(begin == std::string::npos ?
+                            std::string() :
+                            entry.substr(begin, end - begin + 1));
+      }
+    return entries;
+  }
+
+
+
+  namespace
+  {
+    std::vector<double>
+    parse_numbers(const std::string &text, const std::string &parameter)
+    {
+      std::vector<double> values;
+      for (const auto &entry : split_list(text))
+        {
+          std::size_t end   = 0;
+          double      value = 0;
+          try
+            {
+              value = std::stod(entry, &end);
+            }
+          catch (...)
+            {
+              end = 0;
+            }
+          check_input(end == entry.size() && !entry.empty() &&
+                        std::isfinite(value),
+                      "parameter '" + parameter + "'",
+                      "'" + entry + "' in '" + text + "' is not a number",
+                      "a comma separated list of numbers");
+          values.push_back(value);
+        }
+      return values;
+    }
+  } // namespace
+
+
+
+  template <int dim>
+  Tensor<1, dim>
+  parse_vector(const std::string &text, const std::string &parameter)
+  {
+    const std::vector<double> values = parse_numbers(text, parameter);
+    const bool ok = (values.size() == static_cast<std::size_t>(dim)) ||
+                    (dim == 2 && values.size() == 3 && values[2] == 0.);
+    check_input(ok,
+                "parameter '" + parameter + "'",
+                "'" + text + "' has " + std::to_string(values.size()) +
+                  " components in a " + std::to_string(dim) +
+                  "-dimensional scene",
+                dim == 3 ? "three values" :
+                           "two values, or three with a zero third value");
+    Tensor<1, dim> result;
+    for (int d = 0; d < dim; ++d)
+      result[d] = values[d];
+    return result;
+  }
+
+
+
+  template <int dim>
+  AngularVector<dim>
+  parse_axial_vector(const std::string &text, const std::string &parameter)
+  {
+    const std::vector<double> values = parse_numbers(text, parameter);
+    AngularVector<dim>        result;
+    if constexpr (dim == 2)
+      {
+        const bool ok =
+          values.size() == 1 ||
+          (values.size() == 3 && values[0] == 0. && values[1] == 0.);
+        check_input(ok,
+                    "parameter '" + parameter + "'",
+                    "'" + text +
+                      "' is not an out-of-plane rotation of a 2D scene",
+                    "one value (the z component), or three values with "
+                    "zero x and y components");
+        result[0] = values.back();
+      }
+    else
+      {
+        check_input(values.size() == 3,
+                    "parameter '" + parameter + "'",
+                    "'" + text + "' has " + std::to_string(values.size()) +
+                      " components in a 3-dimensional scene",
+                    "three values");
+        for (int d = 0; d < 3; ++d)
+          result[d] = values[d];
+      }
+    return result;
+  }
+
+
+
+  template Tensor<1, 2>
+  parse_vector<2>(const std::string &, const std::string &);
+  template Tensor<1, 3>
+  parse_vector<3>(const std::string &, const std::string &);
+  template AngularVector<2>
+  parse_axial_vector<2>(const std::string &, const std::string &);
+  template AngularVector<3>
+  parse_axial_vector<3>(const std::string &, const std::string &);
+} // namespace MeltDEM

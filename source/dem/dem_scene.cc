@@ -1,0 +1,453 @@
+#include <meltdem/core/atomic_file.h>
+#include <meltdem/core/exceptions.h>
+#include <meltdem/core/parameter_file.h>
+#include <meltdem/core/progress_reporter.h>
+#include <meltdem/core/section_timer.h>
+#include <meltdem/dem/dem_scene.h>
+#include <meltdem/io/csv.h>
+#include <meltdem/io/particle_vtu_writer.h>
+
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace MeltDEM::DEM
+{
+  void
+  DEMOutputData::add_parameters(ParameterHandler &prm)
+  {
+    prm.add_parameter("directory", directory, "Directory of all output files.");
+    prm.add_parameter("base name", base_name, "Base name of the particle VTU/PVD files.");
+    prm.add_parameter("particle output interval",
+                      particle_interval,
+                      "Simulated time [s] between particle VTU frames; 0: none.");
+    prm.add_parameter("statistics interval",
+                      statistics_interval,
+                      "Simulated time [s] between rows of statistics.csv "
+                      "(energies, contacts, largest overlap, dt); 0: none.");
+    prm.add_parameter("history particle ids",
+                      history_ids,
+                      "Comma separated ids of the particles whose state goes "
+                      "to history.csv.",
+                      Patterns::List(Patterns::Integer(0), 0, Patterns::List::max_int_value, ","));
+    prm.add_parameter("history interval",
+                      history_interval,
+                      "Simulated time [s] between rows of history.csv; 0: none.");
+    prm.add_parameter("progress interval",
+                      progress_interval,
+                      "Wall time [s] between progress lines; 0: none.");
+    prm.add_parameter("timer summary", timer_summary, "Print a timer summary at the end.");
+  }
+
+
+
+  void
+  DEMSceneData::add_parameters(ParameterHandler &prm,
+                               const unsigned int n_materials,
+                               const unsigned int n_walls)
+  {
+    prm.enter_subsection("Time");
+    time.add_parameters(prm);
+    prm.leave_subsection();
+
+    prm.enter_subsection("Domain");
+    prm.add_parameter("lower corner",
+                      domain_lower,
+                      "Lower corner of the domain [m]; particles leaving it are removed.",
+                      vector_pattern());
+    prm.add_parameter("upper corner", domain_upper, "Upper corner of the domain [m].", vector_pattern());
+    prm.add_parameter("disk thickness",
+                      disk_thickness,
+                      "2D only: thickness h [m] of the disks (mass pi R^2 h rho); "
+                      "0: each disk as thick as its diameter.");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Body force");
+    prm.add_parameter("gravity", gravity, "Gravitational acceleration [m/s^2].", vector_pattern());
+    prm.leave_subsection();
+
+    materials.resize(n_materials);
+    pairs.assign(n_materials, std::vector<MaterialPairData>(n_materials));
+    prm.enter_subsection("Materials");
+    prm.declare_entry("number of materials",
+                      std::to_string(n_materials),
+                      Patterns::Integer(1, 255),
+                      "Number of subsections 'material 0', 'material 1', ... "
+                      "(particles and walls refer to them by index).");
+    for (unsigned int m = 0; m < n_materials; ++m)
+      {
+        prm.enter_subsection("material " + std::to_string(m));
+        materials[m].add_parameters(prm);
+        prm.leave_subsection();
+      }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Contact");
+    contact.add_parameters(prm);
+    for (unsigned int a = 0; a < n_materials; ++a)
+      for (unsigned int b = a; b < n_materials; ++b)
+        {
+          prm.enter_subsection("pair " + std::to_string(a) + " " + std::to_string(b));
+          pairs[a][b].add_parameters(prm);
+          prm.leave_subsection();
+        }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Contact detection");
+    prm.add_parameter("skin",
+                      skin,
+                      "Verlet skin [m]; 0: a tenth of the largest diameter.");
+    prm.add_parameter("overlap limit",
+                      overlap_limit,
+                      "Stop with an error if an overlap exceeds this fraction "
+                      "of the smaller radius.");
+    prm.add_parameter("sort interval",
+                      sort_interval,
+                      "Sort the particles in memory at every k-th rebuild of "
+                      "the neighbour lists; 0: never.");
+    prm.leave_subsection();
+
+    walls.resize(n_walls);
+    prm.enter_subsection("Walls");
+    prm.declare_entry("number of walls",
+                      std::to_string(n_walls),
+                      Patterns::Integer(0, 1000),
+                      "Number of subsections 'wall 0', 'wall 1', ...");
+    for (unsigned int w = 0; w < n_walls; ++w)
+      {
+        prm.enter_subsection("wall " + std::to_string(w));
+        walls[w].add_parameters(prm);
+        prm.leave_subsection();
+      }
+    prm.leave_subsection();
+
+    prm.enter_subsection("Insertion");
+    insertion.add_parameters(prm);
+    prm.leave_subsection();
+
+    prm.enter_subsection("Output");
+    output.add_parameters(prm);
+    prm.leave_subsection();
+  }
+
+
+
+  namespace
+  {
+    template <int dim>
+    std::vector<std::string>
+    history_columns()
+    {
+      if constexpr (dim == 3)
+        return {"time", "id", "x",  "y",  "z",  "vx", "vy", "vz", "wx",
+                "wy",   "wz", "fx", "fy", "fz", "tx", "ty", "tz"};
+      else
+        return {"time", "id", "x", "y", "vx", "vy", "w", "fx", "fy", "t"};
+    }
+
+    /// Next output time after @p time on the grid start + k interval.
+    struct OutputClock
+    {
+      double interval = 0, next = 0;
+      OutputClock(const double start, const double interval)
+        : interval(interval)
+        , next(start)
+      {}
+      bool
+      due(const double time, const double dt)
+      {
+        if (!(interval > 0) || time < next - 1e-6 * dt)
+          return false;
+        while (next <= time + 1e-6 * dt)
+          next += interval;
+        return true;
+      }
+    };
+  } // namespace
+
+
+
+  template <int dim>
+  DEMScene<dim>::DEMScene(const DEMSceneData &scene_data, std::ostream &log)
+    : data(scene_data)
+    , log(log)
+  {
+    data.time.check("Time");
+    for (unsigned int m = 0; m < data.materials.size(); ++m)
+      data.materials[m].check("Materials/material " + std::to_string(m));
+    for (unsigned int a = 0; a < data.materials.size(); ++a)
+      for (unsigned int b = a; b < data.materials.size(); ++b)
+        data.pairs[a][b].check("Contact/pair " + std::to_string(a) + " " + std::to_string(b));
+    data.contact.check("Contact");
+    check_input(data.skin >= 0 && std::isfinite(data.skin),
+                "parameter 'Contact detection/skin'",
+                to_string(data.skin),
+                "0 (automatic) or a finite length > 0 [m]");
+    check_input(data.overlap_limit > 0 && data.overlap_limit <= 1,
+                "parameter 'Contact detection/overlap limit'",
+                to_string(data.overlap_limit),
+                "0 < limit <= 1");
+    check_input(data.disk_thickness >= 0,
+                "parameter 'Domain/disk thickness'",
+                to_string(data.disk_thickness),
+                "0 (one diameter) or a thickness > 0 [m]");
+    check_input(data.output.progress_interval >= 0 && data.output.particle_interval >= 0 &&
+                  data.output.statistics_interval >= 0 && data.output.history_interval >= 0,
+                "subsection 'Output'",
+                "a negative interval",
+                "intervals >= 0 (0: off)");
+
+    // symmetric pair table
+    std::vector<std::vector<MaterialPairData>> pairs = data.pairs;
+    for (unsigned int a = 0; a < pairs.size(); ++a)
+      for (unsigned int b = 0; b < a; ++b)
+        pairs[a][b] = pairs[b][a];
+    const ContactProperties properties(data.materials, pairs, data.contact);
+
+    DEMSolverSettings<dim> settings;
+    settings.gravity       = parse_vector<dim>(data.gravity, "Body force/gravity");
+    settings.skin          = data.skin;
+    settings.overlap_limit = data.overlap_limit;
+    settings.sort_interval = data.sort_interval;
+    settings.use_domain    = true;
+    settings.domain_lower  = Point<dim>(parse_vector<dim>(data.domain_lower, "Domain/lower corner"));
+    settings.domain_upper  = Point<dim>(parse_vector<dim>(data.domain_upper, "Domain/upper corner"));
+    for (int d = 0; d < dim; ++d)
+      check_input(settings.domain_lower[d] < settings.domain_upper[d],
+                  "parameter 'Domain/upper corner'",
+                  "the upper corner is not above the lower corner in direction " +
+                    std::to_string(d),
+                  "lower[d] < upper[d] for every d");
+    dem = std::make_unique<DEMSolver<dim>>(properties, settings, data.disk_thickness);
+
+    for (unsigned int w = 0; w < data.walls.size(); ++w)
+      dem->add_wall(
+        data.walls[w].create<dim>("Walls/wall " + std::to_string(w), data.materials.size()));
+
+    std::vector<ParticleSpec<dim>> specs;
+    if (data.insertion.method == "csv")
+      {
+        check_input(!data.insertion.file.empty(),
+                    "parameter 'Insertion/file'",
+                    "no file given for method csv",
+                    "the path of a CSV file");
+        specs = read_particles_csv<dim>(data.insertion.file, properties);
+      }
+    else if (data.insertion.method == "lattice")
+      specs = lattice_particles<dim>(data.insertion, properties);
+    check_input(data.insertion.overlap_tolerance >= 0 && data.insertion.overlap_tolerance < 1,
+                "parameter 'Insertion/overlap tolerance'",
+                to_string(data.insertion.overlap_tolerance),
+                "0 <= tolerance < 1");
+    for (auto &wall : dem->walls())
+      wall->set_time(data.time.start_time);
+    check_insertion<dim>(specs,
+                         dem->walls(),
+                         settings.domain_lower,
+                         settings.domain_upper,
+                         data.insertion.overlap_tolerance);
+    for (unsigned int k = 0; k < specs.size(); ++k)
+      dem->particles().add(k,
+                           specs[k].position,
+                           specs[k].radius,
+                           specs[k].density,
+                           specs[k].material,
+                           specs[k].velocity,
+                           specs[k].angular_velocity);
+
+    // expected impact speed
+    double speed = data.time.expected_speed;
+    if (speed == 0)
+      {
+        const auto &p = dem->particles();
+        for (unsigned int i = 0; i < p.n_owned(); ++i)
+          speed = std::max(speed, p.velocity[i].norm() + p.angular_velocity[i].norm() * p.radius[i]);
+        const double diagonal = (settings.domain_upper - settings.domain_lower).norm();
+        for (const auto &wall : dem->walls())
+          speed = std::max(speed,
+                           wall->get_motion().velocity.norm() +
+                             wall->get_motion().angular_velocity.norm() * diagonal);
+        const double g = settings.gravity.norm();
+        if (g > 0)
+          {
+            double height = 0;
+            for (int d = 0; d < dim; ++d)
+              height += std::abs(settings.gravity[d]) / g *
+                        (settings.domain_upper[d] - settings.domain_lower[d]);
+            speed = std::max(speed, std::sqrt(2. * g * height));
+          }
+      }
+    dt_choice = choose_time_step<dim>(data.time, dem->particles(), properties, dem->walls(), speed);
+
+    for (const auto &entry : split_list(data.output.history_ids))
+      history_ids.push_back(std::stoull(entry));
+    for (const ParticleId id : history_ids)
+      check_input(id < specs.size(),
+                  "parameter 'Output/history particle ids'",
+                  "there is no particle with id " + std::to_string(id),
+                  "ids 0 .. " + std::to_string(specs.size()) + " - 1 (insertion order)");
+  }
+
+
+
+  template <int dim>
+  void
+  DEMScene<dim>::run()
+  {
+    const ContactProperties &properties = dem->contact_properties();
+    log << "MeltDEM DEM scene, " << dim << "D, " << dem->particles().n_owned() << " particles, "
+        << dem->walls().size() << " walls\n";
+    for (unsigned int m = 0; m < properties.size(); ++m)
+      {
+        const auto &mat = properties.material(m);
+        log << "  material " << m << " '" << mat.name << "': E = " << mat.youngs_modulus
+            << " Pa, nu = " << mat.poisson_ratio << ", rho = " << mat.density << " kg/m^3\n";
+      }
+    for (unsigned int a = 0; a < properties.size(); ++a)
+      for (unsigned int b = a; b < properties.size(); ++b)
+        {
+          const auto &c = properties(a, b);
+          log << "  pair " << a << " " << b << ": Y_e = " << c.youngs_modulus
+              << " Pa, G_e = " << c.shear_modulus << " Pa, e = " << c.restitution
+              << " (normal dashpot " << c.normal_damping << "), mu = " << c.sliding_friction
+              << ", mu_r = " << c.rolling_friction
+              << (c.pull_off_per_radius > 0 ?
+                    ", pull-off " + to_string(c.pull_off_per_radius) + " N/m x R_e, range " +
+                      to_string(c.cohesion_outer_gap) + " m" :
+                    std::string())
+              << "\n";
+        }
+    log << "  contact model: normal " << to_string(properties.model().normal_force)
+        << ", tangential " << (properties.has_friction() ? "spring with history" : "off")
+        << ", rolling " << to_string(properties.model().rolling_resistance) << ", cohesion "
+        << (properties.model().cohesion ? "on" : "off") << "\n";
+    for (unsigned int w = 0; w < dem->walls().size(); ++w)
+      log << "  wall " << w << ": " << dem->walls()[w]->description()
+          << (dem->walls()[w]->is_moving() ? " (moving)" : "") << "\n";
+    log << "  " << dt_choice.report() << "\n";
+    if (dt_choice.time_step > dt_choice.stable_limit)
+      log << "  WARNING: the time step is above the stable limit (forced by Time/force time step)\n";
+    else if (dt_choice.time_step > 0.5 * dt_choice.rayleigh_time_step ||
+             dt_choice.contact_time / dt_choice.time_step < 10)
+      log << "  note: fewer than 10 steps per contact or dt > dt_R/2: impacts are resolved coarsely\n";
+
+    const double start = data.time.start_time, end = data.time.end_time;
+    const double dt    = dt_choice.time_step;
+
+    // Outputs are opened only now: bad input has been refused before.
+    const auto &out = data.output;
+    create_directories(out.directory);
+    IO::ParticleVTUWriter<dim> vtu(out.directory, out.base_name);
+    IO::CSVWriter              statistics, history, wall_csv;
+    if (out.statistics_interval > 0)
+      statistics.open(out.directory + "/statistics.csv",
+                      {"time",
+                       "step",
+                       "dt",
+                       "particles",
+                       "kinetic_energy_translational",
+                       "kinetic_energy_rotational",
+                       "elastic_energy",
+                       "gravitational_energy",
+                       "total_energy",
+                       "contacts",
+                       "wall_contacts",
+                       "max_overlap_over_radius",
+                       "lost_particles"});
+    if (out.history_interval > 0 && !history_ids.empty())
+      history.open(out.directory + "/history.csv", history_columns<dim>());
+    if (out.statistics_interval > 0 && !dem->walls().empty())
+      {
+        std::vector<std::string> columns = {"time", "wall", "fx", "fy"};
+        if (dim == 3)
+          columns.push_back("fz");
+        wall_csv.open(out.directory + "/wall_forces.csv", columns);
+      }
+
+    SectionTimer timer;
+    dem->set_timer(timer);
+    dem->initialize(start);
+
+    OutputClock stats_clock(start, out.statistics_interval), history_clock(start, out.history_interval),
+      vtu_clock(start, out.particle_interval);
+    const auto write_outputs = [&](const bool final_step) {
+      const double t = dem->time();
+      if (statistics.is_open() && (stats_clock.due(t, dt) || final_step))
+        {
+          const auto s = dem->statistics();
+          statistics.add_row({t,
+                              static_cast<double>(dem->n_steps()),
+                              dt,
+                              static_cast<double>(s.n_particles),
+                              s.translational_kinetic_energy,
+                              s.rotational_kinetic_energy,
+                              s.elastic_energy,
+                              s.gravitational_energy,
+                              s.translational_kinetic_energy + s.rotational_kinetic_energy +
+                                s.elastic_energy + s.gravitational_energy,
+                              static_cast<double>(s.n_pair_contacts),
+                              static_cast<double>(s.n_wall_contacts),
+                              s.max_overlap_ratio,
+                              static_cast<double>(dem->n_lost())});
+          for (unsigned int w = 0; w < dem->walls().size(); ++w)
+            {
+              std::vector<double> row = {t, static_cast<double>(w)};
+              for (int d = 0; d < dim; ++d)
+                row.push_back(dem->wall_forces()[w][d]);
+              wall_csv.add_row(row);
+            }
+        }
+      if (history.is_open() && (history_clock.due(t, dt) || final_step))
+        {
+          const auto &p = dem->particles();
+          for (const ParticleId id : history_ids)
+            {
+              const int i = p.find(id);
+              if (i < 0)
+                continue; // left the domain
+              std::vector<double> row = {t, static_cast<double>(id)};
+              for (int d = 0; d < dim; ++d)
+                row.push_back(p.position[i][d]);
+              for (int d = 0; d < dim; ++d)
+                row.push_back(p.velocity[i][d]);
+              for (int d = 0; d < axial_dim<dim>; ++d)
+                row.push_back(p.angular_velocity[i][d]);
+              for (int d = 0; d < dim; ++d)
+                row.push_back(p.force[i][d]);
+              for (int d = 0; d < axial_dim<dim>; ++d)
+                row.push_back(p.torque[i][d]);
+              history.add_row(row);
+            }
+        }
+      if (vtu_clock.due(t, dt) || (final_step && out.particle_interval > 0))
+        {
+          SectionTimer::Scope scope(&timer, "output");
+          vtu.write(dem->particles(), dem->contacts_per_particle(), t);
+        }
+    };
+    write_outputs(false);
+
+    const unsigned long n_steps =
+      static_cast<unsigned long>(std::ceil((end - start) / dt - 1e-9));
+    log << "  " << n_steps << " steps to t = " << end << " s\n";
+    ProgressReporter progress(log, start, start + n_steps * dt, out.progress_interval);
+    for (unsigned long k = 0; k < n_steps; ++k)
+      {
+        dem->step(dt);
+        write_outputs(k + 1 == n_steps);
+        progress.update(dem->n_steps(), dem->time());
+      }
+    if (out.progress_interval > 0)
+      progress.finish(dem->n_steps(), dem->time());
+    log << "  neighbour list builds: " << dem->contact_detection().n_builds()
+        << ", particles lost: " << dem->n_lost() << "\n";
+    if (out.timer_summary)
+      timer.print_summary(log);
+  }
+
+
+
+  template class DEMScene<2>;
+  template class DEMScene<3>;
+} // namespace MeltDEM::DEM

@@ -1,0 +1,517 @@
+#include <meltdem/core/exceptions.h>
+#include <meltdem/dem/contact_kernels.h>
+#include <meltdem/dem/dem_solver.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace MeltDEM::DEM
+{
+  using OptionalScope = SectionTimer::Scope;
+
+
+
+  template <int dim>
+  DEMSolver<dim>::DEMSolver(const ContactProperties &      properties,
+                            const DEMSolverSettings<dim> & settings,
+                            const double                   disk_thickness)
+    : properties(properties)
+    , settings(settings)
+    , store(disk_thickness)
+  {}
+
+
+
+  template <int dim>
+  void
+  DEMSolver<dim>::add_wall(std::unique_ptr<Wall<dim>> wall)
+  {
+    wall_list.push_back(std::move(wall));
+    initialized = false;
+  }
+
+
+
+  template <int dim>
+  void
+  DEMSolver<dim>::add_load_source(ParticleLoadSource<dim> &source)
+  {
+    load_sources.push_back(&source);
+  }
+
+
+
+  template <int dim>
+  void
+  DEMSolver<dim>::set_timer(SectionTimer &t)
+  {
+    timer = &t;
+  }
+
+
+
+  template <int dim>
+  void
+  DEMSolver<dim>::initialize(const double start_time)
+  {
+    current_time = start_time;
+    for (auto &wall : wall_list)
+      wall->set_time(current_time);
+    double r_max = 0;
+    for (unsigned int i = 0; i < store.n_owned(); ++i)
+      r_max = std::max(r_max, store.radius[i]);
+    const double skin = settings.skin > 0 ? settings.skin : 0.2 * r_max;
+    tangential        = properties.has_friction();
+    // Keep the springs of a previous initialisation (restart).
+    if (!detection || detection->skin() != skin)
+      detection = std::make_unique<ContactDetection<dim>>(
+        skin, properties.max_interaction_gap(), tangential);
+    wall_force.assign(wall_list.size(), Tensor<1, dim>());
+    update_contact_lists(std::numeric_limits<double>::infinity());
+    for (unsigned int i = 0; i < store.n_owned(); ++i)
+      {
+        store.predicted_velocity[i]         = store.velocity[i];
+        store.predicted_angular_velocity[i] = store.angular_velocity[i];
+      }
+    evaluate_forces(0.);
+    initialized = true;
+  }
+
+
+
+  template <int dim>
+  void
+  DEMSolver<dim>::update_contact_lists(const double max_displacement)
+  {
+    if (!detection->needs_rebuild(max_displacement, wall_list))
+      return;
+    OptionalScope scope(timer, "contact detection");
+    std::vector<bool> lost;
+    if (settings.use_domain)
+      {
+        lost.assign(store.n_owned(), false);
+        for (unsigned int i = 0; i < store.n_owned(); ++i)
+          for (int d = 0; d < dim; ++d)
+            if (!(store.position[i][d] >= settings.domain_lower[d] &&
+                  store.position[i][d] <= settings.domain_upper[d]))
+              {
+                lost[i] = true;
+                ++lost_particles;
+                break;
+              }
+      }
+    const bool sort = settings.sort_interval > 0 &&
+                      detection->n_builds() % settings.sort_interval == 0;
+    detection->build(store, wall_list, settings.use_domain ? &lost : nullptr, {}, sort);
+  }
+
+
+
+  template <int dim>
+  void
+  DEMSolver<dim>::step(const double dt)
+  {
+    if (!initialized)
+      initialize(current_time);
+    const unsigned int n = store.n_owned();
+    double max_displacement2 = 0;
+    {
+      OptionalScope scope(timer, "integration");
+      const auto &   x_ref  = detection->reference_positions();
+      const double   half   = 0.5 * dt;
+      const Tensor<1, dim> g = settings.gravity;
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          const Tensor<1, dim> a      = store.force[i] * store.inverse_mass[i] + g;
+          const Tensor<1, dim> v_half = store.velocity[i] + half * a;
+          store.velocity[i]           = v_half;
+          store.predicted_velocity[i] = v_half + half * a;
+          store.position[i] += dt * v_half;
+          const AngularVector<dim> alpha =
+            store.torque[i] * store.inverse_inertia[i];
+          const AngularVector<dim> w_half = store.angular_velocity[i] + half * alpha;
+          store.angular_velocity[i]           = w_half;
+          store.predicted_angular_velocity[i] = w_half + half * alpha;
+          max_displacement2 =
+            std::max(max_displacement2, (store.position[i] - x_ref[i]).norm_square());
+        }
+    }
+    current_time += dt;
+    ++steps;
+    for (auto &wall : wall_list)
+      wall->set_time(current_time);
+
+    if (!std::isfinite(max_displacement2))
+      {
+        std::ostringstream message;
+        message << "at t = " << current_time << " s (step " << steps
+                << ") a particle position became infinite or NaN: the "
+                   "integration is unstable. Reduce the time step (Time/time "
+                   "step, or the Rayleigh fraction and steps per contact of "
+                   "the automatic choice).";
+        throw SimulationError(message.str());
+      }
+    update_contact_lists(std::sqrt(max_displacement2));
+    evaluate_forces(dt);
+
+    OptionalScope scope(timer, "integration");
+    const double         half = 0.5 * dt;
+    const Tensor<1, dim> g    = settings.gravity;
+    for (unsigned int i = 0; i < store.n_owned(); ++i)
+      {
+        store.velocity[i] += half * (store.force[i] * store.inverse_mass[i] + g);
+        store.angular_velocity[i] += half * (store.torque[i] * store.inverse_inertia[i]);
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  DEMSolver<dim>::evaluate_forces(const double dt)
+  {
+    const unsigned int n = store.n_owned();
+    {
+      OptionalScope scope(timer, "contact forces");
+      std::fill(store.force.begin(), store.force.end(), Tensor<1, dim>());
+      std::fill(store.torque.begin(), store.torque.end(), AngularVector<dim>());
+      std::fill(wall_force.begin(), wall_force.end(), Tensor<1, dim>());
+      const ContactModelData &model = properties.model();
+      const bool              coh   = model.cohesion;
+      switch (model.rolling_resistance)
+        {
+          case RollingResistanceModel::none:
+            if (tangential)
+              coh ? compute_contact_forces<true, RollingResistanceModel::none, true>(dt) :
+                    compute_contact_forces<true, RollingResistanceModel::none, false>(dt);
+            else
+              coh ? compute_contact_forces<false, RollingResistanceModel::none, true>(dt) :
+                    compute_contact_forces<false, RollingResistanceModel::none, false>(dt);
+            break;
+          case RollingResistanceModel::viscous:
+            if (tangential)
+              coh ? compute_contact_forces<true, RollingResistanceModel::viscous, true>(dt) :
+                    compute_contact_forces<true, RollingResistanceModel::viscous, false>(dt);
+            else
+              coh ? compute_contact_forces<false, RollingResistanceModel::viscous, true>(dt) :
+                    compute_contact_forces<false, RollingResistanceModel::viscous, false>(dt);
+            break;
+          case RollingResistanceModel::constant_torque:
+            if (tangential)
+              coh ? compute_contact_forces<true, RollingResistanceModel::constant_torque, true>(dt) :
+                    compute_contact_forces<true, RollingResistanceModel::constant_torque, false>(dt);
+            else
+              coh ? compute_contact_forces<false, RollingResistanceModel::constant_torque, true>(dt) :
+                    compute_contact_forces<false, RollingResistanceModel::constant_torque, false>(dt);
+            break;
+        }
+    }
+    if (!load_sources.empty())
+      {
+        OptionalScope scope(timer, "external loads");
+        external_loads.assign(n, ParticleLoad<dim>());
+        for (auto *source : load_sources)
+          source->add_loads(store, current_time, external_loads);
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            store.force[i] += external_loads[i].force;
+            store.torque[i] += external_loads[i].torque;
+          }
+      }
+    if (max_overlap_ratio > settings.overlap_limit)
+      {
+        std::ostringstream message;
+        message << "at t = " << current_time << " s (step " << steps
+                << ") particle " << max_overlap_particle
+                << " overlaps a contact partner by " << 100. * max_overlap_ratio
+                << "% of the smaller radius, more than the limit of "
+                << 100. * settings.overlap_limit
+                << "% (Contact detection/overlap limit). The contacts are "
+                   "too soft for the impact speed, or the time step is too "
+                   "large: reduce Time/time step (or the Rayleigh fraction / "
+                   "raise the steps per contact and the expected maximum "
+                   "speed of the automatic choice), or raise Young's modulus.";
+        throw SimulationError(message.str());
+      }
+  }
+
+
+
+  template <int dim>
+  template <bool with_tangential, RollingResistanceModel rolling, bool with_cohesion>
+  void
+  DEMSolver<dim>::compute_contact_forces(const double dt)
+  {
+    const unsigned int n = store.n_owned();
+    PairList<dim> &    list = detection->pairs();
+    const Point<dim> *      x   = store.position.data();
+    const double *          r   = store.radius.data();
+    const double *          im  = store.inverse_mass.data();
+    const double *          ii  = store.inverse_inertia.data();
+    const std::uint32_t *   mat = store.material.data();
+    const Tensor<1, dim> *  v   = store.velocity.data();
+    const Tensor<1, dim> *  vp  = store.predicted_velocity.data();
+    const AngularVector<dim> *w  = store.angular_velocity.data();
+    const AngularVector<dim> *wp = store.predicted_angular_velocity.data();
+    Tensor<1, dim> *          f  = store.force.data();
+    AngularVector<dim> *      t  = store.torque.data();
+    const unsigned int *      offsets  = list.offsets.data();
+    const unsigned int *      partners = list.partners.data();
+    Tensor<1, dim> *          springs  = with_tangential ? list.springs.data() : nullptr;
+    const double              gap      = with_cohesion ? properties.max_interaction_gap() : 0.;
+
+    unsigned int contacts      = 0;
+    double       worst_ratio   = 0;
+    unsigned int worst_particle = 0;
+
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        const Point<dim>   xi = x[i];
+        const double       ri = r[i];
+        Tensor<1, dim>     fi;
+        AngularVector<dim> ti;
+        for (unsigned int k = offsets[i]; k < offsets[i + 1]; ++k)
+          {
+            const unsigned int   j     = partners[k];
+            const Tensor<1, dim> d     = x[j] - xi;
+            const double         d2    = d.norm_square();
+            const double         reach = ri + r[j] + gap;
+            if (d2 >= reach * reach)
+              {
+                if constexpr (with_tangential)
+                  springs[k] = Tensor<1, dim>();
+                continue;
+              }
+            const double distance = std::sqrt(d2);
+            if (!(distance > 1e-12 * reach))
+              {
+                std::ostringstream message;
+                message << "particles " << store.id[i] << " and " << store.id[j]
+                        << " have coincident centres at t = " << current_time
+                        << " s: the contact normal is undefined. Insert "
+                           "particles without overlap (Insertion/overlap "
+                           "tolerance) and keep the time step below the "
+                           "stable limit.";
+                throw SimulationError(message.str());
+              }
+            ContactKinematics<dim> c;
+            c.normal           = d / distance;
+            c.overlap          = ri + r[j] - distance;
+            c.effective_radius = ri * r[j] / (ri + r[j]);
+            c.effective_mass   = 1. / (im[i] + im[j]);
+            c.lever_i          = ri - 0.5 * c.overlap;
+            c.lever_j          = r[j] - 0.5 * c.overlap;
+            c.relative_velocity =
+              vp[i] - vp[j] + cross<dim>(c.lever_i * wp[i] + c.lever_j * wp[j], c.normal);
+            if constexpr (with_tangential)
+              c.relative_velocity_midstep =
+                v[i] - v[j] + cross<dim>(c.lever_i * w[i] + c.lever_j * w[j], c.normal);
+            if constexpr (rolling != RollingResistanceModel::none)
+              {
+                c.relative_angular_velocity = wp[i] - wp[j];
+                c.inverse_inertia_sum       = ii[i] + ii[j];
+              }
+            const ContactLoad<dim> load =
+              contact_load<dim, with_tangential, rolling, with_cohesion>(
+                c, properties(mat[i], mat[j]), dt, with_tangential ? springs + k : nullptr);
+            fi += load.force;
+            ti += load.torque_i;
+            if (j < n)
+              {
+                f[j] -= load.force;
+                t[j] += load.torque_j;
+              }
+            if (c.overlap > 0)
+              {
+                ++contacts;
+                const double ratio = c.overlap / std::min(ri, r[j]);
+                if (ratio > worst_ratio)
+                  {
+                    worst_ratio    = ratio;
+                    worst_particle = i;
+                  }
+              }
+          }
+        f[i] += fi;
+        t[i] += ti;
+      }
+    n_pair_contacts = contacts;
+
+    // walls
+    unsigned int wall_contacts = 0;
+    auto &       wall_lists    = detection->wall_lists();
+    for (unsigned int wi = 0; wi < wall_list.size(); ++wi)
+      {
+        const Wall<dim> &        wall = *wall_list[wi];
+        WallContactList<dim> &   cand = wall_lists[wi];
+        const AngularVector<dim> ww   = wall.angular_velocity();
+        Tensor<1, dim>           on_wall;
+        for (unsigned int k = 0; k < cand.particles.size(); ++k)
+          {
+            const unsigned int i = cand.particles[k];
+            Tensor<1, dim>     gradient;
+            const double       phi = wall.distance(x[i], gradient);
+            if (phi >= r[i] + gap)
+              {
+                if constexpr (with_tangential)
+                  cand.springs[k] = Tensor<1, dim>();
+                continue;
+              }
+            ContactKinematics<dim> c;
+            c.normal           = -gradient;
+            c.overlap          = r[i] - phi;
+            c.effective_radius = r[i];
+            c.effective_mass   = 1. / im[i];
+            c.lever_i          = r[i] - 0.5 * c.overlap;
+            c.lever_j          = 0;
+            const Tensor<1, dim> wall_velocity =
+              wall.velocity_at(x[i] + c.lever_i * c.normal);
+            c.relative_velocity =
+              vp[i] - wall_velocity + cross<dim>(c.lever_i * wp[i], c.normal);
+            if constexpr (with_tangential)
+              c.relative_velocity_midstep =
+                v[i] - wall_velocity + cross<dim>(c.lever_i * w[i], c.normal);
+            if constexpr (rolling != RollingResistanceModel::none)
+              {
+                c.relative_angular_velocity = wp[i] - ww;
+                c.inverse_inertia_sum       = ii[i];
+              }
+            const ContactLoad<dim> load =
+              contact_load<dim, with_tangential, rolling, with_cohesion>(
+                c,
+                properties(mat[i], wall.material()),
+                dt,
+                with_tangential ? cand.springs.data() + k : nullptr);
+            f[i] += load.force;
+            t[i] += load.torque_i;
+            on_wall -= load.force;
+            if (c.overlap > 0)
+              {
+                ++wall_contacts;
+                const double ratio = c.overlap / r[i];
+                if (ratio > worst_ratio)
+                  {
+                    worst_ratio    = ratio;
+                    worst_particle = i;
+                  }
+              }
+          }
+        wall_force[wi] = on_wall;
+      }
+    n_wall_contacts      = wall_contacts;
+    max_overlap_ratio    = worst_ratio;
+    max_overlap_particle = n > 0 ? store.id[worst_particle] : 0;
+  }
+
+
+
+  template <int dim>
+  DEMStatistics<dim>
+  DEMSolver<dim>::statistics() const
+  {
+    DEMStatistics<dim> s;
+    const unsigned int n = store.n_owned();
+    s.n_particles        = n;
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        const double m = store.mass(i);
+        s.translational_kinetic_energy += 0.5 * m * store.velocity[i].norm_square();
+        s.rotational_kinetic_energy +=
+          0.5 * store.moment_of_inertia(i) * store.angular_velocity[i].norm_square();
+        s.gravitational_energy -= m * (settings.gravity * store.position[i]);
+        s.linear_momentum += m * store.velocity[i];
+        s.angular_momentum += m * cross<dim>(Tensor<1, dim>(store.position[i]), store.velocity[i]) +
+                              store.moment_of_inertia(i) * store.angular_velocity[i];
+      }
+    s.n_pair_contacts   = n_pair_contacts;
+    s.n_wall_contacts   = n_wall_contacts;
+    s.max_overlap_ratio = max_overlap_ratio;
+
+    // elastic energy of the contacts
+    const PairList<dim> &list = detection->pairs();
+    for (unsigned int i = 0; i < n; ++i)
+      for (unsigned int k = list.offsets[i]; k < list.offsets[i + 1]; ++k)
+        {
+          const unsigned int j = list.partners[k];
+          const double       overlap =
+            store.radius[i] + store.radius[j] - (store.position[j] - store.position[i]).norm();
+          const double r_e =
+            store.radius[i] * store.radius[j] / (store.radius[i] + store.radius[j]);
+          // a pair across ranks or periodic faces is seen from both sides
+          const double share = j < n ? 1. : 0.5;
+          s.elastic_energy +=
+            share * contact_elastic_energy<dim>(overlap,
+                                                r_e,
+                                                properties(store.material[i], store.material[j]),
+                                                tangential ? list.springs[k] : Tensor<1, dim>());
+        }
+    const auto &wall_lists = detection->wall_lists();
+    for (unsigned int wi = 0; wi < wall_list.size(); ++wi)
+      for (unsigned int k = 0; k < wall_lists[wi].particles.size(); ++k)
+        {
+          const unsigned int i = wall_lists[wi].particles[k];
+          Tensor<1, dim>     gradient;
+          const double       overlap =
+            store.radius[i] - wall_list[wi]->distance(store.position[i], gradient);
+          s.elastic_energy += contact_elastic_energy<dim>(
+            overlap,
+            store.radius[i],
+            properties(store.material[i], wall_list[wi]->material()),
+            tangential ? wall_lists[wi].springs[k] : Tensor<1, dim>());
+        }
+    return s;
+  }
+
+
+
+  template <int dim>
+  std::vector<unsigned int>
+  DEMSolver<dim>::contacts_per_particle() const
+  {
+    const unsigned int        n = store.n_owned();
+    std::vector<unsigned int> count(n, 0);
+    const PairList<dim> &     list = detection->pairs();
+    for (unsigned int i = 0; i < n; ++i)
+      for (unsigned int k = list.offsets[i]; k < list.offsets[i + 1]; ++k)
+        {
+          const unsigned int j = list.partners[k];
+          const double       reach = store.radius[i] + store.radius[j];
+          if ((store.position[j] - store.position[i]).norm_square() < reach * reach)
+            {
+              ++count[i];
+              if (j < n)
+                ++count[j];
+            }
+        }
+    const auto &wall_lists = detection->wall_lists();
+    for (unsigned int wi = 0; wi < wall_list.size(); ++wi)
+      for (const unsigned int i : wall_lists[wi].particles)
+        {
+          Tensor<1, dim> gradient;
+          if (wall_list[wi]->distance(store.position[i], gradient) < store.radius[i])
+            ++count[i];
+        }
+    return count;
+  }
+
+
+
+  template <int dim>
+  std::size_t
+  DEMSolver<dim>::memory_consumption() const
+  {
+    const std::size_t n = store.id.capacity();
+    std::size_t per_particle =
+      sizeof(ParticleId) + sizeof(Point<dim>) + 3 * sizeof(double) + sizeof(std::uint32_t) +
+      3 * sizeof(Tensor<1, dim>) + 3 * sizeof(AngularVector<dim>) + sizeof(int);
+    return n * per_particle + (detection ? detection->memory_consumption() : 0) +
+           external_loads.capacity() * sizeof(ParticleLoad<dim>);
+  }
+
+
+
+  template class DEMSolver<2>;
+  template class DEMSolver<3>;
+} // namespace MeltDEM::DEM

@@ -1,0 +1,16 @@
+## MeltDEM test suite: Catch2 unit tests (tests/unit) and output-diff tests
+## (tests/<group>/<name>[.mpirun=N].output beside a .cc or .prm), see
+## cmake/MeltDEMTests.cmake.
+find_package(Catch2 REQUIRED)
+include(Catch)
+
+file(GLOB MELTDEM_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cc)
+add_executable(meltdem_unit_tests ${MELTDEM_UNIT_TEST_SOURCES})
+target_link_libraries(meltdem_unit_tests meltdem Catch2::Catch2)
+DEAL_II_SETUP_TARGET(meltdem_unit_tests)
+catch_discover_tests(meltdem_unit_tests)
+
+include(${CMAKE_SOURCE_DIR}/cmake/MeltDEMTests.cmake)
+foreach(_group dem input)
+  meltdem_pickup_tests(${CMAKE_CURRENT_SOURCE_DIR}/${_group} ${_group})
+endforeach()
