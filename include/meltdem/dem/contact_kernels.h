@@ -87,7 +87,8 @@ namespace MeltDEM::DEM
    *   into the current tangent plane keeping its length, incremented by
    *   v_t(t + dt/2) dt; F_t = -k_t delta_t - eta_t v_t, k_t = 8 G_e
    *   sqrt(R_e delta); if |F_t| > mu max(f_n, 0) it is scaled to that limit
-   *   and delta_t reset so that the limit holds exactly.
+   *   and delta_t reset to -F_t / k_t, so that the spring alone holds the
+   *   limit exactly.
    * - torques: M_i = l_i n x F_t, M_j = l_j n x F_t.
    * - rolling (Meier et al. 2019): M_r = -mu_r max(f_n, 0) R_e omega_c
    *   (viscous) or its constant-torque variant on omega_c / |omega_c|,
@@ -155,8 +156,13 @@ namespace MeltDEM::DEM
             const double         f_t2   = f_t.norm_square();
             if (f_t2 > limit * limit)
               {
+                // Sliding: scale the force to the Coulomb limit and store
+                // the spring that carries the limit alone. Storing the
+                // dashpot part too, s = -(F_t + eta_t v_t)/k_t, reverses
+                // F_t at the next step when eta_t |v_t| > limit and k_t
+                // grows with the overlap (doc/contact_model.md, pitfalls).
                 f_t *= limit / std::sqrt(f_t2);
-                s = -(1. / k_t) * (f_t + eta_t * v_t);
+                s = -(1. / k_t) * f_t;
               }
             *spring = s;
             load.force += f_t;
