@@ -256,18 +256,23 @@ namespace MeltDEM::DEM
                            specs[k].velocity,
                            specs[k].angular_velocity);
 
-    // expected impact speed
+    // Expected impact speed: two particles approaching each other at the
+    // largest particle speed, or one meeting the fastest wall, plus a free
+    // fall across the domain.
     double speed = data.time.expected_speed;
     if (speed == 0)
       {
         const auto &p = dem->particles();
+        double particle_speed = 0, wall_speed = 0;
         for (unsigned int i = 0; i < p.n_owned(); ++i)
-          speed = std::max(speed, p.velocity[i].norm() + p.angular_velocity[i].norm() * p.radius[i]);
+          particle_speed =
+            std::max(particle_speed, p.velocity[i].norm() + p.angular_velocity[i].norm() * p.radius[i]);
         const double diagonal = (settings.domain_upper - settings.domain_lower).norm();
         for (const auto &wall : dem->walls())
-          speed = std::max(speed,
-                           wall->get_motion().velocity.norm() +
-                             wall->get_motion().angular_velocity.norm() * diagonal);
+          wall_speed = std::max(wall_speed,
+                                wall->get_motion().velocity.norm() +
+                                  wall->get_motion().angular_velocity.norm() * diagonal);
+        speed = std::max(2 * particle_speed, particle_speed + wall_speed);
         const double g = settings.gravity.norm();
         if (g > 0)
           {
@@ -275,7 +280,7 @@ namespace MeltDEM::DEM
             for (int d = 0; d < dim; ++d)
               height += std::abs(settings.gravity[d]) / g *
                         (settings.domain_upper[d] - settings.domain_lower[d]);
-            speed = std::max(speed, std::sqrt(2. * g * height));
+            speed += std::sqrt(2. * g * height);
           }
       }
     dt_choice = choose_time_step<dim>(data.time, dem->particles(), properties, dem->walls(), speed);

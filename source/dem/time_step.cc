@@ -85,7 +85,9 @@ namespace MeltDEM::DEM
     HertzImpact h;
     h.max_overlap = std::pow(15. * m_e * v * v / (16. * y_e * std::sqrt(r_e)), 0.4);
     h.max_force   = 4. / 3. * y_e * std::sqrt(r_e) * std::pow(h.max_overlap, 1.5);
-    h.duration    = 2.9432 * h.max_overlap / v;
+    // t_c = 2 delta_max / v * int_0^1 (1 - x^{5/2})^{-1/2} dx
+    //     = (4/5) sqrt(pi) Gamma(2/5) / Gamma(9/10) delta_max / v = 2.94326 delta_max / v
+    h.duration = 0.8 * std::sqrt(M_PI) * std::tgamma(0.4) / std::tgamma(0.9) * h.max_overlap / v;
     return h;
   }
 
@@ -107,12 +109,15 @@ namespace MeltDEM::DEM
     prm.add_parameter("steps per contact",
                       steps_per_contact,
                       "Automatic time step: steps per Hertz contact duration "
-                      "t_c at the expected maximum speed, >= 3.");
+                      "t_c at the expected maximum speed, >= 3. The restitution "
+                      "error is about 0.4% at 100 steps and 1.5% at 50 (it "
+                      "converges at order 5/4, see benchmarks/README.md).");
     prm.add_parameter("expected maximum speed",
                       expected_speed,
-                      "Largest impact speed [m/s] expected; 0 estimates it "
-                      "from the initial velocities, the wall speeds and a "
-                      "free fall across the domain.");
+                      "Largest impact speed [m/s] expected; 0 estimates it as "
+                      "max(2 v_p, v_p + v_w) + sqrt(2 g H): v_p the fastest "
+                      "particle, v_w the fastest wall, H the domain height "
+                      "along gravity.");
     prm.add_parameter("force time step",
                       force_time_step,
                       "Run with a given time step even above the stable "

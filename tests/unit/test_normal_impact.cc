@@ -1,5 +1,6 @@
 // Normal impacts against the analytic Hertz solution and the input
 // restitution (doc/verification.md, section "Normal impact").
+#include <meltdem/dem/binary_impact.h>
 #include <meltdem/dem/time_step.h>
 
 #include <catch2/catch.hpp>
@@ -11,94 +12,24 @@ using namespace MeltDEM::Testing;
 
 namespace
 {
-  struct ImpactResult
-  {
-    double max_force   = 0;
-    double max_overlap = 0;
-    double duration    = 0;
-    double restitution = 0;
-  };
-
-  /// Head-on impact of particle 0 (radius r0) on particle 1 (radius r1) or,
-  /// if r1 == 0, on a plane wall, at relative normal speed v, no gravity.
+  /// Impact with the time step t_c / steps_per_contact.
   template <int dim>
-  ImpactResult
+  BinaryImpact
   run_impact(const ContactProperties &properties,
              const double             r0,
              const double             r1,
              const double             v,
              const double             steps_per_contact)
   {
-    DEMSolverSettings<dim> settings;
-    DEMSolver<dim>         solver(properties, settings);
-    Point<dim>             x0, x1;
-    Tensor<1, dim>         v0, v1;
-    const double           gap = 1e-3 * r0;
-    x0[0]                      = -r0 - gap;
+    ParticleStore<dim> store;
+    store.add(0, Point<dim>(), r0, properties.material(0).density, 0);
     if (r1 > 0)
-      {
-        x1[0] = r1 + gap;
-        v0[0] = 0.5 * v;
-        v1[0] = -0.5 * v;
-        solver.particles().add(0, x0, r0, properties.material(0).density, 0, v0);
-        solver.particles().add(1, x1, r1, properties.material(0).density, 0, v1);
-      }
-    else
-      {
-        x0[0] = -r0 - gap;
-        v0[0] = v;
-        solver.particles().add(0, x0, r0, properties.material(0).density, 0, v0);
-        Tensor<1, dim> n;
-        n[0] = -1;
-        solver.add_wall(std::make_unique<PlaneWall<dim>>(Point<dim>(), n, 0));
-      }
-    const double t_c =
-      hertz_contact_time(solver.particles(), properties, solver.walls(), v);
-    const double dt = t_c / steps_per_contact;
-    solver.initialize();
-
-    const auto overlap = [&]() {
-      const auto &p = solver.particles();
-      const int   a = p.find(0);
-      if (r1 > 0)
-        {
-          const int b = p.find(1);
-          return p.radius[a] + p.radius[b] - (p.position[b] - p.position[a]).norm();
-        }
-      return p.radius[a] + p.position[a][0];
-    };
-    const auto approach_speed = [&]() {
-      const auto &p = solver.particles();
-      const int   a = p.find(0);
-      return r1 > 0 ? p.velocity[a][0] - p.velocity[p.find(1)][0] : p.velocity[a][0];
-    };
-    ImpactResult result;
-    double       t_start = -1, previous_overlap = overlap(), previous_time = 0;
-    for (int step = 0; step < 100 * steps_per_contact + 1000; ++step)
-      {
-        solver.step(dt);
-        const double delta = overlap();
-        const auto & p     = solver.particles();
-        result.max_force   = std::max(result.max_force, p.force[p.find(0)].norm());
-        result.max_overlap = std::max(result.max_overlap, delta);
-        if (t_start < 0 && delta > 0)
-          t_start = previous_time + (solver.time() - previous_time) *
-                                      (-previous_overlap) / (delta - previous_overlap);
-        if (t_start >= 0 && delta <= 0 && previous_overlap > 0)
-          result.duration = previous_time +
-                            (solver.time() - previous_time) * previous_overlap /
-                              (previous_overlap - delta) -
-                            t_start;
-        // done once separated and free of force (an attractive tail ends
-        // with the overlap)
-        if (result.duration > 0 && p.force[p.find(0)].norm() == 0)
-          break;
-        previous_overlap = delta;
-        previous_time    = solver.time();
-      }
-    REQUIRE(result.duration > 0);
-    result.restitution = -approach_speed() / v;
-    return result;
+      store.add(1, Point<dim>(), r1, properties.material(0).density, 0);
+    std::vector<std::unique_ptr<Wall<dim>>> walls;
+    if (r1 == 0)
+      walls.push_back(std::make_unique<PlaneWall<dim>>(Point<dim>(), Tensor<1, dim>(Point<dim>::unit_vector(0)), 0));
+    const double t_c = hertz_contact_time(store, properties, walls, v);
+    return measure_binary_impact<dim>(properties, r0, r1, v, t_c / steps_per_contact);
   }
 } // namespace
 

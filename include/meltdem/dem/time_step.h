@@ -39,7 +39,7 @@ namespace MeltDEM::DEM
   {
     double max_overlap;   ///< (15 m_e v^2 / (16 Y_e sqrt(R_e)))^{2/5} [m]
     double max_force;     ///< 4/3 Y_e sqrt(R_e) delta_max^{3/2} [N]
-    double duration;      ///< 2.9432 delta_max / v [s]
+    double duration;      ///< 2.94326 delta_max / v [s]
   };
 
   HertzImpact
@@ -58,7 +58,7 @@ namespace MeltDEM::DEM
     /// Automatic choice: dt <= rayleigh_fraction dt_R ...
     double rayleigh_fraction = 0.15;
     /// ... and dt <= t_c / steps_per_contact at the expected maximum speed.
-    double steps_per_contact = 50;
+    double steps_per_contact = 100;
     /// Largest impact speed expected [m/s]; 0: estimated from the initial
     /// velocities, the wall speeds and a free fall across the domain.
     double expected_speed = 0;
