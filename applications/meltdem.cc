@@ -1,7 +1,7 @@
 // meltdem: runs any MeltDEM scene from a parameter file; see README.md.
-#include <deal.II/base/mpi.h>
-
 #include <meltdem/core/application.h>
+
+#include <deal.II/base/mpi.h>
 
 #include <iostream>
 

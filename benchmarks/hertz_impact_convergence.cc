@@ -7,11 +7,11 @@
 // that phase). CSV on standard output.
 //
 //   hertz_impact_convergence [repeats=5]
-#include <deal.II/base/mpi.h>
-
 #include <meltdem/dem/binary_impact.h>
 #include <meltdem/dem/dem_solver.h>
 #include <meltdem/dem/time_step.h>
+
+#include <deal.II/base/mpi.h>
 
 #include <algorithm>
 #include <chrono>
@@ -48,7 +48,9 @@ namespace
       {
         const auto start = std::chrono::steady_clock::now();
         run();
-        t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        t.push_back(std::chrono::duration<double>(
+                      std::chrono::steady_clock::now() - start)
+                      .count());
       }
     std::sort(t.begin(), t.end());
     return t[t.size() / 2];
@@ -62,32 +64,64 @@ main(int argc, char **argv)
   const unsigned int repeats = argc > 1 ? std::atoi(argv[1]) : 5;
   const double       R = 1e-3, v = 1.0;
 
-  const auto elastic  = properties(1.0, NormalForceModel::hertz);
-  const auto damped   = properties(0.5, NormalForceModel::hertz);
-  const auto clipped  = properties(0.5, NormalForceModel::hertz_non_attractive);
-  const double m      = 4. / 3. * M_PI * R * R * R * 2500;
-  const auto   exact  = hertz_impact(m / 2, R / 2, elastic(0, 0).youngs_modulus, v);
+  const auto elastic = properties(1.0, NormalForceModel::hertz);
+  const auto damped  = properties(0.5, NormalForceModel::hertz);
+  const auto clipped = properties(0.5, NormalForceModel::hertz_non_attractive);
+  const double m     = 4. / 3. * M_PI * R * R * R * 2500;
+  const auto   exact =
+    hertz_impact(m / 2, R / 2, elastic(0, 0).youngs_modulus, v);
 
-  std::printf("steps_per_contact,dt,peak_force_error,max_overlap_error,duration_error,"
-              "restitution_error_hertz,restitution_error_non_attractive,seconds\n");
-  for (const double n : {5., 7., 10., 14., 20., 28., 40., 57., 80., 113., 160., 226., 320., 453., 640., 1280.})
+  std::printf(
+    "steps_per_contact,dt,peak_force_error,max_overlap_error,duration_error,"
+    "restitution_error_hertz,restitution_error_non_attractive,seconds\n");
+  for (const double n : {5.,
+                         7.,
+                         10.,
+                         14.,
+                         20.,
+                         28.,
+                         40.,
+                         57.,
+                         80.,
+                         113.,
+                         160.,
+                         226.,
+                         320.,
+                         453.,
+                         640.,
+                         1280.})
     {
       const double dt = exact.duration / n;
-      double       force = 0, overlap = 0, duration = 0, e_hertz = 0, e_clipped = 0;
-      const double seconds = median_seconds(repeats, [&]() {
-        for (int phase = 0; phase < 8; ++phase)
-          {
-            const double gap = 1e-3 * R + phase / 8. * v * dt;
-            const auto   a   = measure_binary_impact<3>(elastic, R, R, v, dt, gap);
-            const auto   b   = measure_binary_impact<3>(damped, R, R, v, dt, gap);
-            const auto   c   = measure_binary_impact<3>(clipped, R, R, v, dt, gap);
-            force     = std::max(force, std::abs(a.max_force - exact.max_force) / exact.max_force);
-            overlap   = std::max(overlap, std::abs(a.max_overlap - exact.max_overlap) / exact.max_overlap);
-            duration  = std::max(duration, std::abs(a.duration - exact.duration) / exact.duration);
-            e_hertz   = std::max(e_hertz, std::abs(b.restitution - 0.5) / 0.5);
-            e_clipped = std::max(e_clipped, std::abs(c.restitution - 0.5) / 0.5);
-          }
-      }) / 8;
+      double force = 0, overlap = 0, duration = 0, e_hertz = 0, e_clipped = 0;
+      const double seconds =
+        median_seconds(
+          repeats,
+          [&]() {
+            for (int phase = 0; phase < 8; ++phase)
+              {
+                const double gap = 1e-3 * R + phase / 8. * v * dt;
+                const auto   a =
+                  measure_binary_impact<3>(elastic, R, R, v, dt, gap);
+                const auto b =
+                  measure_binary_impact<3>(damped, R, R, v, dt, gap);
+                const auto c =
+                  measure_binary_impact<3>(clipped, R, R, v, dt, gap);
+                force    = std::max(force,
+                                 std::abs(a.max_force - exact.max_force) /
+                                   exact.max_force);
+                overlap  = std::max(overlap,
+                                   std::abs(a.max_overlap - exact.max_overlap) /
+                                     exact.max_overlap);
+                duration = std::max(duration,
+                                    std::abs(a.duration - exact.duration) /
+                                      exact.duration);
+                e_hertz =
+                  std::max(e_hertz, std::abs(b.restitution - 0.5) / 0.5);
+                e_clipped =
+                  std::max(e_clipped, std::abs(c.restitution - 0.5) / 0.5);
+              }
+          }) /
+        8;
       std::printf("%g,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e\n",
                   n,
                   dt,

@@ -14,3 +14,10 @@ include(${CMAKE_SOURCE_DIR}/cmake/MeltDEMTests.cmake)
 foreach(_group dem input)
   meltdem_pickup_tests(${CMAKE_CURRENT_SOURCE_DIR}/${_group} ${_group})
 endforeach()
+
+add_test(NAME app/print_parameters
+  COMMAND ${CMAKE_COMMAND} -DMELTDEM=$<TARGET_FILE:meltdem_app>
+          -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/app/print_parameters
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/print_parameters.cmake)
+set_tests_properties(app/print_parameters PROPERTIES
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

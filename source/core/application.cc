@@ -1,10 +1,10 @@
-#include <deal.II/base/mpi.h>
-
 #include <meltdem/core/application.h>
 #include <meltdem/core/atomic_file.h>
 #include <meltdem/core/exceptions.h>
 #include <meltdem/core/parameter_file.h>
 #include <meltdem/dem/dem_scene.h>
+
+#include <deal.II/base/mpi.h>
 
 #include <iostream>
 #include <sstream>
@@ -15,7 +15,10 @@ namespace MeltDEM::Core
   ProblemData::add_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Problem");
-    prm.add_parameter("dimension", dimension, "Space dimension, 2 or 3.", Patterns::Integer(2, 3));
+    prm.add_parameter("dimension",
+                      dimension,
+                      "Space dimension, 2 or 3.",
+                      Patterns::Integer(2, 3));
     prm.add_parameter("scene",
                       scene,
                       "Which components the scene builds: dem (particles, "
@@ -41,10 +44,16 @@ namespace MeltDEM::Core
       ListSizes        sizes;
       ParameterHandler prm;
       prm.enter_subsection("Materials");
-      prm.add_parameter("number of materials", sizes.n_materials, "", Patterns::Integer(1, 255));
+      prm.add_parameter("number of materials",
+                        sizes.n_materials,
+                        "",
+                        Patterns::Integer(1, 255));
       prm.leave_subsection();
       prm.enter_subsection("Walls");
-      prm.add_parameter("number of walls", sizes.n_walls, "", Patterns::Integer(0, 1000));
+      prm.add_parameter("number of walls",
+                        sizes.n_walls,
+                        "",
+                        Patterns::Integer(0, 1000));
       prm.leave_subsection();
       parse_parameter_file(prm, filename, true);
       return sizes;
@@ -66,11 +75,12 @@ namespace MeltDEM::Core
     void
     print_usage(std::ostream &out)
     {
-      out << "usage: meltdem PARAMETER_FILE.prm\n"
-             "       meltdem --print-parameters [PARAMETER_FILE.prm]\n"
-             "The first runs the scene of the file. The second prints every parameter with\n"
-             "its default, allowed values and documentation (for the numbers of materials\n"
-             "and walls of the file, if given; else one material and one wall).\n";
+      out
+        << "usage: meltdem PARAMETER_FILE.prm\n"
+           "       meltdem --print-parameters [PARAMETER_FILE.prm]\n"
+           "The first runs the scene of the file. The second prints every parameter with\n"
+           "its default, allowed values and documentation (for the numbers of materials\n"
+           "and walls of the file, if given; else one material and one wall).\n";
     }
 
     int
@@ -81,27 +91,30 @@ namespace MeltDEM::Core
       AllParameters    parameters;
       parameters.declare(prm, sizes);
       parse_parameter_file(prm, filename);
-      parameters.dem.insertion.file = resolve_input_path(parameters.dem.insertion.file, filename);
+      parameters.dem.insertion.file =
+        resolve_input_path(parameters.dem.insertion.file, filename);
 
       const auto &problem = parameters.problem;
       if (problem.dimension == 2)
         {
           DEM::DEMScene<2> scene(parameters.dem, out);
           create_directories(parameters.dem.output.directory);
-          write_file_atomically(parameters.dem.output.directory + "/parameters.prm",
-                                [&](std::ostream &o) {
-                                  prm.print_parameters(o, ParameterHandler::OutputStyle::ShortPRM);
-                                });
+          write_file_atomically(
+            parameters.dem.output.directory + "/parameters.prm",
+            [&](std::ostream &o) {
+              prm.print_parameters(o, ParameterHandler::OutputStyle::ShortPRM);
+            });
           scene.run();
         }
       else
         {
           DEM::DEMScene<3> scene(parameters.dem, out);
           create_directories(parameters.dem.output.directory);
-          write_file_atomically(parameters.dem.output.directory + "/parameters.prm",
-                                [&](std::ostream &o) {
-                                  prm.print_parameters(o, ParameterHandler::OutputStyle::ShortPRM);
-                                });
+          write_file_atomically(
+            parameters.dem.output.directory + "/parameters.prm",
+            [&](std::ostream &o) {
+              prm.print_parameters(o, ParameterHandler::OutputStyle::ShortPRM);
+            });
           scene.run();
         }
       return 0;
@@ -132,7 +145,7 @@ namespace MeltDEM::Core
             parameters.declare(prm, sizes);
             if (args.size() > 1)
               parse_parameter_file(prm, args[1]);
-            prm.print_parameters(out, ParameterHandler::OutputStyle::PRM);
+            print_documented_parameters(prm, out);
             return 0;
           }
         if (args.size() != 1 || args[0].rfind("-", 0) == 0)
@@ -144,7 +157,8 @@ namespace MeltDEM::Core
       }
     catch (const InputError &e)
       {
-        err << "\nMeltDEM: input error\n  " << e.what() << "\nNothing was run." << std::endl;
+        err << "\nMeltDEM: input error\n  " << e.what() << "\nNothing was run."
+            << std::endl;
         return 2;
       }
     catch (const SimulationError &e)

@@ -8,7 +8,7 @@
 namespace MeltDEM
 {
   void
-  write_file_atomically(const std::string &                        path,
+  write_file_atomically(const std::string                         &path,
                         const std::function<void(std::ostream &)> &writer,
                         const bool                                 binary)
   {
@@ -18,16 +18,15 @@ namespace MeltDEM
                         binary ? std::ios::out | std::ios::binary :
                                  std::ios::out);
       if (!out)
-        throw std::runtime_error("cannot open '" + temporary +
-                                 "' for writing");
+        throw std::runtime_error("cannot open '" + temporary + "' for writing");
       writer(out);
       out.flush();
       if (!out)
         throw std::runtime_error("writing '" + temporary + "' failed");
     }
     if (std::rename(temporary.c_str(), path.c_str()) != 0)
-      throw std::runtime_error("cannot rename '" + temporary + "' to '" +
-                               path + "'");
+      throw std::runtime_error("cannot rename '" + temporary + "' to '" + path +
+                               "'");
   }
 
 

@@ -6,6 +6,9 @@
 #include <iomanip>
 #include <sstream>
 
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+
 namespace MeltDEM
 {
   std::string
@@ -32,7 +35,7 @@ namespace MeltDEM
 
 
   void
-  parse_parameter_file(ParameterHandler & prm,
+  parse_parameter_file(ParameterHandler  &prm,
                        const std::string &filename,
                        const bool         skip_undefined)
   {
@@ -73,6 +76,88 @@ namespace MeltDEM
     if (slash == std::string::npos)
       return path;
     return parameter_file.substr(0, slash + 1) + path;
+  }
+
+
+
+  namespace
+  {
+    /// Write @p text as comment lines of at most @p width characters.
+    void
+    print_comment(std::ostream      &out,
+                  const std::string &indent,
+                  const std::string &text,
+                  const std::size_t  width = 78)
+    {
+      std::istringstream words(text);
+      std::string        word, line;
+      while (words >> word)
+        {
+          if (!line.empty() &&
+              indent.size() + 2 + line.size() + 1 + word.size() > width)
+            {
+              out << indent << "# " << line << '\n';
+              line.clear();
+            }
+          line += (line.empty() ? "" : " ") + word;
+        }
+      if (!line.empty())
+        out << indent << "# " << line << '\n';
+    }
+
+    void
+    print_tree(std::ostream                      &out,
+               const boost::property_tree::ptree &tree,
+               const std::string                 &indent)
+    {
+      // entries first, then subsections, as deal.II's PRM style does
+      std::size_t width = 0;
+      for (const auto &[name, node] : tree)
+        if (node.count("value"))
+          width = std::max(width, name.size());
+      for (const auto &[name, node] : tree)
+        if (node.count("value"))
+          {
+            out << '\n';
+            print_comment(out,
+                          indent,
+                          node.get<std::string>("documentation", ""));
+            print_comment(out,
+                          indent,
+                          "allowed: " +
+                            node.get<std::string>("pattern_description", ""));
+            const std::string value = node.get<std::string>("value"),
+                              def = node.get<std::string>("default_value", "");
+            out << indent << "set " << name
+                << std::string(width - name.size(), ' ') << " = " << value;
+            if (value != def)
+              out << "  # default: " << def;
+            out << '\n';
+          }
+      for (const auto &[name, node] : tree)
+        if (!node.count("value"))
+          {
+            out << '\n' << indent << "subsection " << name << '\n';
+            print_tree(out, node, indent + "  ");
+            out << indent << "end\n";
+          }
+    }
+  } // namespace
+
+
+
+  void
+  print_documented_parameters(const ParameterHandler &prm, std::ostream &out)
+  {
+    std::stringstream json;
+    prm.print_parameters(json, ParameterHandler::OutputStyle::JSON);
+    boost::property_tree::ptree tree;
+    boost::property_tree::read_json(json, tree);
+    out
+      << "# MeltDEM parameters: every entry with its documentation, allowed values\n"
+         "# and value. The lists of materials, pairs and walls are sized by\n"
+         "# 'Materials/number of materials' and 'Walls/number of walls'.\n";
+    print_tree(out, tree, "");
   }
 
 

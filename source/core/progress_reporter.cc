@@ -37,7 +37,8 @@ namespace MeltDEM
     , interval(interval_seconds)
     , wall_start(std::chrono::steady_clock::now())
     , last_print(wall_start)
-  {}
+  {
+  }
 
 
 

@@ -6,14 +6,17 @@ namespace MeltDEM
 {
   SectionTimer::SectionTimer()
     : created(std::chrono::steady_clock::now())
-  {}
+  {
+  }
 
 
 
   double
   SectionTimer::elapsed() const
   {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - created).count();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                         created)
+      .count();
   }
 
 
@@ -34,10 +37,18 @@ namespace MeltDEM
   {
     const double total = elapsed();
     char         line[160];
-    out << "\n+----------------------------------+-----------+------------+--------+\n";
-    std::snprintf(line, sizeof(line), "| %-32s | %9s | %10s | %6s |\n", "section", "calls", "wall time", "share");
+    out
+      << "\n+----------------------------------+-----------+------------+--------+\n";
+    std::snprintf(line,
+                  sizeof(line),
+                  "| %-32s | %9s | %10s | %6s |\n",
+                  "section",
+                  "calls",
+                  "wall time",
+                  "share");
     out << line;
-    out << "+----------------------------------+-----------+------------+--------+\n";
+    out
+      << "+----------------------------------+-----------+------------+--------+\n";
     double accounted = 0;
     for (const auto &s : sections)
       {
@@ -59,8 +70,15 @@ namespace MeltDEM
                   total - accounted,
                   total > 0 ? 100. * (total - accounted) / total : 0.);
     out << line;
-    std::snprintf(line, sizeof(line), "| %-32s | %9s | %8.3g s | %6s |\n", "total wall time", "", total, "");
+    std::snprintf(line,
+                  sizeof(line),
+                  "| %-32s | %9s | %8.3g s | %6s |\n",
+                  "total wall time",
+                  "",
+                  total,
+                  "");
     out << line;
-    out << "+----------------------------------+-----------+------------+--------+\n";
+    out
+      << "+----------------------------------+-----------+------------+--------+\n";
   }
 } // namespace MeltDEM

@@ -13,11 +13,11 @@ namespace MeltDEM::DEM
                         const double             dt,
                         const double             initial_gap)
   {
-    DEMSolver<dim>  solver(properties, DEMSolverSettings<dim>());
-    const double    rho = properties.material(0).density;
-    const double    gap = initial_gap > 0 ? 0.5 * initial_gap : 1e-3 * r0;
-    Point<dim>      x0, x1;
-    Tensor<1, dim>  v0, v1;
+    DEMSolver<dim> solver(properties, DEMSolverSettings<dim>());
+    const double   rho = properties.material(0).density;
+    const double   gap = initial_gap > 0 ? 0.5 * initial_gap : 1e-3 * r0;
+    Point<dim>     x0, x1;
+    Tensor<1, dim> v0, v1;
     x0[0] = -r0 - gap;
     // gap: half the distance between the surfaces (pairs), or all of it (wall)
     if (r1 == 0)
@@ -39,13 +39,14 @@ namespace MeltDEM::DEM
         solver.add_wall(std::make_unique<PlaneWall<dim>>(Point<dim>(), n, 0));
       }
     solver.initialize();
-    const auto &p = solver.particles();
-    const auto overlap = [&]() {
+    const auto &p       = solver.particles();
+    const auto  overlap = [&]() {
       const int a = p.find(0);
       if (r1 > 0)
         {
           const int b = p.find(1);
-          return p.radius[a] + p.radius[b] - (p.position[b] - p.position[a]).norm();
+          return p.radius[a] + p.radius[b] -
+                 (p.position[b] - p.position[a]).norm();
         }
       return p.radius[a] + p.position[a][0];
     };
@@ -63,17 +64,21 @@ namespace MeltDEM::DEM
         result.max_force   = std::max(result.max_force, force);
         result.max_overlap = std::max(result.max_overlap, delta);
         if (t_start < 0 && delta > 0)
-          t_start = previous_time +
-                    (solver.time() - previous_time) * (-previous_overlap) / (delta - previous_overlap);
+          t_start = previous_time + (solver.time() - previous_time) *
+                                      (-previous_overlap) /
+                                      (delta - previous_overlap);
         if (t_start >= 0 && delta <= 0 && previous_overlap > 0)
           result.duration = previous_time +
-                            (solver.time() - previous_time) * previous_overlap / (previous_overlap - delta) -
+                            (solver.time() - previous_time) * previous_overlap /
+                              (previous_overlap - delta) -
                             t_start;
-        // separated and free of force (an attractive tail ends with the overlap)
+        // separated and free of force (an attractive tail ends with the
+        // overlap)
         if (result.duration > 0 && force == 0)
           break;
         if (t_start < 0 && solver.time() > 10 * free_flight)
-          throw SimulationError("measure_binary_impact: the particles never touched");
+          throw SimulationError(
+            "measure_binary_impact: the particles never touched");
         previous_overlap = delta;
         previous_time    = solver.time();
       }
@@ -87,7 +92,17 @@ namespace MeltDEM::DEM
 
 
   template BinaryImpact
-  measure_binary_impact<2>(const ContactProperties &, const double, const double, const double, const double, const double);
+  measure_binary_impact<2>(const ContactProperties &,
+                           const double,
+                           const double,
+                           const double,
+                           const double,
+                           const double);
   template BinaryImpact
-  measure_binary_impact<3>(const ContactProperties &, const double, const double, const double, const double, const double);
+  measure_binary_impact<3>(const ContactProperties &,
+                           const double,
+                           const double,
+                           const double,
+                           const double,
+                           const double);
 } // namespace MeltDEM::DEM

@@ -14,7 +14,8 @@ namespace MeltDEM::DEM
         {
           const double reach = p.radius[i] + p.radius[j] + gap;
           if ((p.position[j] - p.position[i]).norm_square() < reach * reach)
-            pairs.emplace_back(std::min(p.id[i], p.id[j]), std::max(p.id[i], p.id[j]));
+            pairs.emplace_back(std::min(p.id[i], p.id[j]),
+                               std::max(p.id[i], p.id[j]));
         }
     std::sort(pairs.begin(), pairs.end());
     return pairs;
@@ -24,9 +25,10 @@ namespace MeltDEM::DEM
 
   template <int dim>
   std::vector<std::pair<ParticleId, unsigned int>>
-  brute_force_wall_contacts(const ParticleStore<dim> &                     p,
-                            const std::vector<std::unique_ptr<Wall<dim>>> &walls,
-                            const double                                   gap)
+  brute_force_wall_contacts(
+    const ParticleStore<dim>                      &p,
+    const std::vector<std::unique_ptr<Wall<dim>>> &walls,
+    const double                                   gap)
   {
     std::vector<std::pair<ParticleId, unsigned int>> contacts;
     for (unsigned int w = 0; w < walls.size(); ++w)

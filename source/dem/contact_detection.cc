@@ -13,10 +13,10 @@ namespace MeltDEM::DEM
     template <int dim>
     struct BinGrid
     {
-      Point<dim>                 lower;
-      std::array<double, dim>    inverse_size;
-      std::array<unsigned, dim>  n;
-      unsigned int               total = 1;
+      Point<dim>                lower;
+      std::array<double, dim>   inverse_size;
+      std::array<unsigned, dim> n;
+      unsigned int              total = 1;
 
       unsigned int
       coordinate(const double x, const int d) const
@@ -47,7 +47,8 @@ namespace MeltDEM::DEM
     : skin_width(skin)
     , gap(interaction_gap)
     , with_springs(store_springs)
-  {}
+  {
+  }
 
 
 
@@ -66,7 +67,8 @@ namespace MeltDEM::DEM
         {
           const double wall_displacement =
             (walls[w]->travelled_distance() - wall_path_reference[w]) +
-            (walls[w]->turned_angle() - wall_angle_reference[w]) * wall_reach[w];
+            (walls[w]->turned_angle() - wall_angle_reference[w]) *
+              wall_reach[w];
           if (max_displacement + wall_displacement > skin_width)
             return true;
         }
@@ -78,10 +80,10 @@ namespace MeltDEM::DEM
   template <int dim>
   void
   ContactDetection<dim>::build(
-    ParticleStore<dim> &                           p,
+    ParticleStore<dim>                            &p,
     const std::vector<std::unique_ptr<Wall<dim>>> &walls,
-    const std::vector<bool> *                      lost,
-    const GhostMaker &                             make_ghosts,
+    const std::vector<bool>                       *lost,
+    const GhostMaker                              &make_ghosts,
     const bool                                     sort)
   {
     const unsigned int n_old = p.n_owned();
@@ -90,7 +92,7 @@ namespace MeltDEM::DEM
     std::vector<unsigned int>   record_start;
     std::vector<ParticleId>     record_id;
     std::vector<Tensor<1, dim>> record_spring;
-    const bool have_old_pairs =
+    const bool                  have_old_pairs =
       with_springs && pair_list.offsets.size() == n_old + 1;
     if (have_old_pairs)
       {
@@ -109,7 +111,7 @@ namespace MeltDEM::DEM
                 }
           }
       }
-    std::vector<std::vector<int>> wall_entry_of_old(walls.size());
+    std::vector<std::vector<int>>     wall_entry_of_old(walls.size());
     std::vector<WallContactList<dim>> old_wall_lists;
     if (with_springs && wall_contact_lists.size() == walls.size())
       {
@@ -117,7 +119,8 @@ namespace MeltDEM::DEM
         for (unsigned int w = 0; w < walls.size(); ++w)
           {
             wall_entry_of_old[w].assign(n_old, -1);
-            for (unsigned int k = 0; k < old_wall_lists[w].particles.size(); ++k)
+            for (unsigned int k = 0; k < old_wall_lists[w].particles.size();
+                 ++k)
               if (old_wall_lists[w].particles[k] < n_old)
                 wall_entry_of_old[w][old_wall_lists[w].particles[k]] = k;
           }
@@ -156,10 +159,11 @@ namespace MeltDEM::DEM
         grid.total = 1;
         for (int d = 0; d < dim; ++d)
           {
-            grid.lower[d]          = lo[d] - pair_cutoff;
-            const double extent    = hi[d] - lo[d] + 2. * pair_cutoff;
-            grid.n[d]              = std::max(1u, static_cast<unsigned int>(extent / bin_size));
-            grid.inverse_size[d]   = grid.n[d] / extent;
+            grid.lower[d]       = lo[d] - pair_cutoff;
+            const double extent = hi[d] - lo[d] + 2. * pair_cutoff;
+            grid.n[d] =
+              std::max(1u, static_cast<unsigned int>(extent / bin_size));
+            grid.inverse_size[d] = grid.n[d] / extent;
             grid.total *= grid.n[d];
           }
         // sparse scenes: never more bins than a few per particle
@@ -223,11 +227,11 @@ namespace MeltDEM::DEM
     const double extra = skin_width + gap;
     for (unsigned int i = 0; i < n; ++i)
       {
-        const Point<dim> &x = p.position[i];
+        const Point<dim>    &x = p.position[i];
         std::array<int, dim> c;
         for (int d = 0; d < dim; ++d)
           c[d] = grid.coordinate(x[d], d);
-        const std::size_t first = pair_list.partners.size();
+        const std::size_t    first = pair_list.partners.size();
         std::array<int, dim> lower_c, upper_c;
         for (int d = 0; d < dim; ++d)
           {
@@ -269,8 +273,9 @@ namespace MeltDEM::DEM
         pair_list.springs.assign(pair_list.partners.size(), Tensor<1, dim>());
         if (have_old_pairs)
           {
-            const auto find = [&](const unsigned int old_index,
-                                  const ParticleId   partner) -> const Tensor<1, dim> * {
+            const auto find =
+              [&](const unsigned int old_index,
+                  const ParticleId   partner) -> const Tensor<1, dim> * {
               for (unsigned int r = record_start[old_index];
                    r < record_start[old_index + 1];
                    ++r)
@@ -279,7 +284,9 @@ namespace MeltDEM::DEM
               return nullptr;
             };
             for (unsigned int i = 0; i < n; ++i)
-              for (unsigned int k = pair_list.offsets[i]; k < pair_list.offsets[i + 1]; ++k)
+              for (unsigned int k = pair_list.offsets[i];
+                   k < pair_list.offsets[i + 1];
+                   ++k)
                 {
                   const unsigned int j = pair_list.partners[k];
                   if (const auto *s = find(new_to_old[i], p.id[j]))
@@ -287,7 +294,8 @@ namespace MeltDEM::DEM
                       pair_list.springs[k] = *s;
                       continue;
                     }
-                  const int owner = j < n ? static_cast<int>(j) : p.ghost_source[j];
+                  const int owner =
+                    j < n ? static_cast<int>(j) : p.ghost_source[j];
                   if (owner >= 0)
                     if (const auto *s = find(new_to_old[owner], p.id[i]))
                       pair_list.springs[k] = -(*s);
@@ -312,8 +320,9 @@ namespace MeltDEM::DEM
         for (unsigned int i = 0; i < n; ++i)
           {
             if (walls[w]->get_motion().angular_velocity.norm() > 0)
-              reach = std::max(reach,
-                               (p.position[i] - walls[w]->current_center()).norm());
+              reach =
+                std::max(reach,
+                         (p.position[i] - walls[w]->current_center()).norm());
             if (walls[w]->distance(p.position[i], normal) < p.radius[i] + extra)
               {
                 list.particles.push_back(i);
@@ -322,9 +331,9 @@ namespace MeltDEM::DEM
                     const int old_entry = wall_entry_of_old[w].empty() ?
                                             -1 :
                                             wall_entry_of_old[w][new_to_old[i]];
-                    list.springs.push_back(old_entry >= 0 ?
-                                             old_wall_lists[w].springs[old_entry] :
-                                             Tensor<1, dim>());
+                    list.springs.push_back(
+                      old_entry >= 0 ? old_wall_lists[w].springs[old_entry] :
+                                       Tensor<1, dim>());
                   }
               }
           }

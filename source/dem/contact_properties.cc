@@ -135,7 +135,7 @@ namespace MeltDEM::DEM
           f_lo = impact_restitution(lo, model) - e;
         }
     // Illinois variant of regula falsi on the bracket [lo, hi].
-    double c = lo;
+    double c    = lo;
     int    side = 0;
     for (int iteration = 0; iteration < 100; ++iteration)
       {
@@ -166,9 +166,9 @@ namespace MeltDEM::DEM
 
 
   ContactProperties::ContactProperties(
-    const std::vector<MaterialData> &                  materials,
+    const std::vector<MaterialData>                  &materials,
     const std::vector<std::vector<MaterialPairData>> &pairs,
-    const ContactModelData &                          model)
+    const ContactModelData                           &model)
     : n_materials(materials.size())
     , materials(materials)
     , model_data(model)
@@ -177,22 +177,21 @@ namespace MeltDEM::DEM
     for (unsigned int i = 0; i < n_materials; ++i)
       for (unsigned int j = 0; j < n_materials; ++j)
         {
-          const MaterialData &    a    = materials[i];
-          const MaterialData &    b    = materials[j];
+          const MaterialData     &a    = materials[i];
+          const MaterialData     &b    = materials[j];
           const MaterialPairData &pair = pairs[std::min(i, j)][std::max(i, j)];
-          PairCoefficients &      c    = table[i * n_materials + j];
+          PairCoefficients       &c    = table[i * n_materials + j];
 
           c.youngs_modulus =
             1. / ((1. - a.poisson_ratio * a.poisson_ratio) / a.youngs_modulus +
                   (1. - b.poisson_ratio * b.poisson_ratio) / b.youngs_modulus);
-          c.shear_modulus =
-            1. / (2. * (2. - a.poisson_ratio) * (1. + a.poisson_ratio) /
-                    a.youngs_modulus +
-                  2. * (2. - b.poisson_ratio) * (1. + b.poisson_ratio) /
-                    b.youngs_modulus);
-          c.restitution = pair.restitution;
-          c.normal_damping =
-            normal_damping_for_restitution(pair.restitution, model.normal_force);
+          c.shear_modulus  = 1. / (2. * (2. - a.poisson_ratio) *
+                                    (1. + a.poisson_ratio) / a.youngs_modulus +
+                                  2. * (2. - b.poisson_ratio) *
+                                    (1. + b.poisson_ratio) / b.youngs_modulus);
+          c.restitution    = pair.restitution;
+          c.normal_damping = normal_damping_for_restitution(pair.restitution,
+                                                            model.normal_force);
           c.tangential_damping = damping_ratio_factor(pair.restitution);
           c.non_attractive =
             (model.normal_force == NormalForceModel::hertz_non_attractive);
@@ -207,9 +206,8 @@ namespace MeltDEM::DEM
               c.hamaker_sixth       = model.hamaker_constant / 6.;
               c.cohesion_inner_gap  = std::sqrt(
                 model.hamaker_constant / (24. * M_PI * pair.surface_energy));
-              c.cohesion_outer_gap =
-                c.cohesion_inner_gap /
-                std::sqrt(model.cohesion_cutoff_fraction);
+              c.cohesion_outer_gap = c.cohesion_inner_gap /
+                                     std::sqrt(model.cohesion_cutoff_fraction);
             }
         }
   }

@@ -18,10 +18,13 @@ namespace MeltDEM::DEM
   DEMOutputData::add_parameters(ParameterHandler &prm)
   {
     prm.add_parameter("directory", directory, "Directory of all output files.");
-    prm.add_parameter("base name", base_name, "Base name of the particle VTU/PVD files.");
-    prm.add_parameter("particle output interval",
-                      particle_interval,
-                      "Simulated time [s] between particle VTU frames; 0: none.");
+    prm.add_parameter("base name",
+                      base_name,
+                      "Base name of the particle VTU/PVD files.");
+    prm.add_parameter(
+      "particle output interval",
+      particle_interval,
+      "Simulated time [s] between particle VTU frames; 0: none.");
     prm.add_parameter("statistics interval",
                       statistics_interval,
                       "Simulated time [s] between rows of statistics.csv "
@@ -30,20 +33,26 @@ namespace MeltDEM::DEM
                       history_ids,
                       "Comma separated ids of the particles whose state goes "
                       "to history.csv.",
-                      Patterns::List(Patterns::Integer(0), 0, Patterns::List::max_int_value, ","));
-    prm.add_parameter("history interval",
-                      history_interval,
-                      "Simulated time [s] between rows of history.csv; 0: none.");
+                      Patterns::List(Patterns::Integer(0),
+                                     0,
+                                     Patterns::List::max_int_value,
+                                     ","));
+    prm.add_parameter(
+      "history interval",
+      history_interval,
+      "Simulated time [s] between rows of history.csv; 0: none.");
     prm.add_parameter("progress interval",
                       progress_interval,
                       "Wall time [s] between progress lines; 0: none.");
-    prm.add_parameter("timer summary", timer_summary, "Print a timer summary at the end.");
+    prm.add_parameter("timer summary",
+                      timer_summary,
+                      "Print a timer summary at the end.");
   }
 
 
 
   void
-  DEMSceneData::add_parameters(ParameterHandler &prm,
+  DEMSceneData::add_parameters(ParameterHandler  &prm,
                                const unsigned int n_materials,
                                const unsigned int n_walls)
   {
@@ -52,19 +61,27 @@ namespace MeltDEM::DEM
     prm.leave_subsection();
 
     prm.enter_subsection("Domain");
-    prm.add_parameter("lower corner",
-                      domain_lower,
-                      "Lower corner of the domain [m]; particles leaving it are removed.",
+    prm.add_parameter(
+      "lower corner",
+      domain_lower,
+      "Lower corner of the domain [m]; particles leaving it are removed.",
+      vector_pattern());
+    prm.add_parameter("upper corner",
+                      domain_upper,
+                      "Upper corner of the domain [m].",
                       vector_pattern());
-    prm.add_parameter("upper corner", domain_upper, "Upper corner of the domain [m].", vector_pattern());
-    prm.add_parameter("disk thickness",
-                      disk_thickness,
-                      "2D only: thickness h [m] of the disks (mass pi R^2 h rho); "
-                      "0: each disk as thick as its diameter.");
+    prm.add_parameter(
+      "disk thickness",
+      disk_thickness,
+      "2D only: thickness h [m] of the disks (mass pi R^2 h rho); "
+      "0: each disk as thick as its diameter.");
     prm.leave_subsection();
 
     prm.enter_subsection("Body force");
-    prm.add_parameter("gravity", gravity, "Gravitational acceleration [m/s^2].", vector_pattern());
+    prm.add_parameter("gravity",
+                      gravity,
+                      "Gravitational acceleration [m/s^2].",
+                      vector_pattern());
     prm.leave_subsection();
 
     materials.resize(n_materials);
@@ -88,7 +105,8 @@ namespace MeltDEM::DEM
     for (unsigned int a = 0; a < n_materials; ++a)
       for (unsigned int b = a; b < n_materials; ++b)
         {
-          prm.enter_subsection("pair " + std::to_string(a) + " " + std::to_string(b));
+          prm.enter_subsection("pair " + std::to_string(a) + " " +
+                               std::to_string(b));
           pairs[a][b].add_parameters(prm);
           prm.leave_subsection();
         }
@@ -140,8 +158,23 @@ namespace MeltDEM::DEM
     history_columns()
     {
       if constexpr (dim == 3)
-        return {"time", "id", "x",  "y",  "z",  "vx", "vy", "vz", "wx",
-                "wy",   "wz", "fx", "fy", "fz", "tx", "ty", "tz"};
+        return {"time",
+                "id",
+                "x",
+                "y",
+                "z",
+                "vx",
+                "vy",
+                "vz",
+                "wx",
+                "wy",
+                "wz",
+                "fx",
+                "fy",
+                "fz",
+                "tx",
+                "ty",
+                "tz"};
       else
         return {"time", "id", "x", "y", "vx", "vy", "w", "fx", "fy", "t"};
     }
@@ -153,7 +186,8 @@ namespace MeltDEM::DEM
       OutputClock(const double start, const double interval)
         : interval(interval)
         , next(start)
-      {}
+      {
+      }
       bool
       due(const double time, const double dt)
       {
@@ -178,7 +212,8 @@ namespace MeltDEM::DEM
       data.materials[m].check("Materials/material " + std::to_string(m));
     for (unsigned int a = 0; a < data.materials.size(); ++a)
       for (unsigned int b = a; b < data.materials.size(); ++b)
-        data.pairs[a][b].check("Contact/pair " + std::to_string(a) + " " + std::to_string(b));
+        data.pairs[a][b].check("Contact/pair " + std::to_string(a) + " " +
+                               std::to_string(b));
     data.contact.check("Contact");
     check_input(data.skin >= 0 && std::isfinite(data.skin),
                 "parameter 'Contact detection/skin'",
@@ -192,8 +227,10 @@ namespace MeltDEM::DEM
                 "parameter 'Domain/disk thickness'",
                 to_string(data.disk_thickness),
                 "0 (one diameter) or a thickness > 0 [m]");
-    check_input(data.output.progress_interval >= 0 && data.output.particle_interval >= 0 &&
-                  data.output.statistics_interval >= 0 && data.output.history_interval >= 0,
+    check_input(data.output.progress_interval >= 0 &&
+                  data.output.particle_interval >= 0 &&
+                  data.output.statistics_interval >= 0 &&
+                  data.output.history_interval >= 0,
                 "subsection 'Output'",
                 "a negative interval",
                 "intervals >= 0 (0: off)");
@@ -206,24 +243,29 @@ namespace MeltDEM::DEM
     const ContactProperties properties(data.materials, pairs, data.contact);
 
     DEMSolverSettings<dim> settings;
-    settings.gravity       = parse_vector<dim>(data.gravity, "Body force/gravity");
-    settings.skin          = data.skin;
+    settings.gravity = parse_vector<dim>(data.gravity, "Body force/gravity");
+    settings.skin    = data.skin;
     settings.overlap_limit = data.overlap_limit;
     settings.sort_interval = data.sort_interval;
     settings.use_domain    = true;
-    settings.domain_lower  = Point<dim>(parse_vector<dim>(data.domain_lower, "Domain/lower corner"));
-    settings.domain_upper  = Point<dim>(parse_vector<dim>(data.domain_upper, "Domain/upper corner"));
+    settings.domain_lower =
+      Point<dim>(parse_vector<dim>(data.domain_lower, "Domain/lower corner"));
+    settings.domain_upper =
+      Point<dim>(parse_vector<dim>(data.domain_upper, "Domain/upper corner"));
     for (int d = 0; d < dim; ++d)
-      check_input(settings.domain_lower[d] < settings.domain_upper[d],
-                  "parameter 'Domain/upper corner'",
-                  "the upper corner is not above the lower corner in direction " +
-                    std::to_string(d),
-                  "lower[d] < upper[d] for every d");
-    dem = std::make_unique<DEMSolver<dim>>(properties, settings, data.disk_thickness);
+      check_input(
+        settings.domain_lower[d] < settings.domain_upper[d],
+        "parameter 'Domain/upper corner'",
+        "the upper corner is not above the lower corner in direction " +
+          std::to_string(d),
+        "lower[d] < upper[d] for every d");
+    dem = std::make_unique<DEMSolver<dim>>(properties,
+                                           settings,
+                                           data.disk_thickness);
 
     for (unsigned int w = 0; w < data.walls.size(); ++w)
-      dem->add_wall(
-        data.walls[w].create<dim>("Walls/wall " + std::to_string(w), data.materials.size()));
+      dem->add_wall(data.walls[w].create<dim>("Walls/wall " + std::to_string(w),
+                                              data.materials.size()));
 
     std::vector<ParticleSpec<dim>> specs;
     if (data.insertion.method == "csv")
@@ -236,7 +278,8 @@ namespace MeltDEM::DEM
       }
     else if (data.insertion.method == "lattice")
       specs = lattice_particles<dim>(data.insertion, properties);
-    check_input(data.insertion.overlap_tolerance >= 0 && data.insertion.overlap_tolerance < 1,
+    check_input(data.insertion.overlap_tolerance >= 0 &&
+                  data.insertion.overlap_tolerance < 1,
                 "parameter 'Insertion/overlap tolerance'",
                 to_string(data.insertion.overlap_tolerance),
                 "0 <= tolerance < 1");
@@ -262,16 +305,20 @@ namespace MeltDEM::DEM
     double speed = data.time.expected_speed;
     if (speed == 0)
       {
-        const auto &p = dem->particles();
-        double particle_speed = 0, wall_speed = 0;
+        const auto &p              = dem->particles();
+        double      particle_speed = 0, wall_speed = 0;
         for (unsigned int i = 0; i < p.n_owned(); ++i)
           particle_speed =
-            std::max(particle_speed, p.velocity[i].norm() + p.angular_velocity[i].norm() * p.radius[i]);
-        const double diagonal = (settings.domain_upper - settings.domain_lower).norm();
+            std::max(particle_speed,
+                     p.velocity[i].norm() +
+                       p.angular_velocity[i].norm() * p.radius[i]);
+        const double diagonal =
+          (settings.domain_upper - settings.domain_lower).norm();
         for (const auto &wall : dem->walls())
-          wall_speed = std::max(wall_speed,
-                                wall->get_motion().velocity.norm() +
-                                  wall->get_motion().angular_velocity.norm() * diagonal);
+          wall_speed =
+            std::max(wall_speed,
+                     wall->get_motion().velocity.norm() +
+                       wall->get_motion().angular_velocity.norm() * diagonal);
         speed = std::max(2 * particle_speed, particle_speed + wall_speed);
         const double g = settings.gravity.norm();
         if (g > 0)
@@ -283,7 +330,11 @@ namespace MeltDEM::DEM
             speed += std::sqrt(2. * g * height);
           }
       }
-    dt_choice = choose_time_step<dim>(data.time, dem->particles(), properties, dem->walls(), speed);
+    dt_choice = choose_time_step<dim>(data.time,
+                                      dem->particles(),
+                                      properties,
+                                      dem->walls(),
+                                      speed);
 
     for (const auto &entry : split_list(data.output.history_ids))
       history_ids.push_back(std::stoull(entry));
@@ -291,7 +342,8 @@ namespace MeltDEM::DEM
       check_input(id < specs.size(),
                   "parameter 'Output/history particle ids'",
                   "there is no particle with id " + std::to_string(id),
-                  "ids 0 .. " + std::to_string(specs.size()) + " - 1 (insertion order)");
+                  "ids 0 .. " + std::to_string(specs.size()) +
+                    " - 1 (insertion order)");
   }
 
 
@@ -301,44 +353,52 @@ namespace MeltDEM::DEM
   DEMScene<dim>::run()
   {
     const ContactProperties &properties = dem->contact_properties();
-    log << "MeltDEM DEM scene, " << dim << "D, " << dem->particles().n_owned() << " particles, "
-        << dem->walls().size() << " walls\n";
+    log << "MeltDEM DEM scene, " << dim << "D, " << dem->particles().n_owned()
+        << " particles, " << dem->walls().size() << " walls\n";
     for (unsigned int m = 0; m < properties.size(); ++m)
       {
         const auto &mat = properties.material(m);
-        log << "  material " << m << " '" << mat.name << "': E = " << mat.youngs_modulus
-            << " Pa, nu = " << mat.poisson_ratio << ", rho = " << mat.density << " kg/m^3\n";
+        log << "  material " << m << " '" << mat.name
+            << "': E = " << mat.youngs_modulus
+            << " Pa, nu = " << mat.poisson_ratio << ", rho = " << mat.density
+            << " kg/m^3\n";
       }
     for (unsigned int a = 0; a < properties.size(); ++a)
       for (unsigned int b = a; b < properties.size(); ++b)
         {
           const auto &c = properties(a, b);
           log << "  pair " << a << " " << b << ": Y_e = " << c.youngs_modulus
-              << " Pa, G_e = " << c.shear_modulus << " Pa, e = " << c.restitution
-              << " (normal dashpot " << c.normal_damping << "), mu = " << c.sliding_friction
+              << " Pa, G_e = " << c.shear_modulus
+              << " Pa, e = " << c.restitution << " (normal dashpot "
+              << c.normal_damping << "), mu = " << c.sliding_friction
               << ", mu_r = " << c.rolling_friction
               << (c.pull_off_per_radius > 0 ?
-                    ", pull-off " + to_string(c.pull_off_per_radius) + " N/m x R_e, range " +
-                      to_string(c.cohesion_outer_gap) + " m" :
+                    ", pull-off " + to_string(c.pull_off_per_radius) +
+                      " N/m x R_e, range " + to_string(c.cohesion_outer_gap) +
+                      " m" :
                     std::string())
               << "\n";
         }
-    log << "  contact model: normal " << to_string(properties.model().normal_force)
-        << ", tangential " << (properties.has_friction() ? "spring with history" : "off")
-        << ", rolling " << to_string(properties.model().rolling_resistance) << ", cohesion "
-        << (properties.model().cohesion ? "on" : "off") << "\n";
+    log << "  contact model: normal "
+        << to_string(properties.model().normal_force) << ", tangential "
+        << (properties.has_friction() ? "spring with history" : "off")
+        << ", rolling " << to_string(properties.model().rolling_resistance)
+        << ", cohesion " << (properties.model().cohesion ? "on" : "off")
+        << "\n";
     for (unsigned int w = 0; w < dem->walls().size(); ++w)
       log << "  wall " << w << ": " << dem->walls()[w]->description()
           << (dem->walls()[w]->is_moving() ? " (moving)" : "") << "\n";
     log << "  " << dt_choice.report() << "\n";
     if (dt_choice.time_step > dt_choice.stable_limit)
-      log << "  WARNING: the time step is above the stable limit (forced by Time/force time step)\n";
+      log
+        << "  WARNING: the time step is above the stable limit (forced by Time/force time step)\n";
     else if (dt_choice.time_step > 0.5 * dt_choice.rayleigh_time_step ||
              dt_choice.contact_time / dt_choice.time_step < 10)
-      log << "  note: fewer than 10 steps per contact or dt > dt_R/2: impacts are resolved coarsely\n";
+      log
+        << "  note: fewer than 10 steps per contact or dt > dt_R/2: impacts are resolved coarsely\n";
 
     const double start = data.time.start_time, end = data.time.end_time;
-    const double dt    = dt_choice.time_step;
+    const double dt = dt_choice.time_step;
 
     // Outputs are opened only now: bad input has been refused before.
     const auto &out = data.output;
@@ -374,7 +434,8 @@ namespace MeltDEM::DEM
     dem->set_timer(timer);
     dem->initialize(start);
 
-    OutputClock stats_clock(start, out.statistics_interval), history_clock(start, out.history_interval),
+    OutputClock stats_clock(start, out.statistics_interval),
+      history_clock(start, out.history_interval),
       vtu_clock(start, out.particle_interval);
     const auto write_outputs = [&](const bool final_step) {
       const double t = dem->time();
@@ -389,8 +450,9 @@ namespace MeltDEM::DEM
                               s.rotational_kinetic_energy,
                               s.elastic_energy,
                               s.gravitational_energy,
-                              s.translational_kinetic_energy + s.rotational_kinetic_energy +
-                                s.elastic_energy + s.gravitational_energy,
+                              s.translational_kinetic_energy +
+                                s.rotational_kinetic_energy + s.elastic_energy +
+                                s.gravitational_energy,
                               static_cast<double>(s.n_pair_contacts),
                               static_cast<double>(s.n_wall_contacts),
                               s.max_overlap_ratio,
@@ -436,7 +498,10 @@ namespace MeltDEM::DEM
     const unsigned long n_steps =
       static_cast<unsigned long>(std::ceil((end - start) / dt - 1e-9));
     log << "  " << n_steps << " steps to t = " << end << " s\n";
-    ProgressReporter progress(log, start, start + n_steps * dt, out.progress_interval);
+    ProgressReporter progress(log,
+                              start,
+                              start + n_steps * dt,
+                              out.progress_interval);
     for (unsigned long k = 0; k < n_steps; ++k)
       {
         dem->step(dt);

@@ -14,13 +14,14 @@ namespace MeltDEM::DEM
 
 
   template <int dim>
-  DEMSolver<dim>::DEMSolver(const ContactProperties &      properties,
-                            const DEMSolverSettings<dim> & settings,
-                            const double                   disk_thickness)
+  DEMSolver<dim>::DEMSolver(const ContactProperties      &properties,
+                            const DEMSolverSettings<dim> &settings,
+                            const double                  disk_thickness)
     : properties(properties)
     , settings(settings)
     , store(disk_thickness)
-  {}
+  {
+  }
 
 
 
@@ -67,7 +68,9 @@ namespace MeltDEM::DEM
     // Keep the springs of a previous initialisation (restart).
     if (!detection || detection->skin() != skin)
       detection = std::make_unique<ContactDetection<dim>>(
-        skin, properties.max_interaction_gap(), tangential);
+        skin,
+        properties.max_interaction_gap(),
+        tangential);
     wall_force.assign(wall_list.size(), Tensor<1, dim>());
     update_contact_lists(std::numeric_limits<double>::infinity());
     for (unsigned int i = 0; i < store.n_owned(); ++i)
@@ -87,7 +90,7 @@ namespace MeltDEM::DEM
   {
     if (!detection->needs_rebuild(max_displacement, wall_list))
       return;
-    OptionalScope scope(timer, "contact detection");
+    OptionalScope     scope(timer, "contact detection");
     std::vector<bool> lost;
     if (settings.use_domain)
       {
@@ -104,7 +107,11 @@ namespace MeltDEM::DEM
       }
     const bool sort = settings.sort_interval > 0 &&
                       detection->n_builds() % settings.sort_interval == 0;
-    detection->build(store, wall_list, settings.use_domain ? &lost : nullptr, {}, sort);
+    detection->build(store,
+                     wall_list,
+                     settings.use_domain ? &lost : nullptr,
+                     {},
+                     sort);
   }
 
 
@@ -115,27 +122,29 @@ namespace MeltDEM::DEM
   {
     if (!initialized)
       initialize(current_time);
-    const unsigned int n = store.n_owned();
-    double max_displacement2 = 0;
+    const unsigned int n                 = store.n_owned();
+    double             max_displacement2 = 0;
     {
-      OptionalScope scope(timer, "integration");
-      const auto &   x_ref  = detection->reference_positions();
-      const double   half   = 0.5 * dt;
-      const Tensor<1, dim> g = settings.gravity;
+      OptionalScope        scope(timer, "integration");
+      const auto          &x_ref = detection->reference_positions();
+      const double         half  = 0.5 * dt;
+      const Tensor<1, dim> g     = settings.gravity;
       for (unsigned int i = 0; i < n; ++i)
         {
-          const Tensor<1, dim> a      = store.force[i] * store.inverse_mass[i] + g;
+          const Tensor<1, dim> a = store.force[i] * store.inverse_mass[i] + g;
           const Tensor<1, dim> v_half = store.velocity[i] + half * a;
           store.velocity[i]           = v_half;
           store.predicted_velocity[i] = v_half + half * a;
           store.position[i] += dt * v_half;
           const AngularVector<dim> alpha =
             store.torque[i] * store.inverse_inertia[i];
-          const AngularVector<dim> w_half = store.angular_velocity[i] + half * alpha;
+          const AngularVector<dim> w_half =
+            store.angular_velocity[i] + half * alpha;
           store.angular_velocity[i]           = w_half;
           store.predicted_angular_velocity[i] = w_half + half * alpha;
           max_displacement2 =
-            std::max(max_displacement2, (store.position[i] - x_ref[i]).norm_square());
+            std::max(max_displacement2,
+                     (store.position[i] - x_ref[i]).norm_square());
         }
     }
     current_time += dt;
@@ -156,13 +165,15 @@ namespace MeltDEM::DEM
     update_contact_lists(std::sqrt(max_displacement2));
     evaluate_forces(dt);
 
-    OptionalScope scope(timer, "integration");
+    OptionalScope        scope(timer, "integration");
     const double         half = 0.5 * dt;
     const Tensor<1, dim> g    = settings.gravity;
     for (unsigned int i = 0; i < store.n_owned(); ++i)
       {
-        store.velocity[i] += half * (store.force[i] * store.inverse_mass[i] + g);
-        store.angular_velocity[i] += half * (store.torque[i] * store.inverse_inertia[i]);
+        store.velocity[i] +=
+          half * (store.force[i] * store.inverse_mass[i] + g);
+        store.angular_velocity[i] +=
+          half * (store.torque[i] * store.inverse_inertia[i]);
       }
   }
 
@@ -184,27 +195,53 @@ namespace MeltDEM::DEM
         {
           case RollingResistanceModel::none:
             if (tangential)
-              coh ? compute_contact_forces<true, RollingResistanceModel::none, true>(dt) :
-                    compute_contact_forces<true, RollingResistanceModel::none, false>(dt);
+              coh ? compute_contact_forces<true,
+                                           RollingResistanceModel::none,
+                                           true>(dt) :
+                    compute_contact_forces<true,
+                                           RollingResistanceModel::none,
+                                           false>(dt);
             else
-              coh ? compute_contact_forces<false, RollingResistanceModel::none, true>(dt) :
-                    compute_contact_forces<false, RollingResistanceModel::none, false>(dt);
+              coh ? compute_contact_forces<false,
+                                           RollingResistanceModel::none,
+                                           true>(dt) :
+                    compute_contact_forces<false,
+                                           RollingResistanceModel::none,
+                                           false>(dt);
             break;
           case RollingResistanceModel::viscous:
             if (tangential)
-              coh ? compute_contact_forces<true, RollingResistanceModel::viscous, true>(dt) :
-                    compute_contact_forces<true, RollingResistanceModel::viscous, false>(dt);
+              coh ? compute_contact_forces<true,
+                                           RollingResistanceModel::viscous,
+                                           true>(dt) :
+                    compute_contact_forces<true,
+                                           RollingResistanceModel::viscous,
+                                           false>(dt);
             else
-              coh ? compute_contact_forces<false, RollingResistanceModel::viscous, true>(dt) :
-                    compute_contact_forces<false, RollingResistanceModel::viscous, false>(dt);
+              coh ? compute_contact_forces<false,
+                                           RollingResistanceModel::viscous,
+                                           true>(dt) :
+                    compute_contact_forces<false,
+                                           RollingResistanceModel::viscous,
+                                           false>(dt);
             break;
           case RollingResistanceModel::constant_torque:
             if (tangential)
-              coh ? compute_contact_forces<true, RollingResistanceModel::constant_torque, true>(dt) :
-                    compute_contact_forces<true, RollingResistanceModel::constant_torque, false>(dt);
+              coh ?
+                compute_contact_forces<true,
+                                       RollingResistanceModel::constant_torque,
+                                       true>(dt) :
+                compute_contact_forces<true,
+                                       RollingResistanceModel::constant_torque,
+                                       false>(dt);
             else
-              coh ? compute_contact_forces<false, RollingResistanceModel::constant_torque, true>(dt) :
-                    compute_contact_forces<false, RollingResistanceModel::constant_torque, false>(dt);
+              coh ?
+                compute_contact_forces<false,
+                                       RollingResistanceModel::constant_torque,
+                                       true>(dt) :
+                compute_contact_forces<false,
+                                       RollingResistanceModel::constant_torque,
+                                       false>(dt);
             break;
         }
     }
@@ -240,30 +277,32 @@ namespace MeltDEM::DEM
 
 
   template <int dim>
-  template <bool with_tangential, RollingResistanceModel rolling, bool with_cohesion>
+  template <bool                   with_tangential,
+            RollingResistanceModel rolling,
+            bool                   with_cohesion>
   void
   DEMSolver<dim>::compute_contact_forces(const double dt)
   {
-    const unsigned int n = store.n_owned();
-    PairList<dim> &    list = detection->pairs();
-    const Point<dim> *      x   = store.position.data();
-    const double *          r   = store.radius.data();
-    const double *          im  = store.inverse_mass.data();
-    const double *          ii  = store.inverse_inertia.data();
-    const std::uint32_t *   mat = store.material.data();
-    const Tensor<1, dim> *  v   = store.velocity.data();
-    const Tensor<1, dim> *  vp  = store.predicted_velocity.data();
-    const AngularVector<dim> *w  = store.angular_velocity.data();
-    const AngularVector<dim> *wp = store.predicted_angular_velocity.data();
-    Tensor<1, dim> *          f  = store.force.data();
-    AngularVector<dim> *      t  = store.torque.data();
-    const unsigned int *      offsets  = list.offsets.data();
-    const unsigned int *      partners = list.partners.data();
-    Tensor<1, dim> *          springs  = with_tangential ? list.springs.data() : nullptr;
-    const double              gap      = with_cohesion ? properties.max_interaction_gap() : 0.;
+    const unsigned int        n       = store.n_owned();
+    PairList<dim>            &list    = detection->pairs();
+    const Point<dim>         *x       = store.position.data();
+    const double             *r       = store.radius.data();
+    const double             *im      = store.inverse_mass.data();
+    const double             *ii      = store.inverse_inertia.data();
+    const std::uint32_t      *mat     = store.material.data();
+    const Tensor<1, dim>     *v       = store.velocity.data();
+    const Tensor<1, dim>     *vp      = store.predicted_velocity.data();
+    const AngularVector<dim> *w       = store.angular_velocity.data();
+    const AngularVector<dim> *wp      = store.predicted_angular_velocity.data();
+    Tensor<1, dim>           *f       = store.force.data();
+    AngularVector<dim>       *t       = store.torque.data();
+    const unsigned int       *offsets = list.offsets.data();
+    const unsigned int       *partners = list.partners.data();
+    Tensor<1, dim> *springs = with_tangential ? list.springs.data() : nullptr;
+    const double    gap = with_cohesion ? properties.max_interaction_gap() : 0.;
 
-    unsigned int contacts      = 0;
-    double       worst_ratio   = 0;
+    unsigned int contacts       = 0;
+    double       worst_ratio    = 0;
     unsigned int worst_particle = 0;
 
     for (unsigned int i = 0; i < n; ++i)
@@ -304,10 +343,12 @@ namespace MeltDEM::DEM
             c.lever_i          = ri - 0.5 * c.overlap;
             c.lever_j          = r[j] - 0.5 * c.overlap;
             c.relative_velocity =
-              vp[i] - vp[j] + cross<dim>(c.lever_i * wp[i] + c.lever_j * wp[j], c.normal);
+              vp[i] - vp[j] +
+              cross<dim>(c.lever_i * wp[i] + c.lever_j * wp[j], c.normal);
             if constexpr (with_tangential)
               c.relative_velocity_midstep =
-                v[i] - v[j] + cross<dim>(c.lever_i * w[i] + c.lever_j * w[j], c.normal);
+                v[i] - v[j] +
+                cross<dim>(c.lever_i * w[i] + c.lever_j * w[j], c.normal);
             if constexpr (rolling != RollingResistanceModel::none)
               {
                 c.relative_angular_velocity = wp[i] - wp[j];
@@ -315,7 +356,10 @@ namespace MeltDEM::DEM
               }
             const ContactLoad<dim> load =
               contact_load<dim, with_tangential, rolling, with_cohesion>(
-                c, properties(mat[i], mat[j]), dt, with_tangential ? springs + k : nullptr);
+                c,
+                properties(mat[i], mat[j]),
+                dt,
+                with_tangential ? springs + k : nullptr);
             fi += load.force;
             ti += load.torque_i;
             if (j < n)
@@ -341,11 +385,11 @@ namespace MeltDEM::DEM
 
     // walls
     unsigned int wall_contacts = 0;
-    auto &       wall_lists    = detection->wall_lists();
+    auto        &wall_lists    = detection->wall_lists();
     for (unsigned int wi = 0; wi < wall_list.size(); ++wi)
       {
-        const Wall<dim> &        wall = *wall_list[wi];
-        WallContactList<dim> &   cand = wall_lists[wi];
+        const Wall<dim>         &wall = *wall_list[wi];
+        WallContactList<dim>    &cand = wall_lists[wi];
         const AngularVector<dim> ww   = wall.angular_velocity();
         Tensor<1, dim>           on_wall;
         for (unsigned int k = 0; k < cand.particles.size(); ++k)
@@ -417,13 +461,15 @@ namespace MeltDEM::DEM
     for (unsigned int i = 0; i < n; ++i)
       {
         const double m = store.mass(i);
-        s.translational_kinetic_energy += 0.5 * m * store.velocity[i].norm_square();
-        s.rotational_kinetic_energy +=
-          0.5 * store.moment_of_inertia(i) * store.angular_velocity[i].norm_square();
+        s.translational_kinetic_energy +=
+          0.5 * m * store.velocity[i].norm_square();
+        s.rotational_kinetic_energy += 0.5 * store.moment_of_inertia(i) *
+                                       store.angular_velocity[i].norm_square();
         s.gravitational_energy -= m * (settings.gravity * store.position[i]);
         s.linear_momentum += m * store.velocity[i];
-        s.angular_momentum += m * cross<dim>(Tensor<1, dim>(store.position[i]), store.velocity[i]) +
-                              store.moment_of_inertia(i) * store.angular_velocity[i];
+        s.angular_momentum +=
+          m * cross<dim>(Tensor<1, dim>(store.position[i]), store.velocity[i]) +
+          store.moment_of_inertia(i) * store.angular_velocity[i];
       }
     s.n_pair_contacts   = n_pair_contacts;
     s.n_wall_contacts   = n_wall_contacts;
@@ -434,18 +480,20 @@ namespace MeltDEM::DEM
     for (unsigned int i = 0; i < n; ++i)
       for (unsigned int k = list.offsets[i]; k < list.offsets[i + 1]; ++k)
         {
-          const unsigned int j = list.partners[k];
-          const double       overlap =
-            store.radius[i] + store.radius[j] - (store.position[j] - store.position[i]).norm();
-          const double r_e =
-            store.radius[i] * store.radius[j] / (store.radius[i] + store.radius[j]);
+          const unsigned int j       = list.partners[k];
+          const double       overlap = store.radius[i] + store.radius[j] -
+                                 (store.position[j] - store.position[i]).norm();
+          const double r_e = store.radius[i] * store.radius[j] /
+                             (store.radius[i] + store.radius[j]);
           // a pair across ranks or periodic faces is seen from both sides
           const double share = j < n ? 1. : 0.5;
           s.elastic_energy +=
             share * contact_elastic_energy<dim>(overlap,
                                                 r_e,
-                                                properties(store.material[i], store.material[j]),
-                                                tangential ? list.springs[k] : Tensor<1, dim>());
+                                                properties(store.material[i],
+                                                           store.material[j]),
+                                                tangential ? list.springs[k] :
+                                                             Tensor<1, dim>());
         }
     const auto &wall_lists = detection->wall_lists();
     for (unsigned int wi = 0; wi < wall_list.size(); ++wi)
@@ -454,7 +502,8 @@ namespace MeltDEM::DEM
           const unsigned int i = wall_lists[wi].particles[k];
           Tensor<1, dim>     gradient;
           const double       overlap =
-            store.radius[i] - wall_list[wi]->distance(store.position[i], gradient);
+            store.radius[i] -
+            wall_list[wi]->distance(store.position[i], gradient);
           s.elastic_energy += contact_elastic_energy<dim>(
             overlap,
             store.radius[i],
@@ -472,13 +521,14 @@ namespace MeltDEM::DEM
   {
     const unsigned int        n = store.n_owned();
     std::vector<unsigned int> count(n, 0);
-    const PairList<dim> &     list = detection->pairs();
+    const PairList<dim>      &list = detection->pairs();
     for (unsigned int i = 0; i < n; ++i)
       for (unsigned int k = list.offsets[i]; k < list.offsets[i + 1]; ++k)
         {
-          const unsigned int j = list.partners[k];
+          const unsigned int j     = list.partners[k];
           const double       reach = store.radius[i] + store.radius[j];
-          if ((store.position[j] - store.position[i]).norm_square() < reach * reach)
+          if ((store.position[j] - store.position[i]).norm_square() <
+              reach * reach)
             {
               ++count[i];
               if (j < n)
@@ -490,7 +540,8 @@ namespace MeltDEM::DEM
       for (const unsigned int i : wall_lists[wi].particles)
         {
           Tensor<1, dim> gradient;
-          if (wall_list[wi]->distance(store.position[i], gradient) < store.radius[i])
+          if (wall_list[wi]->distance(store.position[i], gradient) <
+              store.radius[i])
             ++count[i];
         }
     return count;
@@ -502,11 +553,13 @@ namespace MeltDEM::DEM
   std::size_t
   DEMSolver<dim>::memory_consumption() const
   {
-    const std::size_t n = store.id.capacity();
-    std::size_t per_particle =
-      sizeof(ParticleId) + sizeof(Point<dim>) + 3 * sizeof(double) + sizeof(std::uint32_t) +
-      3 * sizeof(Tensor<1, dim>) + 3 * sizeof(AngularVector<dim>) + sizeof(int);
-    return n * per_particle + (detection ? detection->memory_consumption() : 0) +
+    const std::size_t n            = store.id.capacity();
+    std::size_t       per_particle = sizeof(ParticleId) + sizeof(Point<dim>) +
+                               3 * sizeof(double) + sizeof(std::uint32_t) +
+                               3 * sizeof(Tensor<1, dim>) +
+                               3 * sizeof(AngularVector<dim>) + sizeof(int);
+    return n * per_particle +
+           (detection ? detection->memory_consumption() : 0) +
            external_loads.capacity() * sizeof(ParticleLoad<dim>);
   }
 

@@ -124,8 +124,9 @@ namespace MeltDEM::DEM
       "dashpot recalibrated (Thornton et al. 2013, refined) so that the "
       "restitution stays exact.");
     prm.add_action("normal force", [this](const std::string &value) {
-      normal_force = (value == "hertz") ? NormalForceModel::hertz :
-                                          NormalForceModel::hertz_non_attractive;
+      normal_force = (value == "hertz") ?
+                       NormalForceModel::hertz :
+                       NormalForceModel::hertz_non_attractive;
     });
     prm.declare_entry(
       "rolling resistance",
@@ -136,10 +137,10 @@ namespace MeltDEM::DEM
       "(dimensionless mu_r), limited so that it never reverses the relative "
       "rotation within one step.");
     prm.add_action("rolling resistance", [this](const std::string &value) {
-      rolling_resistance = value == "none" ?
-                             RollingResistanceModel::none :
-                             (value == "viscous" ?
-                                RollingResistanceModel::viscous :
+      rolling_resistance =
+        value == "none" ?
+          RollingResistanceModel::none :
+          (value == "viscous" ? RollingResistanceModel::viscous :
                                 RollingResistanceModel::constant_torque);
     });
     prm.add_parameter("cohesion",

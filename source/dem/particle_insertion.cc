@@ -29,8 +29,14 @@ namespace MeltDEM::DEM
                       overlap_tolerance,
                       "Largest overlap accepted between inserted particles, "
                       "or with a wall, as a fraction of the smaller radius.");
-    prm.add_parameter("lower corner", lower, "lattice: box lower corner [m].", vector_pattern());
-    prm.add_parameter("upper corner", upper, "lattice: box upper corner [m].", vector_pattern());
+    prm.add_parameter("lower corner",
+                      lower,
+                      "lattice: box lower corner [m].",
+                      vector_pattern());
+    prm.add_parameter("upper corner",
+                      upper,
+                      "lattice: box upper corner [m].",
+                      vector_pattern());
     prm.add_parameter("spacing",
                       spacing,
                       "lattice: distance of neighbouring centres [m]; 0: one "
@@ -40,11 +46,15 @@ namespace MeltDEM::DEM
                       density,
                       "lattice: density [kg/m^3]; 0: the material's.");
     prm.add_parameter("material", material, "lattice: material index.");
-    prm.add_parameter("velocity", velocity, "lattice: initial velocity [m/s].", vector_pattern());
-    prm.add_parameter("angular velocity",
-                      angular_velocity,
-                      "lattice: initial angular velocity [rad/s] (2D: one value).",
+    prm.add_parameter("velocity",
+                      velocity,
+                      "lattice: initial velocity [m/s].",
                       vector_pattern());
+    prm.add_parameter(
+      "angular velocity",
+      angular_velocity,
+      "lattice: initial angular velocity [rad/s] (2D: one value).",
+      vector_pattern());
   }
 
 
@@ -75,11 +85,12 @@ namespace MeltDEM::DEM
 
   template <int dim>
   std::vector<ParticleSpec<dim>>
-  read_particles_csv(const std::string &filename, const ContactProperties &properties)
+  read_particles_csv(const std::string       &filename,
+                     const ContactProperties &properties)
   {
-    const IO::CSVTable table = IO::read_csv(filename);
-    const char *       coordinate[3] = {"x", "y", "z"};
-    std::vector<std::string> known   = {"id", "radius", "density", "material"};
+    const IO::CSVTable       table         = IO::read_csv(filename);
+    const char              *coordinate[3] = {"x", "y", "z"};
+    std::vector<std::string> known = {"id", "radius", "density", "material"};
     for (int d = 0; d < dim; ++d)
       {
         known.push_back(coordinate[d]);
@@ -90,11 +101,13 @@ namespace MeltDEM::DEM
     else
       known.insert(known.end(), {"wx", "wy", "wz"});
     for (const auto &c : table.columns)
-      check_input(std::find(known.begin(), known.end(), c) != known.end(),
-                  "CSV file '" + filename + "', header",
-                  "unknown column '" + c + "' for a " + std::to_string(dim) + "D scene",
-                  dim == 3 ? "x, y, z, radius, density, material, vx, vy, vz, wx, wy, wz, id" :
-                             "x, y, radius, density, material, vx, vy, w (or wz), id");
+      check_input(
+        std::find(known.begin(), known.end(), c) != known.end(),
+        "CSV file '" + filename + "', header",
+        "unknown column '" + c + "' for a " + std::to_string(dim) + "D scene",
+        dim == 3 ?
+          "x, y, z, radius, density, material, vx, vy, vz, wx, wy, wz, id" :
+          "x, y, radius, density, material, vx, vy, w (or wz), id");
     std::vector<int> position_column(dim);
     for (int d = 0; d < dim; ++d)
       {
@@ -102,24 +115,25 @@ namespace MeltDEM::DEM
         check_input(position_column[d] >= 0,
                     "CSV file '" + filename + "', header",
                     std::string("column '") + coordinate[d] + "' is missing",
-                    "a header with the columns x, y" + std::string(dim == 3 ? ", z" : "") +
-                      " and radius");
+                    "a header with the columns x, y" +
+                      std::string(dim == 3 ? ", z" : "") + " and radius");
       }
     const int radius_column = table.column("radius");
     check_input(radius_column >= 0,
                 "CSV file '" + filename + "', header",
                 "column 'radius' is missing",
-                "a header with the columns x, y" + std::string(dim == 3 ? ", z" : "") +
-                  " and radius");
+                "a header with the columns x, y" +
+                  std::string(dim == 3 ? ", z" : "") + " and radius");
     const int density_column  = table.column("density");
     const int material_column = table.column("material");
 
     std::vector<ParticleSpec<dim>> particles;
     for (std::size_t r = 0; r < table.rows.size(); ++r)
       {
-        const auto &      row = table.rows[r];
+        const auto       &row = table.rows[r];
         ParticleSpec<dim> p;
-        p.origin = "CSV file '" + filename + "', line " + std::to_string(table.line_numbers[r]);
+        p.origin = "CSV file '" + filename + "', line " +
+                   std::to_string(table.line_numbers[r]);
         for (int d = 0; d < dim; ++d)
           {
             p.position[d] = row[position_column[d]];
@@ -139,11 +153,13 @@ namespace MeltDEM::DEM
           }
         check_input(p.material < properties.size(),
                     p.origin,
-                    "material " + std::to_string(p.material) + " is not defined",
+                    "material " + std::to_string(p.material) +
+                      " is not defined",
                     "an index below Materials/number of materials = " +
                       std::to_string(properties.size()));
-        p.density = density_column >= 0 ? row[density_column] :
-                                          properties.material(p.material).density;
+        p.density = density_column >= 0 ?
+                      row[density_column] :
+                      properties.material(p.material).density;
         if constexpr (dim == 2)
           {
             const int w = std::max(table.column("w"), table.column("wz"));
@@ -167,10 +183,13 @@ namespace MeltDEM::DEM
 
   template <int dim>
   std::vector<ParticleSpec<dim>>
-  lattice_particles(const InsertionData &data, const ContactProperties &properties)
+  lattice_particles(const InsertionData     &data,
+                    const ContactProperties &properties)
   {
-    const Point<dim> lower(parse_vector<dim>(data.lower, "Insertion/lower corner"));
-    const Point<dim> upper(parse_vector<dim>(data.upper, "Insertion/upper corner"));
+    const Point<dim> lower(
+      parse_vector<dim>(data.lower, "Insertion/lower corner"));
+    const Point<dim> upper(
+      parse_vector<dim>(data.upper, "Insertion/upper corner"));
     check_input(data.radius > 0 && std::isfinite(data.radius),
                 "parameter 'Insertion/radius'",
                 "radius " + to_string(data.radius),
@@ -194,11 +213,12 @@ namespace MeltDEM::DEM
     for (int d = 0; d < dim; ++d)
       {
         const double room = upper[d] - lower[d] - 2. * data.radius;
-        check_input(room >= 0,
-                    "parameter 'Insertion/upper corner'",
-                    "the lattice box is narrower than one particle in direction " +
-                      std::to_string(d),
-                    "upper - lower >= 2 radius in every direction");
+        check_input(
+          room >= 0,
+          "parameter 'Insertion/upper corner'",
+          "the lattice box is narrower than one particle in direction " +
+            std::to_string(d),
+          "upper - lower >= 2 radius in every direction");
         n[d] = static_cast<unsigned int>(std::floor(room / spacing + 1e-9)) + 1;
         total *= n[d];
       }
@@ -206,9 +226,11 @@ namespace MeltDEM::DEM
                 "subsection 'Insertion'",
                 "the lattice would hold " + to_string(total) + " particles",
                 "at most 5e8 particles");
-    const Tensor<1, dim>     v = parse_vector<dim>(data.velocity, "Insertion/velocity");
+    const Tensor<1, dim> v =
+      parse_vector<dim>(data.velocity, "Insertion/velocity");
     const AngularVector<dim> w =
-      parse_axial_vector<dim>(data.angular_velocity, "Insertion/angular velocity");
+      parse_axial_vector<dim>(data.angular_velocity,
+                              "Insertion/angular velocity");
     std::vector<ParticleSpec<dim>> particles;
     particles.reserve(static_cast<std::size_t>(total));
     std::array<unsigned int, dim> index{};
@@ -225,10 +247,12 @@ namespace MeltDEM::DEM
           p.position[d] = lower[d] + data.radius + index[d] * spacing;
         p.radius           = data.radius;
         p.material         = data.material;
-        p.density          = data.density > 0 ? data.density : properties.material(data.material).density;
+        p.density          = data.density > 0 ?
+                               data.density :
+                               properties.material(data.material).density;
         p.velocity         = v;
         p.angular_velocity = w;
-        p.origin           = "lattice particle " + std::to_string(k) + " (Insertion)";
+        p.origin = "lattice particle " + std::to_string(k) + " (Insertion)";
         particles.push_back(p);
       }
     return particles;
@@ -238,20 +262,22 @@ namespace MeltDEM::DEM
 
   template <int dim>
   void
-  check_insertion(const std::vector<ParticleSpec<dim>> &          particles,
+  check_insertion(const std::vector<ParticleSpec<dim>>          &particles,
                   const std::vector<std::unique_ptr<Wall<dim>>> &walls,
-                  const Point<dim> &                             domain_lower,
-                  const Point<dim> &                             domain_upper,
+                  const Point<dim>                              &domain_lower,
+                  const Point<dim>                              &domain_upper,
                   const double                                   tolerance)
   {
     double r_max = 0;
     for (const auto &p : particles)
       {
         for (int d = 0; d < dim; ++d)
-          check_input(p.position[d] >= domain_lower[d] && p.position[d] <= domain_upper[d],
-                      p.origin,
-                      "the centre lies outside the domain",
-                      "centres inside Domain/lower corner .. Domain/upper corner");
+          check_input(
+            p.position[d] >= domain_lower[d] &&
+              p.position[d] <= domain_upper[d],
+            p.origin,
+            "the centre lies outside the domain",
+            "centres inside Domain/lower corner .. Domain/upper corner");
         r_max = std::max(r_max, p.radius);
       }
     for (unsigned int w = 0; w < walls.size(); ++w)
@@ -264,7 +290,8 @@ namespace MeltDEM::DEM
                       p.origin,
                       "the particle overlaps wall " + std::to_string(w) + " (" +
                         walls[w]->description() + ") by " +
-                        to_string(100. * overlap / p.radius) + "% of its radius" +
+                        to_string(100. * overlap / p.radius) +
+                        "% of its radius" +
                         (phi < 0 ? ", its centre is inside the wall" : ""),
                       "overlaps up to Insertion/overlap tolerance = " +
                         to_string(100. * tolerance) + "% of the radius");
@@ -272,7 +299,7 @@ namespace MeltDEM::DEM
     if (particles.size() < 2)
       return;
     // hash grid of cell size 2 R_max
-    const double                                            h = 2. * r_max;
+    const double                                             h = 2. * r_max;
     std::unordered_map<long long, std::vector<unsigned int>> cells;
     const auto key = [&](const std::array<long long, dim> &c) {
       long long k = 0;
@@ -290,9 +317,9 @@ namespace MeltDEM::DEM
       cells[key(cell_of(particles[i].position))].push_back(i);
     for (unsigned int i = 0; i < particles.size(); ++i)
       {
-        const auto c = cell_of(particles[i].position);
+        const auto                 c = cell_of(particles[i].position);
         std::array<long long, dim> o;
-        const int n_neighbours = dim == 2 ? 9 : 27;
+        const int                  n_neighbours = dim == 2 ? 9 : 27;
         for (int m = 0; m < n_neighbours; ++m)
           {
             int rest = m;
@@ -308,18 +335,22 @@ namespace MeltDEM::DEM
               {
                 if (j <= i)
                   continue;
-                const auto & a = particles[i];
-                const auto & b = particles[j];
+                const auto  &a = particles[i];
+                const auto  &b = particles[j];
                 const double overlap =
                   a.radius + b.radius - (a.position - b.position).norm();
                 const double smaller = std::min(a.radius, b.radius);
                 check_input(overlap <= tolerance * smaller,
                             a.origin + " and " + b.origin,
-                            "the two particles overlap by " + to_string(100. * overlap / smaller) +
+                            "the two particles overlap by " +
+                              to_string(100. * overlap / smaller) +
                               "% of the smaller radius" +
-                              ((a.position - b.position).norm() == 0 ? " (same centre)" : ""),
+                              ((a.position - b.position).norm() == 0 ?
+                                 " (same centre)" :
+                                 ""),
                             "overlaps up to Insertion/overlap tolerance = " +
-                              to_string(100. * tolerance) + "% of the smaller radius");
+                              to_string(100. * tolerance) +
+                              "% of the smaller radius");
               }
           }
       }

@@ -8,19 +8,20 @@ namespace MeltDEM::DEM
   template <int dim>
   ParticleStore<dim>::ParticleStore(const double disk_thickness)
     : thickness(disk_thickness)
-  {}
+  {
+  }
 
 
 
   template <int dim>
   unsigned int
   ParticleStore<dim>::add(const ParticleId   new_id,
-                          const Point<dim> & x,
+                          const Point<dim>  &x,
                           const double       r,
                           const double       rho,
                           const unsigned int mat,
-                          const Vector &     v,
-                          const Axial &      w)
+                          const Vector      &v,
+                          const Axial       &w)
   {
     if (size() != owned)
       throw std::logic_error("ParticleStore::add() with ghosts present");
@@ -57,7 +58,7 @@ namespace MeltDEM::DEM
   template <int dim>
   unsigned int
   ParticleStore<dim>::add_ghost_copy(const unsigned int source,
-                                     const Vector &     shift)
+                                     const Vector      &shift)
   {
     id.push_back(id[source]);
     position.push_back(position[source] + shift);
@@ -111,7 +112,7 @@ namespace MeltDEM::DEM
   template <typename T>
   void
   ParticleStore<dim>::apply_permutation(
-    std::vector<T> &                 data,
+    std::vector<T>                  &data,
     const std::vector<unsigned int> &new_to_old)
   {
     std::vector<T> sorted(new_to_old.size());

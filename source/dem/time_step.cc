@@ -12,14 +12,14 @@ namespace MeltDEM::DEM
   template <int dim>
   double
   rayleigh_time_step(const ParticleStore<dim> &particles,
-                     const ContactProperties & properties)
+                     const ContactProperties  &properties)
   {
     double dt = std::numeric_limits<double>::infinity();
     for (unsigned int i = 0; i < particles.n_owned(); ++i)
       {
         const MaterialData &m  = properties.material(particles.material[i]);
         const double        nu = m.poisson_ratio;
-        dt = std::min(dt,
+        dt                     = std::min(dt,
                       M_PI * particles.radius[i] *
                         std::sqrt(particles.density(i) / m.shear_modulus()) /
                         (0.1631 * nu + 0.8766));
@@ -32,7 +32,10 @@ namespace MeltDEM::DEM
   namespace
   {
     double
-    contact_time(const double m_e, const double r_e, const double y_e, const double v)
+    contact_time(const double m_e,
+                 const double r_e,
+                 const double y_e,
+                 const double v)
     {
       return 2.868 * std::pow(m_e * m_e / (r_e * y_e * y_e * v), 0.2);
     }
@@ -42,8 +45,8 @@ namespace MeltDEM::DEM
 
   template <int dim>
   double
-  hertz_contact_time(const ParticleStore<dim> &                     particles,
-                     const ContactProperties &                      properties,
+  hertz_contact_time(const ParticleStore<dim>                      &particles,
+                     const ContactProperties                       &properties,
                      const std::vector<std::unique_ptr<Wall<dim>>> &walls,
                      const double                                   speed)
   {
@@ -54,7 +57,8 @@ namespace MeltDEM::DEM
     for (unsigned int i = 0; i < particles.n_owned(); ++i)
       {
         const auto it = smallest.find(particles.material[i]);
-        if (it == smallest.end() || particles.radius[i] < particles.radius[it->second])
+        if (it == smallest.end() ||
+            particles.radius[i] < particles.radius[it->second])
           smallest[particles.material[i]] = i;
       }
     double t = std::numeric_limits<double>::infinity();
@@ -64,15 +68,19 @@ namespace MeltDEM::DEM
           {
             const double r_e = particles.radius[a] * particles.radius[b] /
                                (particles.radius[a] + particles.radius[b]);
-            const double m_e = 1. / (particles.inverse_mass[a] + particles.inverse_mass[b]);
-            t = std::min(t, contact_time(m_e, r_e, properties(ma, mb).youngs_modulus, speed));
+            const double m_e =
+              1. / (particles.inverse_mass[a] + particles.inverse_mass[b]);
+            t = std::min(
+              t,
+              contact_time(m_e, r_e, properties(ma, mb).youngs_modulus, speed));
           }
         for (const auto &wall : walls)
-          t = std::min(t,
-                       contact_time(particles.mass(a),
-                                    particles.radius[a],
-                                    properties(ma, wall->material()).youngs_modulus,
-                                    speed));
+          t = std::min(
+            t,
+            contact_time(particles.mass(a),
+                         particles.radius[a],
+                         properties(ma, wall->material()).youngs_modulus,
+                         speed));
       }
     return t;
   }
@@ -80,14 +88,20 @@ namespace MeltDEM::DEM
 
 
   HertzImpact
-  hertz_impact(const double m_e, const double r_e, const double y_e, const double v)
+  hertz_impact(const double m_e,
+               const double r_e,
+               const double y_e,
+               const double v)
   {
     HertzImpact h;
-    h.max_overlap = std::pow(15. * m_e * v * v / (16. * y_e * std::sqrt(r_e)), 0.4);
-    h.max_force   = 4. / 3. * y_e * std::sqrt(r_e) * std::pow(h.max_overlap, 1.5);
+    h.max_overlap =
+      std::pow(15. * m_e * v * v / (16. * y_e * std::sqrt(r_e)), 0.4);
+    h.max_force = 4. / 3. * y_e * std::sqrt(r_e) * std::pow(h.max_overlap, 1.5);
     // t_c = 2 delta_max / v * int_0^1 (1 - x^{5/2})^{-1/2} dx
-    //     = (4/5) sqrt(pi) Gamma(2/5) / Gamma(9/10) delta_max / v = 2.94326 delta_max / v
-    h.duration = 0.8 * std::sqrt(M_PI) * std::tgamma(0.4) / std::tgamma(0.9) * h.max_overlap / v;
+    //     = (4/5) sqrt(pi) Gamma(2/5) / Gamma(9/10) delta_max / v = 2.94326
+    //     delta_max / v
+    h.duration = 0.8 * std::sqrt(M_PI) * std::tgamma(0.4) / std::tgamma(0.9) *
+                 h.max_overlap / v;
     return h;
   }
 
@@ -106,12 +120,13 @@ namespace MeltDEM::DEM
                       rayleigh_fraction,
                       "Automatic time step: fraction of the Rayleigh time "
                       "step dt_R of the smallest particle, in (0, 1].");
-    prm.add_parameter("steps per contact",
-                      steps_per_contact,
-                      "Automatic time step: steps per Hertz contact duration "
-                      "t_c at the expected maximum speed, >= 3. The restitution "
-                      "error is about 0.4% at 100 steps and 1.5% at 50 (it "
-                      "converges at order 5/4, see benchmarks/README.md).");
+    prm.add_parameter(
+      "steps per contact",
+      steps_per_contact,
+      "Automatic time step: steps per Hertz contact duration "
+      "t_c at the expected maximum speed, >= 3. The restitution "
+      "error is about 0.4% at 100 steps and 1.5% at 50 (it "
+      "converges at order 5/4, see benchmarks/README.md).");
     prm.add_parameter("expected maximum speed",
                       expected_speed,
                       "Largest impact speed [m/s] expected; 0 estimates it as "
@@ -131,8 +146,8 @@ namespace MeltDEM::DEM
   {
     check_input(std::isfinite(end_time) && end_time > start_time,
                 "parameter '" + section + "/end time'",
-                "end time " + to_string(end_time) + " is not after start time " +
-                  to_string(start_time),
+                "end time " + to_string(end_time) +
+                  " is not after start time " + to_string(start_time),
                 "end time > start time");
     check_input(time_step >= 0 && std::isfinite(time_step),
                 "parameter '" + section + "/time step'",
@@ -158,11 +173,12 @@ namespace MeltDEM::DEM
   TimeStepChoice::report() const
   {
     std::ostringstream s;
-    s << "time step dt = " << time_step << " s: dt/dt_R = " << time_step / rayleigh_time_step
+    s << "time step dt = " << time_step
+      << " s: dt/dt_R = " << time_step / rayleigh_time_step
       << " (dt_R = " << rayleigh_time_step << " s)";
     if (std::isfinite(contact_time))
-      s << ", t_c/dt = " << contact_time / time_step << " (t_c = " << contact_time
-        << " s at " << expected_speed << " m/s)";
+      s << ", t_c/dt = " << contact_time / time_step
+        << " (t_c = " << contact_time << " s at " << expected_speed << " m/s)";
     else
       s << ", no impact speed expected";
     s << ", stable limit " << stable_limit << " s";
@@ -173,32 +189,36 @@ namespace MeltDEM::DEM
 
   template <int dim>
   TimeStepChoice
-  choose_time_step(const TimeStepData &                           data,
-                   const ParticleStore<dim> &                     particles,
-                   const ContactProperties &                      properties,
+  choose_time_step(const TimeStepData                            &data,
+                   const ParticleStore<dim>                      &particles,
+                   const ContactProperties                       &properties,
                    const std::vector<std::unique_ptr<Wall<dim>>> &walls,
-                   const double                                   expected_speed)
+                   const double expected_speed)
   {
     TimeStepChoice c;
     c.expected_speed     = expected_speed;
     c.rayleigh_time_step = rayleigh_time_step(particles, properties);
-    c.contact_time       = hertz_contact_time(particles, properties, walls, expected_speed);
-    c.stable_limit       = std::min(c.rayleigh_time_step, c.contact_time / 3.);
+    c.contact_time =
+      hertz_contact_time(particles, properties, walls, expected_speed);
+    c.stable_limit = std::min(c.rayleigh_time_step, c.contact_time / 3.);
     if (data.time_step > 0)
       {
         c.time_step = data.time_step;
-        check_input(c.time_step <= c.stable_limit || data.force_time_step ||
-                      !std::isfinite(c.stable_limit),
-                    "parameter 'Time/time step'",
-                    "dt = " + to_string(c.time_step) + " s is above the stable limit " +
-                      to_string(c.stable_limit) + " s = min(dt_R, t_c/3), with the Rayleigh time step dt_R = " +
-                      to_string(c.rayleigh_time_step) + " s of the smallest particle" +
-                      (std::isfinite(c.contact_time) ?
-                         " and the Hertz contact time t_c = " + to_string(c.contact_time) +
-                           " s at the expected speed " + to_string(expected_speed) + " m/s" :
-                         std::string()),
-                    "dt <= " + to_string(c.stable_limit) +
-                      " s, 0 for the automatic choice, or set 'Time/force time step = true'");
+        check_input(
+          c.time_step <= c.stable_limit || data.force_time_step ||
+            !std::isfinite(c.stable_limit),
+          "parameter 'Time/time step'",
+          "dt = " + to_string(c.time_step) + " s is above the stable limit " +
+            to_string(c.stable_limit) +
+            " s = min(dt_R, t_c/3), with the Rayleigh time step dt_R = " +
+            to_string(c.rayleigh_time_step) + " s of the smallest particle" +
+            (std::isfinite(c.contact_time) ?
+               " and the Hertz contact time t_c = " +
+                 to_string(c.contact_time) + " s at the expected speed " +
+                 to_string(expected_speed) + " m/s" :
+               std::string()),
+          "dt <= " + to_string(c.stable_limit) +
+            " s, 0 for the automatic choice, or set 'Time/force time step = true'");
       }
     else
       {

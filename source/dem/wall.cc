@@ -74,7 +74,8 @@ namespace MeltDEM::DEM
     : material_id(material)
     , motion(motion)
     , rotation(unit_symmetric_tensor<dim>())
-  {}
+  {
+  }
 
 
 
@@ -84,8 +85,8 @@ namespace MeltDEM::DEM
   {
     const double span = std::max(motion.end_time - motion.start_time, 0.);
     const double tau  = std::clamp(t - motion.start_time, 0., span);
-    in_motion         = motion.is_moving() && t >= motion.start_time &&
-                t < motion.end_time;
+    in_motion =
+      motion.is_moving() && t >= motion.start_time && t < motion.end_time;
     translation = tau * motion.velocity;
     path        = tau * motion.velocity.norm();
     angle       = tau * motion.angular_velocity.norm();
@@ -97,21 +98,22 @@ namespace MeltDEM::DEM
 
 
   template <int dim>
-  PlaneWall<dim>::PlaneWall(const Point<dim> &     point,
-                            const Tensor<1, dim> & normal,
+  PlaneWall<dim>::PlaneWall(const Point<dim>      &point,
+                            const Tensor<1, dim>  &normal,
                             const unsigned int     material,
                             const WallMotion<dim> &motion)
     : Wall<dim>(material, motion)
     , point(point)
     , unit_normal(normal / normal.norm())
-  {}
+  {
+  }
 
 
 
   template <int dim>
   double
   PlaneWall<dim>::reference_distance(const Point<dim> &x,
-                                     Tensor<1, dim> &  normal) const
+                                     Tensor<1, dim>   &normal) const
   {
     normal = unit_normal;
     return (x - point) * unit_normal;
@@ -130,8 +132,8 @@ namespace MeltDEM::DEM
 
 
   template <int dim>
-  BoxWall<dim>::BoxWall(const Point<dim> &     lower,
-                        const Point<dim> &     upper,
+  BoxWall<dim>::BoxWall(const Point<dim>      &lower,
+                        const Point<dim>      &upper,
                         const WallSide         side,
                         const unsigned int     material,
                         const WallMotion<dim> &motion)
@@ -139,14 +141,15 @@ namespace MeltDEM::DEM
     , center(0.5 * (lower + upper))
     , half_size(0.5 * (upper - lower))
     , side(side)
-  {}
+  {
+  }
 
 
 
   template <int dim>
   double
   BoxWall<dim>::reference_distance(const Point<dim> &x,
-                                   Tensor<1, dim> &  normal) const
+                                   Tensor<1, dim>   &normal) const
   {
     Tensor<1, dim> q, sign;
     for (int d = 0; d < dim; ++d)
@@ -196,8 +199,8 @@ namespace MeltDEM::DEM
 
 
   template <int dim>
-  CylinderWall<dim>::CylinderWall(const Point<dim> &     point_on_axis,
-                                  const Tensor<1, dim> & axis_direction,
+  CylinderWall<dim>::CylinderWall(const Point<dim>      &point_on_axis,
+                                  const Tensor<1, dim>  &axis_direction,
                                   const double           radius,
                                   const WallSide         side,
                                   const unsigned int     material,
@@ -207,14 +210,15 @@ namespace MeltDEM::DEM
     , axis(axis_direction / axis_direction.norm())
     , radius(radius)
     , side(side)
-  {}
+  {
+  }
 
 
 
   template <int dim>
   double
   CylinderWall<dim>::reference_distance(const Point<dim> &x,
-                                        Tensor<1, dim> &  normal) const
+                                        Tensor<1, dim>   &normal) const
   {
     Tensor<1, dim> r = x - point;
     if constexpr (dim == 3)
@@ -225,9 +229,9 @@ namespace MeltDEM::DEM
     else
       {
         // on the axis: any radial direction
-        normal    = Tensor<1, dim>();
+        normal      = Tensor<1, dim>();
         const int d = (dim == 3 && std::abs(axis[0]) > 0.9) ? 1 : 0;
-        normal[d] = 1;
+        normal[d]   = 1;
         if constexpr (dim == 3)
           {
             normal -= (normal * axis) * axis;
@@ -249,14 +253,14 @@ namespace MeltDEM::DEM
   CylinderWall<dim>::description() const
   {
     return "cylinder through " + format<dim>(point) + ", axis " +
-           format<dim>(axis) + ", radius " + MeltDEM::to_string(radius) +
-           ", " + side_name(side);
+           format<dim>(axis) + ", radius " + MeltDEM::to_string(radius) + ", " +
+           side_name(side);
   }
 
 
 
   template <int dim>
-  SphereWall<dim>::SphereWall(const Point<dim> &     center,
+  SphereWall<dim>::SphereWall(const Point<dim>      &center,
                               const double           radius,
                               const WallSide         side,
                               const unsigned int     material,
@@ -265,14 +269,15 @@ namespace MeltDEM::DEM
     , center(center)
     , radius(radius)
     , side(side)
-  {}
+  {
+  }
 
 
 
   template <int dim>
   double
   SphereWall<dim>::reference_distance(const Point<dim> &x,
-                                      Tensor<1, dim> &  normal) const
+                                      Tensor<1, dim>   &normal) const
   {
     const Tensor<1, dim> r        = x - center;
     const double         distance = r.norm();
@@ -302,7 +307,7 @@ namespace MeltDEM::DEM
 
 
   template <int dim>
-  ExpressionWall<dim>::ExpressionWall(const std::string &    expression,
+  ExpressionWall<dim>::ExpressionWall(const std::string     &expression,
                                       const double           step,
                                       const unsigned int     material,
                                       const WallMotion<dim> &motion)
@@ -311,7 +316,7 @@ namespace MeltDEM::DEM
     , h(step)
     , function(std::make_unique<FunctionParser<dim>>(1, 0., step))
   {
-    const std::string variables = dim == 3 ? "x,y,z,t" : "x,y,t";
+    const std::string             variables = dim == 3 ? "x,y,z,t" : "x,y,t";
     std::map<std::string, double> constants = {{"pi", M_PI}};
     function->initialize(variables, expression, constants, true);
   }
@@ -330,7 +335,7 @@ namespace MeltDEM::DEM
   template <int dim>
   double
   ExpressionWall<dim>::reference_distance(const Point<dim> &x,
-                                          Tensor<1, dim> &  normal) const
+                                          Tensor<1, dim>   &normal) const
   {
     for (int d = 0; d < dim; ++d)
       {
@@ -363,7 +368,8 @@ namespace MeltDEM::DEM
                       type,
                       "Shape of the signed distance function: plane, box, "
                       "cylinder, sphere or expression.",
-                      Patterns::Selection("plane|box|cylinder|sphere|expression"));
+                      Patterns::Selection(
+                        "plane|box|cylinder|sphere|expression"));
     prm.add_parameter("material", material, "Index of the wall's material.");
     prm.add_parameter("side",
                       side,
@@ -378,15 +384,25 @@ namespace MeltDEM::DEM
                       normal,
                       "plane: normal pointing towards the particles.",
                       vector_pattern());
-    prm.add_parameter("lower corner", lower, "box: lower corner.", vector_pattern());
-    prm.add_parameter("upper corner", upper, "box: upper corner.", vector_pattern());
+    prm.add_parameter("lower corner",
+                      lower,
+                      "box: lower corner.",
+                      vector_pattern());
+    prm.add_parameter("upper corner",
+                      upper,
+                      "box: upper corner.",
+                      vector_pattern());
     prm.add_parameter("center", center, "sphere: centre.", vector_pattern());
-    prm.add_parameter("axis", axis, "cylinder: axis direction.", vector_pattern());
+    prm.add_parameter("axis",
+                      axis,
+                      "cylinder: axis direction.",
+                      vector_pattern());
     prm.add_parameter("radius", radius, "cylinder, sphere: radius [m], > 0.");
-    prm.add_parameter("expression",
-                      expression,
-                      "expression: signed distance phi(x, y, z, t) (2D: x, y, "
-                      "t), positive where the particles live, muParser syntax.");
+    prm.add_parameter(
+      "expression",
+      expression,
+      "expression: signed distance phi(x, y, z, t) (2D: x, y, "
+      "t), positive where the particles live, muParser syntax.");
     prm.add_parameter("finite difference step",
                       step,
                       "expression: step [m] of the central differences that "
@@ -428,8 +444,8 @@ namespace MeltDEM::DEM
     motion.velocity = parse_vector<dim>(velocity, section + "/velocity");
     motion.angular_velocity =
       parse_axial_vector<dim>(angular_velocity, section + "/angular velocity");
-    motion.rotation_center =
-      Point<dim>(parse_vector<dim>(rotation_center, section + "/rotation center"));
+    motion.rotation_center = Point<dim>(
+      parse_vector<dim>(rotation_center, section + "/rotation center"));
     motion.start_time = motion_start;
     motion.end_time   = motion_end;
     check_input(motion_end >= motion_start,
@@ -443,21 +459,32 @@ namespace MeltDEM::DEM
     if (type == "plane")
       {
         const Tensor<1, dim> n = parse_vector<dim>(normal, section + "/normal");
-        check_input(n.norm() > 0, where("normal"), "the normal is zero", "a nonzero vector");
+        check_input(n.norm() > 0,
+                    where("normal"),
+                    "the normal is zero",
+                    "a nonzero vector");
         return std::make_unique<PlaneWall<dim>>(
-          Point<dim>(parse_vector<dim>(point, section + "/point")), n, material, motion);
+          Point<dim>(parse_vector<dim>(point, section + "/point")),
+          n,
+          material,
+          motion);
       }
     if (type == "box")
       {
         const Point<dim> a(parse_vector<dim>(lower, section + "/lower corner"));
         const Point<dim> b(parse_vector<dim>(upper, section + "/upper corner"));
         for (int d = 0; d < dim; ++d)
-          check_input(a[d] < b[d],
-                      where("upper corner"),
-                      "upper corner is not above the lower corner in direction " +
-                        std::to_string(d),
-                      "lower[d] < upper[d] for every d");
-        return std::make_unique<BoxWall<dim>>(a, b, wall_side, material, motion);
+          check_input(
+            a[d] < b[d],
+            where("upper corner"),
+            "upper corner is not above the lower corner in direction " +
+              std::to_string(d),
+            "lower[d] < upper[d] for every d");
+        return std::make_unique<BoxWall<dim>>(a,
+                                              b,
+                                              wall_side,
+                                              material,
+                                              motion);
       }
     if (type == "cylinder" || type == "sphere")
       {
@@ -473,7 +500,10 @@ namespace MeltDEM::DEM
             material,
             motion);
         const Tensor<1, dim> a = parse_vector<dim>(axis, section + "/axis");
-        check_input(a.norm() > 0, where("axis"), "the axis is zero", "a nonzero vector");
+        check_input(a.norm() > 0,
+                    where("axis"),
+                    "the axis is zero",
+                    "a nonzero vector");
         return std::make_unique<CylinderWall<dim>>(
           Point<dim>(parse_vector<dim>(point, section + "/point")),
           a,
@@ -482,10 +512,16 @@ namespace MeltDEM::DEM
           material,
           motion);
       }
-    check_input(step > 0, where("finite difference step"), "step " + MeltDEM::to_string(step), "> 0");
+    check_input(step > 0,
+                where("finite difference step"),
+                "step " + MeltDEM::to_string(step),
+                "> 0");
     try
       {
-        auto wall = std::make_unique<ExpressionWall<dim>>(expression, step, material, motion);
+        auto           wall = std::make_unique<ExpressionWall<dim>>(expression,
+                                                          step,
+                                                          material,
+                                                          motion);
         Tensor<1, dim> n;
         wall->distance(Point<dim>(), n);
         return wall;
@@ -494,11 +530,12 @@ namespace MeltDEM::DEM
       {
         std::ostringstream info;
         e.print_info(info);
-        throw InputError(input_error_message(where("expression"),
-                                             "'" + expression +
-                                               "' cannot be parsed: " + info.str(),
-                                             dim == 3 ? "a muParser expression in x, y, z, t" :
-                                                        "a muParser expression in x, y, t"));
+        throw InputError(
+          input_error_message(where("expression"),
+                              "'" + expression +
+                                "' cannot be parsed: " + info.str(),
+                              dim == 3 ? "a muParser expression in x, y, z, t" :
+                                         "a muParser expression in x, y, t"));
       }
   }
 

@@ -108,7 +108,7 @@ namespace MeltDEM::IO
 
 
 
-  CSVWriter::CSVWriter(const std::string &             filename,
+  CSVWriter::CSVWriter(const std::string              &filename,
                        const std::vector<std::string> &columns)
   {
     open(filename, columns);
@@ -117,7 +117,7 @@ namespace MeltDEM::IO
 
 
   void
-  CSVWriter::open(const std::string &             filename,
+  CSVWriter::open(const std::string              &filename,
                   const std::vector<std::string> &columns)
   {
     name      = filename;
@@ -145,10 +145,9 @@ namespace MeltDEM::IO
   CSVWriter::add_row(const std::vector<double> &values)
   {
     if (values.size() != n_columns)
-      throw std::logic_error("CSVWriter: row of " +
-                             std::to_string(values.size()) + " values for " +
-                             std::to_string(n_columns) + " columns in '" +
-                             name + "'");
+      throw std::logic_error(
+        "CSVWriter: row of " + std::to_string(values.size()) + " values for " +
+        std::to_string(n_columns) + " columns in '" + name + "'");
     for (std::size_t c = 0; c < values.size(); ++c)
       out << (c ? "," : "") << values[c];
     out << '\n' << std::flush;

@@ -12,7 +12,9 @@ namespace MeltDEM::IO
   {
     /// base64 of (uint32 byte count, data), the VTK "binary" inline format.
     void
-    write_base64_block(std::ostream &out, const void *data, const std::uint32_t bytes)
+    write_base64_block(std::ostream       &out,
+                       const void         *data,
+                       const std::uint32_t bytes)
     {
       static const char table[] =
         "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -29,7 +31,8 @@ namespace MeltDEM::IO
           const unsigned int b2 = i + 2 < raw.size() ? raw[i + 2] : 0;
           encoded += table[b0 >> 2];
           encoded += table[((b0 & 3) << 4) | (b1 >> 4)];
-          encoded += i + 1 < raw.size() ? table[((b1 & 15) << 2) | (b2 >> 6)] : '=';
+          encoded +=
+            i + 1 < raw.size() ? table[((b1 & 15) << 2) | (b2 >> 6)] : '=';
           encoded += i + 2 < raw.size() ? table[b2 & 63] : '=';
         }
       out << encoded;
@@ -37,14 +40,15 @@ namespace MeltDEM::IO
 
     template <typename T>
     void
-    write_array(std::ostream &         out,
-                const char *           type,
-                const char *           name,
-                const unsigned int     components,
-                const std::vector<T> & data)
+    write_array(std::ostream         &out,
+                const char           *type,
+                const char           *name,
+                const unsigned int    components,
+                const std::vector<T> &data)
     {
       out << "        <DataArray type=\"" << type << "\" Name=\"" << name
-          << "\" NumberOfComponents=\"" << components << "\" format=\"binary\">\n          ";
+          << "\" NumberOfComponents=\"" << components
+          << "\" format=\"binary\">\n          ";
       write_base64_block(out, data.data(), data.size() * sizeof(T));
       out << "\n        </DataArray>\n";
     }
@@ -60,17 +64,19 @@ namespace MeltDEM::IO
 
 
   void
-  write_pvd(const std::string &path, const std::vector<std::pair<double, std::string>> &frames)
+  write_pvd(const std::string                                 &path,
+            const std::vector<std::pair<double, std::string>> &frames)
   {
     write_file_atomically(path, [&](std::ostream &out) {
-      out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
-             "byte_order=\"LittleEndian\">\n  <Collection>\n";
+      out
+        << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
+           "byte_order=\"LittleEndian\">\n  <Collection>\n";
       char buffer[64];
       for (const auto &[time, file] : frames)
         {
           std::snprintf(buffer, sizeof(buffer), "%.10g", time);
-          out << "    <DataSet timestep=\"" << buffer << "\" group=\"\" part=\"0\" file=\""
-              << file << "\"/>\n";
+          out << "    <DataSet timestep=\"" << buffer
+              << "\" group=\"\" part=\"0\" file=\"" << file << "\"/>\n";
         }
       out << "  </Collection>\n</VTKFile>\n";
     });
@@ -83,26 +89,31 @@ namespace MeltDEM::IO
                                             const std::string &base_name)
     : directory(directory)
     , base_name(base_name)
-  {}
+  {
+  }
 
 
 
   template <int dim>
   void
-  ParticleVTUWriter<dim>::write(const DEM::ParticleStore<dim> &  p,
+  ParticleVTUWriter<dim>::write(const DEM::ParticleStore<dim>   &p,
                                 const std::vector<unsigned int> &contacts,
                                 const double                     time)
   {
     const unsigned int n = p.n_owned();
     char               name[64];
-    std::snprintf(name, sizeof(name), "_%05u.vtu", static_cast<unsigned int>(frames.size()));
+    std::snprintf(name,
+                  sizeof(name),
+                  "_%05u.vtu",
+                  static_cast<unsigned int>(frames.size()));
     const std::string file = base_name + name;
 
-    std::vector<double>        points(3 * n), radius(n), velocity(3 * n), omega(3 * n),
+    std::vector<double> points(3 * n), radius(n), velocity(3 * n), omega(3 * n),
       force(3 * n), torque(3 * n);
     std::vector<std::uint64_t> ids(n);
-    std::vector<std::int32_t>  material(n), n_contacts(n), connectivity(n), offsets(n);
-    std::vector<std::uint8_t>  types(n, 1); // VTK_VERTEX
+    std::vector<std::int32_t>  material(n), n_contacts(n), connectivity(n),
+      offsets(n);
+    std::vector<std::uint8_t> types(n, 1); // VTK_VERTEX
     for (unsigned int i = 0; i < n; ++i)
       {
         const Tensor<1, 3> x = to_3d(Tensor<1, dim>(p.position[i]));
@@ -127,22 +138,24 @@ namespace MeltDEM::IO
       }
 
     write_file_atomically(directory + "/" + file, [&](std::ostream &out) {
-      out << "<?xml version=\"1.0\"?>\n"
-             "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\" "
-             "header_type=\"UInt32\">\n  <UnstructuredGrid>\n"
-          << "    <FieldData>\n";
+      out
+        << "<?xml version=\"1.0\"?>\n"
+           "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\" "
+           "header_type=\"UInt32\">\n  <UnstructuredGrid>\n"
+        << "    <FieldData>\n";
       {
         std::vector<double> t(1, time);
         write_array(out, "Float64", "TIME", 1, t);
       }
-      out << "    </FieldData>\n    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n
-          << "\">\n      <Points>\n";
+      out << "    </FieldData>\n    <Piece NumberOfPoints=\"" << n
+          << "\" NumberOfCells=\"" << n << "\">\n      <Points>\n";
       write_array(out, "Float64", "Points", 3, points);
       out << "      </Points>\n      <Cells>\n";
       write_array(out, "Int32", "connectivity", 1, connectivity);
       write_array(out, "Int32", "offsets", 1, offsets);
       write_array(out, "UInt8", "types", 1, types);
-      out << "      </Cells>\n      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
+      out
+        << "      </Cells>\n      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
       write_array(out, "UInt64", "id", 1, ids);
       write_array(out, "Float64", "radius", 1, radius);
       write_array(out, "Int32", "material", 1, material);
@@ -151,7 +164,8 @@ namespace MeltDEM::IO
       write_array(out, "Float64", "force", 3, force);
       write_array(out, "Float64", "torque", 3, torque);
       write_array(out, "Int32", "contacts", 1, n_contacts);
-      out << "      </PointData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+      out
+        << "      </PointData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
     });
     frames.emplace_back(time, file_name_only(file));
     write_pvd(directory + "/" + base_name + ".pvd", frames);

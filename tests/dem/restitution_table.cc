@@ -1,14 +1,13 @@
 // Measured restitution over input restitution for e in {0.1, ..., 1}, both
 // normal-force models, sphere-sphere and sphere-plane, 2D and 3D, with the
-// default automatic time step (t_c/100 at the impact speed). The expected output
-// holds the ratio 1 for every case: the test asserts |e_measured/e - 1| <=
-// 1% (numdiff tolerance below).
-// numdiff: -a 1e-2
-#include <deal.II/base/mpi.h>
-
+// default automatic time step (t_c/100 at the impact speed). The expected
+// output holds the ratio 1 for every case: the test asserts |e_measured/e - 1|
+// <= 1% (numdiff tolerance below). numdiff: -a 1e-2
 #include <meltdem/dem/binary_impact.h>
 #include <meltdem/dem/particle_store.h>
 #include <meltdem/dem/time_step.h>
+
+#include <deal.II/base/mpi.h>
 
 #include <cstdio>
 #include <fstream>
@@ -36,8 +35,9 @@ table(std::ostream &out, const NormalForceModel model)
         store.add(0, Point<dim>(), 1e-3, m.density, 0);
         store.add(1, Point<dim>(), 1e-3, m.density, 0);
         const double dt = hertz_contact_time(store, properties, {}, 1.0) / 100;
-        const auto   impact = measure_binary_impact<dim>(properties, 1e-3, r1, 1.0, dt);
-        char         line[128];
+        const auto   impact =
+          measure_binary_impact<dim>(properties, 1e-3, r1, 1.0, dt);
+        char line[128];
         std::snprintf(line,
                       sizeof(line),
                       "%dD %-20s %-6s e = %.1f  e_measured/e = %.3f\n",
@@ -55,7 +55,8 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ofstream                            out("output");
-  for (const auto model : {NormalForceModel::hertz, NormalForceModel::hertz_non_attractive})
+  for (const auto model :
+       {NormalForceModel::hertz, NormalForceModel::hertz_non_attractive})
     {
       table<2>(out, model);
       table<3>(out, model);

@@ -1,10 +1,10 @@
 #ifndef meltdem_tests_dem_test_helpers_h
-#define meltdem_tests_dem_test_helpers_h
+#  define meltdem_tests_dem_test_helpers_h
 
-#include <meltdem/dem/contact_properties.h>
-#include <meltdem/dem/dem_solver.h>
+#  include <meltdem/dem/contact_properties.h>
+#  include <meltdem/dem/dem_solver.h>
 
-#include <vector>
+#  include <vector>
 
 namespace MeltDEM::Testing
 {
@@ -36,8 +36,9 @@ namespace MeltDEM::Testing
   }
 
   inline ContactModelData
-  model_data(const NormalForceModel       normal  = NormalForceModel::hertz,
-             const RollingResistanceModel rolling = RollingResistanceModel::none)
+  model_data(
+    const NormalForceModel       normal  = NormalForceModel::hertz,
+    const RollingResistanceModel rolling = RollingResistanceModel::none)
   {
     ContactModelData m;
     m.normal_force       = normal;

@@ -1,9 +1,8 @@
 // Conservation laws of the discrete system (doc/verification.md).
 #include <meltdem/dem/time_step.h>
 
-#include <catch2/catch.hpp>
-
 #include "dem_test_helpers.h"
+#include <catch2/catch.hpp>
 
 using namespace MeltDEM;
 using namespace MeltDEM::Testing;
@@ -15,13 +14,24 @@ namespace
   check_momentum_conservation()
   {
     // friction, rolling resistance and damping: only internal forces
-    const auto properties = single_material(
-      1e7, 0.3, 2500, pair_data(0.5, 0.5, 1e-3), model_data(NormalForceModel::hertz, RollingResistanceModel::viscous));
+    const auto properties =
+      single_material(1e7,
+                      0.3,
+                      2500,
+                      pair_data(0.5, 0.5, 1e-3),
+                      model_data(NormalForceModel::hertz,
+                                 RollingResistanceModel::viscous));
     DEMSolver<dim> solver(properties, DEMSolverSettings<dim>());
-    add_random_particles(solver.particles(), dim == 3 ? 300 : 150, 0.5e-3, 1e-3, dim == 3 ? 0.012 : 0.02, 0.5, 2500);
+    add_random_particles(solver.particles(),
+                         dim == 3 ? 300 : 150,
+                         0.5e-3,
+                         1e-3,
+                         dim == 3 ? 0.012 : 0.02,
+                         0.5,
+                         2500);
     const double dt = 0.1 * rayleigh_time_step(solver.particles(), properties);
     solver.initialize();
-    const auto   before = solver.statistics();
+    const auto   before   = solver.statistics();
     unsigned int contacts = 0;
     for (int step = 0; step < 3000; ++step)
       {
@@ -30,20 +40,25 @@ namespace
       }
     const auto after = solver.statistics();
     // scales: sum m |v| and sum (|x| m |v| + I |w|)
-    double p_scale = 0, l_scale = 0;
-    const auto &p  = solver.particles();
+    double      p_scale = 0, l_scale = 0;
+    const auto &p = solver.particles();
     for (unsigned int i = 0; i < p.n_owned(); ++i)
       {
         p_scale += p.mass(i) * p.velocity[i].norm();
-        l_scale += p.mass(i) * p.velocity[i].norm() * Tensor<1, dim>(p.position[i]).norm() +
+        l_scale += p.mass(i) * p.velocity[i].norm() *
+                     Tensor<1, dim>(p.position[i]).norm() +
                    p.moment_of_inertia(i) * p.angular_velocity[i].norm();
       }
     INFO(dim << "D: up to " << contacts << " contacts, kinetic energy "
-             << before.translational_kinetic_energy << " -> " << after.translational_kinetic_energy);
+             << before.translational_kinetic_energy << " -> "
+             << after.translational_kinetic_energy);
     REQUIRE(contacts > 20);
-    REQUIRE(after.translational_kinetic_energy < 0.95 * before.translational_kinetic_energy);
-    CHECK((after.linear_momentum - before.linear_momentum).norm() < 1e-13 * p_scale);
-    CHECK((after.angular_momentum - before.angular_momentum).norm() < 1e-13 * l_scale);
+    REQUIRE(after.translational_kinetic_energy <
+            0.95 * before.translational_kinetic_energy);
+    CHECK((after.linear_momentum - before.linear_momentum).norm() <
+          1e-13 * p_scale);
+    CHECK((after.angular_momentum - before.angular_momentum).norm() <
+          1e-13 * l_scale);
   }
 
   /// max_t |E(t) - E(0)| / E(0) of an elastic frictionless system.
@@ -51,15 +66,25 @@ namespace
   double
   energy_error(const double steps_per_contact)
   {
-    const auto properties = single_material(1e7, 0.3, 2500, pair_data(1.0, 0.0));
+    const auto properties =
+      single_material(1e7, 0.3, 2500, pair_data(1.0, 0.0));
     DEMSolver<dim> solver(properties, DEMSolverSettings<dim>());
-    add_random_particles(solver.particles(), 100, 0.5e-3, 1e-3, dim == 3 ? 0.008 : 0.015, 0.5, 2500, 3);
-    const double t_c = hertz_contact_time(solver.particles(), properties, solver.walls(), 1.0);
-    const double dt  = t_c / steps_per_contact;
+    add_random_particles(solver.particles(),
+                         100,
+                         0.5e-3,
+                         1e-3,
+                         dim == 3 ? 0.008 : 0.015,
+                         0.5,
+                         2500,
+                         3);
+    const double t_c =
+      hertz_contact_time(solver.particles(), properties, solver.walls(), 1.0);
+    const double dt = t_c / steps_per_contact;
     solver.initialize();
     const auto energy = [&]() {
       const auto s = solver.statistics();
-      return s.translational_kinetic_energy + s.rotational_kinetic_energy + s.elastic_energy;
+      return s.translational_kinetic_energy + s.rotational_kinetic_energy +
+             s.elastic_energy;
     };
     const double e0    = energy();
     double       error = 0;
@@ -98,9 +123,9 @@ TEST_CASE("The energy error of an elastic frictionless system decreases at "
       // pairwise orders scatter around 2; the order over the whole range is
       // the robust measure
       const double order12 = std::log2(e1 / e2), order23 = std::log2(e2 / e3);
-      const double order   = 0.5 * std::log2(e1 / e3);
-      INFO(dim << "D: errors " << e1 << " " << e2 << " " << e3 << ", orders " << order12 << " "
-               << order23 << ", overall " << order);
+      const double order = 0.5 * std::log2(e1 / e3);
+      INFO(dim << "D: errors " << e1 << " " << e2 << " " << e3 << ", orders "
+               << order12 << " " << order23 << ", overall " << order);
       CHECK(e1 < 1e-3);
       CHECK(order > 1.8);
       CHECK(order < 2.2);

@@ -3,9 +3,8 @@
 #include <meltdem/dem/binary_impact.h>
 #include <meltdem/dem/time_step.h>
 
-#include <catch2/catch.hpp>
-
 #include "dem_test_helpers.h"
+#include <catch2/catch.hpp>
 
 using namespace MeltDEM;
 using namespace MeltDEM::Testing;
@@ -27,9 +26,16 @@ namespace
       store.add(1, Point<dim>(), r1, properties.material(0).density, 0);
     std::vector<std::unique_ptr<Wall<dim>>> walls;
     if (r1 == 0)
-      walls.push_back(std::make_unique<PlaneWall<dim>>(Point<dim>(), Tensor<1, dim>(Point<dim>::unit_vector(0)), 0));
+      walls.push_back(std::make_unique<PlaneWall<dim>>(
+        Point<dim>(),
+        Tensor<1, dim>(Point<dim>::unit_vector(0)),
+        0));
     const double t_c = hertz_contact_time(store, properties, walls, v);
-    return measure_binary_impact<dim>(properties, r0, r1, v, t_c / steps_per_contact);
+    return measure_binary_impact<dim>(properties,
+                                      r0,
+                                      r1,
+                                      v,
+                                      t_c / steps_per_contact);
   }
 } // namespace
 
@@ -68,7 +74,7 @@ TEST_CASE("Elastic Hertz impact matches the analytic peak force, overlap and "
     const auto   wall_properties = single_material(E, nu, rho, pair_data(1.0));
     const double m               = 4. / 3. * M_PI * R * R * R * rho;
     const auto   ref             = hertz_impact(m, R, Y_e, v);
-    const auto   res             = run_impact<3>(wall_properties, R, 0, v, 1000);
+    const auto   res = run_impact<3>(wall_properties, R, 0, v, 1000);
     CHECK(relative_error(res.max_force, ref.max_force) < 0.005);
     CHECK(relative_error(res.max_overlap, ref.max_overlap) < 0.005);
     CHECK(relative_error(res.duration, ref.duration) < 0.005);
@@ -112,10 +118,15 @@ TEST_CASE("Measured restitution equals the input within 1% for both normal "
 
 
 
-TEST_CASE("Restitution does not depend on the impact speed", "[dem][restitution]")
+TEST_CASE("Restitution does not depend on the impact speed",
+          "[dem][restitution]")
 {
-  const auto properties = single_material(
-    1e7, 0.3, 2500, pair_data(0.5), model_data(NormalForceModel::hertz_non_attractive));
+  const auto properties =
+    single_material(1e7,
+                    0.3,
+                    2500,
+                    pair_data(0.5),
+                    model_data(NormalForceModel::hertz_non_attractive));
   for (const double v : {0.01, 1.0, 10.0})
     {
       const auto result = run_impact<3>(properties, 1e-3, 1e-3, v, 200);
@@ -132,14 +143,22 @@ TEST_CASE("Impact ODE: the non-attractive calibration is exact, the clipped "
 {
   for (const double e : {0.05, 0.3, 0.9, 0.99})
     {
-      const double c = normal_damping_for_restitution(e, NormalForceModel::hertz_non_attractive);
-      CHECK(std::abs(impact_restitution(c, NormalForceModel::hertz_non_attractive) - e) < 1e-6);
+      const double c =
+        normal_damping_for_restitution(e,
+                                       NormalForceModel::hertz_non_attractive);
+      CHECK(
+        std::abs(impact_restitution(c, NormalForceModel::hertz_non_attractive) -
+                 e) < 1e-6);
       // the same dashpot in the attractive model differs (too low e)
-      const double c_signed = normal_damping_for_restitution(e, NormalForceModel::hertz);
-      CHECK(std::abs(impact_restitution(c_signed, NormalForceModel::hertz) - e) < 1e-4);
+      const double c_signed =
+        normal_damping_for_restitution(e, NormalForceModel::hertz);
+      CHECK(std::abs(impact_restitution(c_signed, NormalForceModel::hertz) -
+                     e) < 1e-4);
     }
   // Clipping the Tsuji dashpot without recalibration gives e too high
   // (contact_model.md: input 0.1 measures 0.25).
-  const double c01 = normal_damping_for_restitution(0.1, NormalForceModel::hertz);
-  CHECK(impact_restitution(c01, NormalForceModel::hertz_non_attractive) == Approx(0.25).epsilon(0.02));
+  const double c01 =
+    normal_damping_for_restitution(0.1, NormalForceModel::hertz);
+  CHECK(impact_restitution(c01, NormalForceModel::hertz_non_attractive) ==
+        Approx(0.25).epsilon(0.02));
 }

@@ -2,9 +2,8 @@
 // mechanics (contact_model.md, doc/verification.md).
 #include <meltdem/dem/time_step.h>
 
-#include <catch2/catch.hpp>
-
 #include "dem_test_helpers.h"
+#include <catch2/catch.hpp>
 
 using namespace MeltDEM;
 using namespace MeltDEM::Testing;
@@ -29,17 +28,23 @@ namespace
   ObliqueResult
   oblique_impact(const double theta, const double e, const double mu)
   {
-    const auto properties = single_material(
-      E_stiff, nu, rho, pair_data(e, mu), model_data(NormalForceModel::hertz_non_attractive));
-    DEMSolver<3>   solver(properties, DEMSolverSettings<3>());
-    const double   v = 1.0;
-    Tensor<1, 3>   velocity;
+    const auto properties =
+      single_material(E_stiff,
+                      nu,
+                      rho,
+                      pair_data(e, mu),
+                      model_data(NormalForceModel::hertz_non_attractive));
+    DEMSolver<3> solver(properties, DEMSolverSettings<3>());
+    const double v = 1.0;
+    Tensor<1, 3> velocity;
     velocity[0] = v * std::sin(theta);
     velocity[2] = -v * std::cos(theta);
     solver.particles().add(0, Point<3>(0, 0, R * 1.0001), R, rho, 0, velocity);
-    solver.add_wall(std::make_unique<PlaneWall<3>>(Point<3>(), Tensor<1, 3>({0, 0, 1}), 0));
-    const double t_c = hertz_contact_time(solver.particles(), properties, solver.walls(), v);
-    const double dt  = t_c / 400;
+    solver.add_wall(
+      std::make_unique<PlaneWall<3>>(Point<3>(), Tensor<1, 3>({0, 0, 1}), 0));
+    const double t_c =
+      hertz_contact_time(solver.particles(), properties, solver.walls(), v);
+    const double dt = t_c / 400;
     solver.initialize();
     bool touched = false;
     for (int step = 0; step < 100000; ++step)
@@ -52,7 +57,7 @@ namespace
           break;
       }
     REQUIRE(touched);
-    const auto & p = solver.particles();
+    const auto  &p = solver.particles();
     const double m = p.mass(0), I = p.moment_of_inertia(0);
     // rolling in +x on the floor means omega_y > 0
     const double spin = p.angular_velocity[0][1];
@@ -71,14 +76,22 @@ namespace
     DEMSolverSettings<3> settings;
     settings.gravity[2] = -g;
     DEMSolver<3> solver(properties, settings);
-    const double m       = 4. / 3. * M_PI * R * R * R * rho;
-    const double Y_e     = properties(0, 0).youngs_modulus;
-    const double overlap = std::pow(m * g / (4. / 3. * Y_e * std::sqrt(R)), 2. / 3.);
-    const double lever   = R - 0.5 * overlap;
+    const double m   = 4. / 3. * M_PI * R * R * R * rho;
+    const double Y_e = properties(0, 0).youngs_modulus;
+    const double overlap =
+      std::pow(m * g / (4. / 3. * Y_e * std::sqrt(R)), 2. / 3.);
+    const double     lever = R - 0.5 * overlap;
     AngularVector<3> omega;
     omega[1] = v0 / lever;
-    solver.particles().add(0, Point<3>(0, 0, R - overlap), R, rho, 0, Tensor<1, 3>({v0, 0, 0}), omega);
-    solver.add_wall(std::make_unique<PlaneWall<3>>(Point<3>(), Tensor<1, 3>({0, 0, 1}), 0));
+    solver.particles().add(0,
+                           Point<3>(0, 0, R - overlap),
+                           R,
+                           rho,
+                           0,
+                           Tensor<1, 3>({v0, 0, 0}),
+                           omega);
+    solver.add_wall(
+      std::make_unique<PlaneWall<3>>(Point<3>(), Tensor<1, 3>({0, 0, 1}), 0));
     return solver;
   }
 } // namespace
@@ -95,11 +108,12 @@ TEST_CASE("Oblique impact above the sliding threshold: rebound velocity and "
       {
         const double mu = 0.1, theta = theta_deg * M_PI / 180;
         REQUIRE(std::tan(theta) > 3.5 * mu * (1 + e));
-        const auto   r        = oblique_impact(theta, e, mu);
-        const double ratio    = 1 - mu * (1 + e) / std::tan(theta);
-        const double spin     = 2.5 * mu * (1 + e) * std::cos(theta) / R;
-        INFO("e = " << e << ", theta = " << theta_deg << ": v_t'/v_t = " << r.tangential_ratio
-                    << " (rigid body " << ratio << "), spin " << r.spin << " (" << spin << ")");
+        const auto   r     = oblique_impact(theta, e, mu);
+        const double ratio = 1 - mu * (1 + e) / std::tan(theta);
+        const double spin  = 2.5 * mu * (1 + e) * std::cos(theta) / R;
+        INFO("e = " << e << ", theta = " << theta_deg
+                    << ": v_t'/v_t = " << r.tangential_ratio << " (rigid body "
+                    << ratio << "), spin " << r.spin << " (" << spin << ")");
         CHECK(relative_error(r.tangential_ratio, ratio) < 0.01);
         CHECK(relative_error(r.spin, spin) < 0.01);
         CHECK(r.angular_impulse_balance < 0.005);
@@ -141,9 +155,10 @@ TEST_CASE("A rolling sphere keeps zero slip and constant speed without "
   const double dt = 0.1 * rayleigh_time_step(solver.particles(), properties);
   for (int step = 0; step < 20000; ++step)
     solver.step(dt);
-  const auto & p       = solver.particles();
+  const auto  &p       = solver.particles();
   const double overlap = R - p.position[0][2];
-  const double slip    = p.velocity[0][0] - p.angular_velocity[0][1] * (R - 0.5 * overlap);
+  const double slip =
+    p.velocity[0][0] - p.angular_velocity[0][1] * (R - 0.5 * overlap);
   CHECK(std::abs(slip) < 1e-9);
   CHECK(relative_error(p.velocity[0][0], 0.1) < 1e-6);
 }
@@ -156,36 +171,46 @@ TEST_CASE("Rolling resistance decelerates a rolling sphere as the model says",
   const double v0 = 0.05;
   SECTION("viscous: omega decays at the rate 5 mu_r g / (7 R)")
   {
-    const double mu_r       = 2e-3; // [s]
-    const auto   properties = single_material(
-      E, nu, rho, pair_data(0.5, 0.5, mu_r), model_data(NormalForceModel::hertz, RollingResistanceModel::viscous));
+    const double mu_r = 2e-3; // [s]
+    const auto   properties =
+      single_material(E,
+                      nu,
+                      rho,
+                      pair_data(0.5, 0.5, mu_r),
+                      model_data(NormalForceModel::hertz,
+                                 RollingResistanceModel::viscous));
     auto solver = rolling_sphere(properties, v0);
     solver.initialize();
     const double dt = 0.1 * rayleigh_time_step(solver.particles(), properties);
     const double T  = 0.05;
     while (solver.time() < T)
       solver.step(dt);
-    const double expected = v0 * std::exp(-5 * mu_r * g / (7 * R) * solver.time());
-    INFO("v(T) = " << solver.particles().velocity[0][0] << ", expected " << expected);
+    const double expected =
+      v0 * std::exp(-5 * mu_r * g / (7 * R) * solver.time());
+    INFO("v(T) = " << solver.particles().velocity[0][0] << ", expected "
+                   << expected);
     CHECK(relative_error(solver.particles().velocity[0][0], expected) < 0.01);
   }
   SECTION("constant torque: v decreases at 5/7 mu_r g and the sphere stops")
   {
-    const double mu_r       = 0.05;
-    const auto   properties = single_material(E,
-                                            nu,
-                                            rho,
-                                            pair_data(0.5, 0.5, mu_r),
-                                            model_data(NormalForceModel::hertz, RollingResistanceModel::constant_torque));
-    auto         solver     = rolling_sphere(properties, v0);
+    const double mu_r = 0.05;
+    const auto   properties =
+      single_material(E,
+                      nu,
+                      rho,
+                      pair_data(0.5, 0.5, mu_r),
+                      model_data(NormalForceModel::hertz,
+                                 RollingResistanceModel::constant_torque));
+    auto solver = rolling_sphere(properties, v0);
     solver.initialize();
-    const double dt     = 0.1 * rayleigh_time_step(solver.particles(), properties);
-    const double a      = 5. / 7. * mu_r * g;
+    const double dt = 0.1 * rayleigh_time_step(solver.particles(), properties);
+    const double a  = 5. / 7. * mu_r * g;
     const double t_stop = v0 / a;
     while (solver.time() < 0.5 * t_stop)
       solver.step(dt);
     const double expected = v0 - a * solver.time();
-    INFO("v(t_stop/2) = " << solver.particles().velocity[0][0] << ", expected " << expected);
+    INFO("v(t_stop/2) = " << solver.particles().velocity[0][0] << ", expected "
+                          << expected);
     CHECK(relative_error(solver.particles().velocity[0][0], expected) < 0.01);
     while (solver.time() < 1.5 * t_stop)
       solver.step(dt);
@@ -197,7 +222,8 @@ TEST_CASE("Rolling resistance decelerates a rolling sphere as the model says",
 
 
 
-TEST_CASE("A sphere on an incline rolls or slides as friction decides", "[dem][incline]")
+TEST_CASE("A sphere on an incline rolls or slides as friction decides",
+          "[dem][incline]")
 {
   const double alpha = 30 * M_PI / 180;
   for (const double mu : {0.5, 0.1})
@@ -209,28 +235,34 @@ TEST_CASE("A sphere on an incline rolls or slides as friction decides", "[dem][i
       // plane through the origin tilted about y; downslope direction s
       const Tensor<1, 3> n({-std::sin(alpha), 0, std::cos(alpha)});
       const Tensor<1, 3> s({std::cos(alpha), 0, std::sin(alpha)});
-      const double       m       = 4. / 3. * M_PI * R * R * R * rho;
-      const double       overlap = std::pow(m * g * std::cos(alpha) /
-                                        (4. / 3. * properties(0, 0).youngs_modulus * std::sqrt(R)),
-                                      2. / 3.);
+      const double       m = 4. / 3. * M_PI * R * R * R * rho;
+      const double       overlap =
+        std::pow(m * g * std::cos(alpha) /
+                   (4. / 3. * properties(0, 0).youngs_modulus * std::sqrt(R)),
+                 2. / 3.);
       solver.particles().add(0, Point<3>((R - overlap) * n), R, rho, 0);
       solver.add_wall(std::make_unique<PlaneWall<3>>(Point<3>(), n, 0));
       solver.initialize();
-      const double dt = 0.1 * rayleigh_time_step(solver.particles(), properties);
-      const auto   downslope_speed = [&]() { return -(solver.particles().velocity[0] * s); };
+      const double dt =
+        0.1 * rayleigh_time_step(solver.particles(), properties);
+      const auto downslope_speed = [&]() {
+        return -(solver.particles().velocity[0] * s);
+      };
       while (solver.time() < 0.01)
         solver.step(dt);
       const double t1 = solver.time(), v1 = downslope_speed();
       while (solver.time() < 0.03)
         solver.step(dt);
-      const double a = (downslope_speed() - v1) / (solver.time() - t1);
-      const bool   rolls = std::tan(alpha) <= 3.5 * mu;
-      const double expected =
-        rolls ? 5. / 7. * g * std::sin(alpha) : g * (std::sin(alpha) - mu * std::cos(alpha));
-      INFO("mu = " << mu << (rolls ? " (rolls)" : " (slides)") << ": a = " << a << ", expected " << expected);
+      const double a        = (downslope_speed() - v1) / (solver.time() - t1);
+      const bool   rolls    = std::tan(alpha) <= 3.5 * mu;
+      const double expected = rolls ?
+                                5. / 7. * g * std::sin(alpha) :
+                                g * (std::sin(alpha) - mu * std::cos(alpha));
+      INFO("mu = " << mu << (rolls ? " (rolls)" : " (slides)") << ": a = " << a
+                   << ", expected " << expected);
       CHECK(relative_error(a, expected) < 0.01);
       // rolling: no slip; sliding: slip grows
-      const auto & p    = solver.particles();
+      const auto &p = solver.particles();
       // rolling down the slope turns the sphere about -y
       const double spin = -p.angular_velocity[0][1];
       const double slip = downslope_speed() - spin * R;

@@ -14,7 +14,7 @@ namespace MeltDEM
    * it cannot be written.
    */
   void
-  write_file_atomically(const std::string &                        path,
+  write_file_atomically(const std::string                         &path,
                         const std::function<void(std::ostream &)> &writer,
                         const bool binary = false);
 

@@ -1,9 +1,9 @@
 #ifndef meltdem_core_parameter_file_h
 #define meltdem_core_parameter_file_h
 
-#include <deal.II/base/parameter_handler.h>
-
 #include <meltdem/core/tensor_utilities.h>
+
+#include <deal.II/base/parameter_handler.h>
 
 #include <string>
 #include <vector>
@@ -19,9 +19,17 @@ namespace MeltDEM
    * materials and walls).
    */
   void
-  parse_parameter_file(ParameterHandler & prm,
+  parse_parameter_file(ParameterHandler  &prm,
                        const std::string &filename,
                        const bool         skip_undefined = false);
+
+  /**
+   * Print every parameter of @p prm as a valid parameter file: for each
+   * entry its documentation, its allowed values (the pattern) and its value,
+   * with the default beside it where they differ.
+   */
+  void
+  print_documented_parameters(const ParameterHandler &prm, std::ostream &out);
 
   /// Pattern of a vector parameter: a comma separated list of 1 to 3 numbers.
   Patterns::List
@@ -51,7 +59,8 @@ namespace MeltDEM
   /// of @p parameter_file (input files named in a parameter file are found
   /// beside it, wherever the run starts).
   std::string
-  resolve_input_path(const std::string &path, const std::string &parameter_file);
+  resolve_input_path(const std::string &path,
+                     const std::string &parameter_file);
 
   /// Split a comma separated list into trimmed entries (empty list for an
   /// empty or blank string).

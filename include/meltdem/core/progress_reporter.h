@@ -36,7 +36,7 @@ namespace MeltDEM
     void
     print(const unsigned long step, const double time);
 
-    std::ostream &                        out;
+    std::ostream                         &out;
     const double                          start_time;
     const double                          end_time;
     const double                          interval;

@@ -36,7 +36,9 @@ namespace MeltDEM
         if (timer)
           {
             auto &s = timer->sections[index];
-            s.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            s.seconds += std::chrono::duration<double>(
+                           std::chrono::steady_clock::now() - start)
+                           .count();
             ++s.calls;
           }
       }
@@ -45,7 +47,7 @@ namespace MeltDEM
       operator=(const Scope &) = delete;
 
     private:
-      SectionTimer *                        timer;
+      SectionTimer                         *timer;
       std::size_t                           index = 0;
       std::chrono::steady_clock::time_point start;
     };
@@ -67,7 +69,7 @@ namespace MeltDEM
   private:
     struct Section
     {
-      const char *  name;
+      const char   *name;
       unsigned long calls   = 0;
       double        seconds = 0;
     };
@@ -76,7 +78,8 @@ namespace MeltDEM
     section_index(const char *name)
     {
       for (std::size_t i = 0; i < sections.size(); ++i)
-        if (sections[i].name == name || std::strcmp(sections[i].name, name) == 0)
+        if (sections[i].name == name ||
+            std::strcmp(sections[i].name, name) == 0)
           return i;
       sections.push_back({name});
       return sections.size() - 1;

@@ -22,9 +22,10 @@ namespace MeltDEM::DEM
   /// The same for particle-wall contacts: (particle id, wall index), sorted.
   template <int dim>
   std::vector<std::pair<ParticleId, unsigned int>>
-  brute_force_wall_contacts(const ParticleStore<dim> &                     particles,
-                            const std::vector<std::unique_ptr<Wall<dim>>> &walls,
-                            const double                                   gap = 0);
+  brute_force_wall_contacts(
+    const ParticleStore<dim>                      &particles,
+    const std::vector<std::unique_ptr<Wall<dim>>> &walls,
+    const double                                   gap = 0);
 } // namespace MeltDEM::DEM
 
 #endif

@@ -74,10 +74,10 @@ namespace MeltDEM::DEM
      * (if given, size n_owned()) are removed from the store.
      */
     void
-    build(ParticleStore<dim> &                            particles,
+    build(ParticleStore<dim>                            &particles,
           const std::vector<std::unique_ptr<Wall<dim>>> &walls,
-          const std::vector<bool> *                      lost        = nullptr,
-          const GhostMaker &                             make_ghosts = {},
+          const std::vector<bool>                       *lost        = nullptr,
+          const GhostMaker                              &make_ghosts = {},
           const bool                                     sort        = true);
 
     /// Largest distance between two particle centres that can interact:

@@ -95,15 +95,15 @@ namespace MeltDEM::DEM
    *   omega_c = omega_r - (omega_r . n) n; on i +M_r, on j -M_r.
    * - cohesion: cohesion_force() along +n.
    */
-  template <int dim,
+  template <int                    dim,
             bool                   with_tangential,
             RollingResistanceModel rolling,
             bool                   with_cohesion>
   inline ContactLoad<dim>
   contact_load(const ContactKinematics<dim> &c,
-               const PairCoefficients &      p,
+               const PairCoefficients       &p,
                const double                  dt,
-               Tensor<1, dim> *              spring)
+               Tensor<1, dim>               *spring)
   {
     ContactLoad<dim>      load;
     const Tensor<1, dim> &n = c.normal;
@@ -119,8 +119,9 @@ namespace MeltDEM::DEM
     const double root_rd  = std::sqrt(c.effective_radius * c.overlap);
     const double k_n      = (4. / 3.) * p.youngs_modulus * root_rd;
     const double v_normal = c.relative_velocity * n;
-    double       f_n      = k_n * c.overlap +
-                 p.normal_damping * std::sqrt(k_n * c.effective_mass) * v_normal;
+    double       f_n      = k_n * c.overlap + p.normal_damping *
+                                     std::sqrt(k_n * c.effective_mass) *
+                                     v_normal;
     if (p.non_attractive && f_n < 0)
       f_n = 0;
     const double f_repulsive = std::max(f_n, 0.);
@@ -134,8 +135,8 @@ namespace MeltDEM::DEM
       {
         if (p.sliding_friction > 0)
           {
-            Tensor<1, dim> s            = *spring;
-            const double   s_normal     = s * n;
+            Tensor<1, dim> s        = *spring;
+            const double   s_normal = s * n;
             if (s_normal != 0)
               {
                 const double length2 = s.norm_square();
@@ -147,13 +148,13 @@ namespace MeltDEM::DEM
             const Tensor<1, dim> &u_mid = c.relative_velocity_midstep;
             s += dt * (u_mid - (u_mid * n) * n);
 
-            const double         k_t = 8. * p.shear_modulus * root_rd;
-            const double         eta_t =
+            const double k_t = 8. * p.shear_modulus * root_rd;
+            const double eta_t =
               p.tangential_damping * std::sqrt(k_t * c.effective_mass);
-            const Tensor<1, dim> v_t = c.relative_velocity - v_normal * n;
-            Tensor<1, dim>       f_t = -k_t * s - eta_t * v_t;
-            const double         limit  = p.sliding_friction * f_repulsive;
-            const double         f_t2   = f_t.norm_square();
+            const Tensor<1, dim> v_t   = c.relative_velocity - v_normal * n;
+            Tensor<1, dim>       f_t   = -k_t * s - eta_t * v_t;
+            const double         limit = p.sliding_friction * f_repulsive;
+            const double         f_t2  = f_t.norm_square();
             if (f_t2 > limit * limit)
               {
                 // Sliding: scale the force to the Coulomb limit and store
@@ -178,7 +179,8 @@ namespace MeltDEM::DEM
       {
         const AngularVector<dim> w_c =
           tangential_part<dim>(c.relative_angular_velocity, n);
-        const double scale = p.rolling_friction * f_repulsive * c.effective_radius;
+        const double scale =
+          p.rolling_friction * f_repulsive * c.effective_radius;
         AngularVector<dim> m_r;
         if constexpr (rolling == RollingResistanceModel::viscous)
           m_r = -scale * w_c;
@@ -208,7 +210,7 @@ namespace MeltDEM::DEM
   contact_elastic_energy(const double            overlap,
                          const double            effective_radius,
                          const PairCoefficients &p,
-                         const Tensor<1, dim> &  spring)
+                         const Tensor<1, dim>   &spring)
   {
     if (overlap <= 0)
       return 0;

@@ -23,7 +23,8 @@ namespace MeltDEM::DEM
     /// sqrt(k_t m_e), tangential_damping = -2 sqrt(5/6) ln e / sqrt(ln^2 e +
     /// pi^2) (Golshan et al. 2022)
     double tangential_damping = 0;
-    /// Clip the total normal force at zero (NormalForceModel::hertz_non_attractive)
+    /// Clip the total normal force at zero
+    /// (NormalForceModel::hertz_non_attractive)
     bool   non_attractive   = false;
     double restitution      = 1;
     double sliding_friction = 0;
@@ -48,14 +49,16 @@ namespace MeltDEM::DEM
     ContactProperties() = default;
 
     /**
-     * @param pairs  pair data indexed [i][j], symmetric, i, j < materials.size()
+     * @param pairs  pair data indexed [i][j], symmetric, i, j <
+     * materials.size()
      */
-    ContactProperties(const std::vector<MaterialData> &                  materials,
+    ContactProperties(const std::vector<MaterialData> &materials,
                       const std::vector<std::vector<MaterialPairData>> &pairs,
-                      const ContactModelData &                          model);
+                      const ContactModelData                           &model);
 
     const PairCoefficients &
-    operator()(const unsigned int material_i, const unsigned int material_j) const
+    operator()(const unsigned int material_i,
+               const unsigned int material_j) const
     {
       return table[material_i * n_materials + material_j];
     }

@@ -1,13 +1,13 @@
 #ifndef meltdem_dem_dem_scene_h
 #define meltdem_dem_dem_scene_h
 
-#include <deal.II/base/parameter_handler.h>
-
 #include <meltdem/dem/dem_solver.h>
 #include <meltdem/dem/material.h>
 #include <meltdem/dem/particle_insertion.h>
 #include <meltdem/dem/time_step.h>
 #include <meltdem/dem/wall.h>
+
+#include <deal.II/base/parameter_handler.h>
 
 #include <ostream>
 #include <string>
@@ -18,14 +18,14 @@ namespace MeltDEM::DEM
   /// Output of a DEM run, subsection "Output".
   struct DEMOutputData
   {
-    std::string directory            = "output";
-    std::string base_name            = "particles";
-    double      particle_interval    = 0;  ///< VTU frames every [s]; 0: none
-    double      statistics_interval  = 0;  ///< statistics.csv rows every [s]; 0: none
-    std::string history_ids          = ""; ///< ids followed in history.csv
-    double      history_interval     = 0;  ///< history.csv rows every [s]
-    double      progress_interval    = 5;  ///< progress line every [s] of wall time
-    bool        timer_summary        = true;
+    std::string directory         = "output";
+    std::string base_name         = "particles";
+    double      particle_interval = 0; ///< VTU frames every [s]; 0: none
+    double statistics_interval = 0;  ///< statistics.csv rows every [s]; 0: none
+    std::string history_ids    = ""; ///< ids followed in history.csv
+    double      history_interval  = 0; ///< history.csv rows every [s]
+    double      progress_interval = 5; ///< progress line every [s] of wall time
+    bool        timer_summary     = true;
 
     void
     add_parameters(ParameterHandler &prm);
@@ -55,7 +55,9 @@ namespace MeltDEM::DEM
     /// walls (the counts are read in a first pass, see
     /// Core::read_scene_parameters()).
     void
-    add_parameters(ParameterHandler &prm, const unsigned int n_materials, const unsigned int n_walls);
+    add_parameters(ParameterHandler  &prm,
+                   const unsigned int n_materials,
+                   const unsigned int n_walls);
   };
 
   /**
@@ -87,7 +89,7 @@ namespace MeltDEM::DEM
 
   private:
     const DEMSceneData              data;
-    std::ostream &                  log;
+    std::ostream                   &log;
     std::unique_ptr<DEMSolver<dim>> dem;
     TimeStepChoice                  dt_choice;
     std::vector<ParticleId>         history_ids;

@@ -38,13 +38,13 @@ namespace MeltDEM::DEM
     double             translational_kinetic_energy = 0; ///< sum 1/2 m v^2 [J]
     double             rotational_kinetic_energy    = 0; ///< sum 1/2 I w^2 [J]
     double             gravitational_energy         = 0; ///< -sum m g.x [J]
-    double             elastic_energy               = 0; ///< Hertz + springs [J]
-    Tensor<1, dim>     linear_momentum;                  ///< sum m v
-    AngularVector<dim> angular_momentum; ///< sum x x m v + I w, about 0
-    unsigned int       n_particles        = 0;
-    unsigned int       n_pair_contacts    = 0;
-    unsigned int       n_wall_contacts    = 0;
-    double             max_overlap_ratio  = 0; ///< max delta / min(R_i, R_j)
+    double             elastic_energy = 0; ///< Hertz + springs [J]
+    Tensor<1, dim>     linear_momentum;    ///< sum m v
+    AngularVector<dim> angular_momentum;   ///< sum x x m v + I w, about 0
+    unsigned int       n_particles       = 0;
+    unsigned int       n_pair_contacts   = 0;
+    unsigned int       n_wall_contacts   = 0;
+    double             max_overlap_ratio = 0; ///< max delta / min(R_i, R_j)
   };
 
   /**
@@ -64,9 +64,9 @@ namespace MeltDEM::DEM
   class DEMSolver
   {
   public:
-    DEMSolver(const ContactProperties &       properties,
-              const DEMSolverSettings<dim> &  settings,
-              const double                    disk_thickness = 0);
+    DEMSolver(const ContactProperties      &properties,
+              const DEMSolverSettings<dim> &settings,
+              const double                  disk_thickness = 0);
 
     ParticleStore<dim> &
     particles()
@@ -179,7 +179,7 @@ namespace MeltDEM::DEM
     std::vector<ParticleLoadSource<dim> *>  load_sources;
     std::vector<ParticleLoad<dim>>          external_loads;
     std::vector<Tensor<1, dim>>             wall_force;
-    SectionTimer *                          timer = nullptr;
+    SectionTimer                           *timer = nullptr;
 
     double        current_time   = 0;
     unsigned long steps          = 0;
@@ -188,9 +188,9 @@ namespace MeltDEM::DEM
     bool          tangential     = false;
 
     // from the last force evaluation
-    unsigned int n_pair_contacts   = 0;
-    unsigned int n_wall_contacts   = 0;
-    double       max_overlap_ratio = 0;
+    unsigned int n_pair_contacts      = 0;
+    unsigned int n_wall_contacts      = 0;
+    double       max_overlap_ratio    = 0;
     ParticleId   max_overlap_particle = 0;
   };
 } // namespace MeltDEM::DEM

@@ -1,9 +1,9 @@
 #ifndef meltdem_dem_material_h
 #define meltdem_dem_material_h
 
-#include <deal.II/base/parameter_handler.h>
-
 #include <meltdem/core/exceptions.h>
+
+#include <deal.II/base/parameter_handler.h>
 
 #include <string>
 

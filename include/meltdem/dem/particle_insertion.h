@@ -1,10 +1,10 @@
 #ifndef meltdem_dem_particle_insertion_h
 #define meltdem_dem_particle_insertion_h
 
-#include <deal.II/base/parameter_handler.h>
-
 #include <meltdem/dem/contact_properties.h>
 #include <meltdem/dem/wall.h>
+
+#include <deal.II/base/parameter_handler.h>
 
 #include <memory>
 #include <string>
@@ -55,12 +55,14 @@ namespace MeltDEM::DEM
    */
   template <int dim>
   std::vector<ParticleSpec<dim>>
-  read_particles_csv(const std::string &filename, const ContactProperties &properties);
+  read_particles_csv(const std::string       &filename,
+                     const ContactProperties &properties);
 
   /// Particles on a square/cubic lattice filling the box [lower, upper].
   template <int dim>
   std::vector<ParticleSpec<dim>>
-  lattice_particles(const InsertionData &data, const ContactProperties &properties);
+  lattice_particles(const InsertionData     &data,
+                    const ContactProperties &properties);
 
   /**
    * Refuse (InputError) particles whose centre is outside the domain, that
@@ -69,11 +71,11 @@ namespace MeltDEM::DEM
    */
   template <int dim>
   void
-  check_insertion(const std::vector<ParticleSpec<dim>> &          particles,
+  check_insertion(const std::vector<ParticleSpec<dim>>          &particles,
                   const std::vector<std::unique_ptr<Wall<dim>>> &walls,
-                  const Point<dim> &                             domain_lower,
-                  const Point<dim> &                             domain_upper,
-                  const double                                   overlap_tolerance);
+                  const Point<dim>                              &domain_lower,
+                  const Point<dim>                              &domain_upper,
+                  const double overlap_tolerance);
 } // namespace MeltDEM::DEM
 
 #endif

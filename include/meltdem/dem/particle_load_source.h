@@ -33,7 +33,7 @@ namespace MeltDEM::DEM
      * change when the store is sorted).
      */
     virtual void
-    add_loads(const ParticleStore<dim> &      particles,
+    add_loads(const ParticleStore<dim>       &particles,
               const double                    time,
               std::vector<ParticleLoad<dim>> &loads) = 0;
   };

@@ -33,13 +33,13 @@ namespace MeltDEM::DEM
 
     /// Add an owned particle. Only allowed while there are no ghosts.
     unsigned int
-    add(const ParticleId    id,
-        const Point<dim> &  position,
-        const double        radius,
-        const double        density,
-        const unsigned int  material,
-        const Vector &      velocity         = Vector(),
-        const Axial &       angular_velocity = Axial());
+    add(const ParticleId   id,
+        const Point<dim>  &position,
+        const double       radius,
+        const double       density,
+        const unsigned int material,
+        const Vector      &velocity         = Vector(),
+        const Axial       &angular_velocity = Axial());
 
     /// Append a ghost: a copy of owned particle @p source with its position
     /// shifted by @p shift (periodic image). Returns its index.
@@ -125,7 +125,8 @@ namespace MeltDEM::DEM
 
     template <typename T>
     static void
-    apply_permutation(std::vector<T> &data, const std::vector<unsigned int> &new_to_old);
+    apply_permutation(std::vector<T>                  &data,
+                      const std::vector<unsigned int> &new_to_old);
   };
 } // namespace MeltDEM::DEM
 

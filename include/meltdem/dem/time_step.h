@@ -19,7 +19,7 @@ namespace MeltDEM::DEM
   template <int dim>
   double
   rayleigh_time_step(const ParticleStore<dim> &particles,
-                     const ContactProperties & properties);
+                     const ContactProperties  &properties);
 
   /**
    * Hertz contact duration t_c = 2.868 (m_e^2 / (R_e Y_e^2 v))^{1/5} [s] at
@@ -29,17 +29,17 @@ namespace MeltDEM::DEM
    */
   template <int dim>
   double
-  hertz_contact_time(const ParticleStore<dim> &                     particles,
-                     const ContactProperties &                      properties,
+  hertz_contact_time(const ParticleStore<dim>                      &particles,
+                     const ContactProperties                       &properties,
                      const std::vector<std::unique_ptr<Wall<dim>>> &walls,
                      const double                                   speed);
 
   /// Analytic elastic Hertz impact (contact_model.md).
   struct HertzImpact
   {
-    double max_overlap;   ///< (15 m_e v^2 / (16 Y_e sqrt(R_e)))^{2/5} [m]
-    double max_force;     ///< 4/3 Y_e sqrt(R_e) delta_max^{3/2} [N]
-    double duration;      ///< 2.94326 delta_max / v [s]
+    double max_overlap; ///< (15 m_e v^2 / (16 Y_e sqrt(R_e)))^{2/5} [m]
+    double max_force;   ///< 4/3 Y_e sqrt(R_e) delta_max^{3/2} [N]
+    double duration;    ///< 2.94326 delta_max / v [s]
   };
 
   HertzImpact
@@ -77,12 +77,13 @@ namespace MeltDEM::DEM
   {
     double time_step;
     double rayleigh_time_step;
-    double contact_time;   ///< t_c at expected_speed (inf if 0)
+    double contact_time; ///< t_c at expected_speed (inf if 0)
     double expected_speed;
     /// dt_stable = min(dt_R, t_c / 3): above it the explicit contact
     /// integration is unstable or meaningless.
     double stable_limit;
-    std::string report() const;
+    std::string
+    report() const;
   };
 
   /**
@@ -92,11 +93,11 @@ namespace MeltDEM::DEM
    */
   template <int dim>
   TimeStepChoice
-  choose_time_step(const TimeStepData &                           data,
-                   const ParticleStore<dim> &                     particles,
-                   const ContactProperties &                      properties,
+  choose_time_step(const TimeStepData                            &data,
+                   const ParticleStore<dim>                      &particles,
+                   const ContactProperties                       &properties,
                    const std::vector<std::unique_ptr<Wall<dim>>> &walls,
-                   const double                                   expected_speed);
+                   const double expected_speed);
 } // namespace MeltDEM::DEM
 
 #endif

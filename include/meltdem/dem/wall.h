@@ -1,10 +1,10 @@
 #ifndef meltdem_dem_wall_h
 #define meltdem_dem_wall_h
 
+#include <meltdem/core/tensor_utilities.h>
+
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/parameter_handler.h>
-
-#include <meltdem/core/tensor_utilities.h>
 
 #include <limits>
 #include <memory>
@@ -131,7 +131,8 @@ namespace MeltDEM::DEM
     /// Hook for walls whose shape itself depends on time.
     virtual void
     update_shape(const double /*t*/)
-    {}
+    {
+    }
 
   private:
     unsigned int    material_id;
@@ -149,16 +150,17 @@ namespace MeltDEM::DEM
   class PlaneWall : public Wall<dim>
   {
   public:
-    PlaneWall(const Point<dim> &    point,
-              const Tensor<1, dim> &normal,
-              const unsigned int    material,
+    PlaneWall(const Point<dim>      &point,
+              const Tensor<1, dim>  &normal,
+              const unsigned int     material,
               const WallMotion<dim> &motion = {});
     std::string
     description() const override;
 
   protected:
     double
-    reference_distance(const Point<dim> &x, Tensor<1, dim> &normal) const override;
+    reference_distance(const Point<dim> &x,
+                       Tensor<1, dim>   &normal) const override;
 
   private:
     Point<dim>     point;
@@ -177,8 +179,8 @@ namespace MeltDEM::DEM
   class BoxWall : public Wall<dim>
   {
   public:
-    BoxWall(const Point<dim> &     lower,
-            const Point<dim> &     upper,
+    BoxWall(const Point<dim>      &lower,
+            const Point<dim>      &upper,
             const WallSide         side,
             const unsigned int     material,
             const WallMotion<dim> &motion = {});
@@ -187,7 +189,8 @@ namespace MeltDEM::DEM
 
   protected:
     double
-    reference_distance(const Point<dim> &x, Tensor<1, dim> &normal) const override;
+    reference_distance(const Point<dim> &x,
+                       Tensor<1, dim>   &normal) const override;
 
   private:
     Point<dim>     center;
@@ -200,8 +203,8 @@ namespace MeltDEM::DEM
   class CylinderWall : public Wall<dim>
   {
   public:
-    CylinderWall(const Point<dim> &     point_on_axis,
-                 const Tensor<1, dim> & axis,
+    CylinderWall(const Point<dim>      &point_on_axis,
+                 const Tensor<1, dim>  &axis,
                  const double           radius,
                  const WallSide         side,
                  const unsigned int     material,
@@ -211,7 +214,8 @@ namespace MeltDEM::DEM
 
   protected:
     double
-    reference_distance(const Point<dim> &x, Tensor<1, dim> &normal) const override;
+    reference_distance(const Point<dim> &x,
+                       Tensor<1, dim>   &normal) const override;
 
   private:
     Point<dim>     point;
@@ -225,7 +229,7 @@ namespace MeltDEM::DEM
   class SphereWall : public Wall<dim>
   {
   public:
-    SphereWall(const Point<dim> &     center,
+    SphereWall(const Point<dim>      &center,
                const double           radius,
                const WallSide         side,
                const unsigned int     material,
@@ -235,7 +239,8 @@ namespace MeltDEM::DEM
 
   protected:
     double
-    reference_distance(const Point<dim> &x, Tensor<1, dim> &normal) const override;
+    reference_distance(const Point<dim> &x,
+                       Tensor<1, dim>   &normal) const override;
 
   private:
     Point<dim> center;
@@ -253,7 +258,7 @@ namespace MeltDEM::DEM
   class ExpressionWall : public Wall<dim>
   {
   public:
-    ExpressionWall(const std::string &    expression,
+    ExpressionWall(const std::string     &expression,
                    const double           step,
                    const unsigned int     material,
                    const WallMotion<dim> &motion = {});
@@ -262,14 +267,15 @@ namespace MeltDEM::DEM
 
   protected:
     double
-    reference_distance(const Point<dim> &x, Tensor<1, dim> &normal) const override;
+    reference_distance(const Point<dim> &x,
+                       Tensor<1, dim>   &normal) const override;
 
     void
     update_shape(const double t) override;
 
   private:
-    std::string                        text;
-    double                             h;
+    std::string                          text;
+    double                               h;
     std::unique_ptr<FunctionParser<dim>> function;
   };
 
@@ -278,23 +284,23 @@ namespace MeltDEM::DEM
    */
   struct WallData
   {
-    std::string type       = "plane";
-    unsigned int material  = 0;
-    std::string side       = "inside";
-    std::string point      = "0, 0, 0";
-    std::string normal     = "0, 0, 1";
-    std::string lower      = "0, 0, 0";
-    std::string upper      = "1, 1, 1";
-    std::string center     = "0, 0, 0";
-    std::string axis       = "0, 0, 1";
-    double      radius     = 1;
-    std::string expression = "z";
-    double      step       = 1e-7;
-    std::string velocity         = "0, 0, 0";
-    std::string angular_velocity = "0, 0, 0";
-    std::string rotation_center  = "0, 0, 0";
-    double      motion_start     = 0;
-    double      motion_end       = 1e300;
+    std::string  type             = "plane";
+    unsigned int material         = 0;
+    std::string  side             = "inside";
+    std::string  point            = "0, 0, 0";
+    std::string  normal           = "0, 0, 1";
+    std::string  lower            = "0, 0, 0";
+    std::string  upper            = "1, 1, 1";
+    std::string  center           = "0, 0, 0";
+    std::string  axis             = "0, 0, 1";
+    double       radius           = 1;
+    std::string  expression       = "z";
+    double       step             = 1e-7;
+    std::string  velocity         = "0, 0, 0";
+    std::string  angular_velocity = "0, 0, 0";
+    std::string  rotation_center  = "0, 0, 0";
+    double       motion_start     = 0;
+    double       motion_end       = 1e300;
 
     void
     add_parameters(ParameterHandler &prm);

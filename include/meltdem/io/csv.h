@@ -13,8 +13,8 @@ namespace MeltDEM::IO
    */
   struct CSVTable
   {
-    std::string              filename;
-    std::vector<std::string> columns; ///< lower case, trimmed
+    std::string                      filename;
+    std::vector<std::string>         columns; ///< lower case, trimmed
     std::vector<std::vector<double>> rows;
     std::vector<unsigned int>        line_numbers; ///< file line of each row
 
@@ -39,7 +39,8 @@ namespace MeltDEM::IO
   {
   public:
     CSVWriter() = default;
-    CSVWriter(const std::string &filename, const std::vector<std::string> &columns);
+    CSVWriter(const std::string              &filename,
+              const std::vector<std::string> &columns);
 
     void
     open(const std::string &filename, const std::vector<std::string> &columns);

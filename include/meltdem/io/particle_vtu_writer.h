@@ -21,23 +21,24 @@ namespace MeltDEM::IO
   {
   public:
     /// Files go to "<directory>/<base_name>_NNNNN.vtu" and "<base_name>.pvd".
-    ParticleVTUWriter(const std::string &directory, const std::string &base_name);
+    ParticleVTUWriter(const std::string &directory,
+                      const std::string &base_name);
 
     /// Write one frame at @p time and update the .pvd file.
     void
-    write(const DEM::ParticleStore<dim> &  particles,
+    write(const DEM::ParticleStore<dim>   &particles,
           const std::vector<unsigned int> &contacts_per_particle,
           const double                     time);
 
   private:
-    std::string                                directory;
-    std::string                                base_name;
+    std::string                                 directory;
+    std::string                                 base_name;
     std::vector<std::pair<double, std::string>> frames;
   };
 
   /// Write a ParaView collection file listing (time, file) pairs, atomically.
   void
-  write_pvd(const std::string &                                path,
+  write_pvd(const std::string                                 &path,
             const std::vector<std::pair<double, std::string>> &frames);
 } // namespace MeltDEM::IO
 
