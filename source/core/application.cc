@@ -94,27 +94,27 @@ namespace MeltDEM::Core
       parameters.dem.insertion.file =
         resolve_input_path(parameters.dem.insertion.file, filename);
 
-      const auto &problem = parameters.problem;
-      if (problem.dimension == 2)
+      // the parameters used, beside the results (rank 0)
+      const auto save_parameters = [&]() {
+        if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
+          return;
+        create_directories(parameters.dem.output.directory);
+        write_file_atomically(
+          parameters.dem.output.directory + "/parameters.prm",
+          [&](std::ostream &o) {
+            prm.print_parameters(o, ParameterHandler::OutputStyle::ShortPRM);
+          });
+      };
+      if (parameters.problem.dimension == 2)
         {
-          DEM::DEMScene<2> scene(parameters.dem, out);
-          create_directories(parameters.dem.output.directory);
-          write_file_atomically(
-            parameters.dem.output.directory + "/parameters.prm",
-            [&](std::ostream &o) {
-              prm.print_parameters(o, ParameterHandler::OutputStyle::ShortPRM);
-            });
+          DEM::DEMScene<2> scene(parameters.dem, out, MPI_COMM_WORLD);
+          save_parameters();
           scene.run();
         }
       else
         {
-          DEM::DEMScene<3> scene(parameters.dem, out);
-          create_directories(parameters.dem.output.directory);
-          write_file_atomically(
-            parameters.dem.output.directory + "/parameters.prm",
-            [&](std::ostream &o) {
-              prm.print_parameters(o, ParameterHandler::OutputStyle::ShortPRM);
-            });
+          DEM::DEMScene<3> scene(parameters.dem, out, MPI_COMM_WORLD);
+          save_parameters();
           scene.run();
         }
       return 0;
@@ -124,8 +124,16 @@ namespace MeltDEM::Core
 
 
   int
-  run_application(int argc, char **argv, std::ostream &out, std::ostream &err)
+  run_application(int           argc,
+                  char        **argv,
+                  std::ostream &out_root,
+                  std::ostream &err_root)
   {
+    // every rank runs the same code; only rank 0 speaks
+    std::ostream  discard(nullptr);
+    const bool    root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+    std::ostream &out  = root ? out_root : discard;
+    std::ostream &err  = root ? err_root : discard;
     try
       {
         const std::vector<std::string> args(argv + 1, argv + argc);
@@ -166,16 +174,23 @@ namespace MeltDEM::Core
         err << "\nMeltDEM: the simulation stopped\n  " << e.what() << std::endl;
         return 3;
       }
+    // Input and simulation errors are found by every rank alike; anything
+    // else may have hit one rank only, which must not leave the others
+    // waiting in a collective call.
     catch (const ExceptionBase &e)
       {
         std::ostringstream info;
         e.print_info(info);
-        err << "\nMeltDEM: error\n  " << info.str() << std::endl;
+        err_root << "\nMeltDEM: error\n  " << info.str() << std::endl;
+        if (Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1)
+          MPI_Abort(MPI_COMM_WORLD, 1);
         return 1;
       }
     catch (const std::exception &e)
       {
-        err << "\nMeltDEM: error\n  " << e.what() << std::endl;
+        err_root << "\nMeltDEM: error\n  " << e.what() << std::endl;
+        if (Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1)
+          MPI_Abort(MPI_COMM_WORLD, 1);
         return 1;
       }
   }

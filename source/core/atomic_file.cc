@@ -1,6 +1,8 @@
 #include <meltdem/core/atomic_file.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -26,7 +28,7 @@ namespace MeltDEM
     }
     if (std::rename(temporary.c_str(), path.c_str()) != 0)
       throw std::runtime_error("cannot rename '" + temporary + "' to '" + path +
-                               "'");
+                               "': " + std::strerror(errno));
   }
 
 

@@ -3,6 +3,7 @@
 #include <meltdem/core/parameter_file.h>
 #include <meltdem/core/progress_reporter.h>
 #include <meltdem/core/section_timer.h>
+#include <meltdem/dem/dem_output.h>
 #include <meltdem/dem/dem_scene.h>
 #include <meltdem/io/csv.h>
 #include <meltdem/io/particle_vtu_writer.h>
@@ -75,6 +76,17 @@ namespace MeltDEM::DEM
       disk_thickness,
       "2D only: thickness h [m] of the disks (mass pi R^2 h rho); "
       "0: each disk as thick as its diameter.");
+    prm.add_parameter("periodic directions",
+                      periodic_directions,
+                      "Directions in which the domain is periodic: contacts "
+                      "and their histories act across the opposite faces.",
+                      Patterns::MultipleSelection("x|y|z"));
+    prm.add_parameter("rebalance interval",
+                      rebalance_interval,
+                      "With several MPI ranks: move the boundaries between "
+                      "the ranks' boxes to balance the particles at every "
+                      "k-th rebuild of the neighbour lists; 0: only at the "
+                      "start.");
     prm.leave_subsection();
 
     prm.enter_subsection("Body force");
@@ -151,61 +163,13 @@ namespace MeltDEM::DEM
 
 
 
-  namespace
-  {
-    template <int dim>
-    std::vector<std::string>
-    history_columns()
-    {
-      if constexpr (dim == 3)
-        return {"time",
-                "id",
-                "x",
-                "y",
-                "z",
-                "vx",
-                "vy",
-                "vz",
-                "wx",
-                "wy",
-                "wz",
-                "fx",
-                "fy",
-                "fz",
-                "tx",
-                "ty",
-                "tz"};
-      else
-        return {"time", "id", "x", "y", "vx", "vy", "w", "fx", "fy", "t"};
-    }
-
-    /// Next output time after @p time on the grid start + k interval.
-    struct OutputClock
-    {
-      double interval = 0, next = 0;
-      OutputClock(const double start, const double interval)
-        : interval(interval)
-        , next(start)
-      {
-      }
-      bool
-      due(const double time, const double dt)
-      {
-        if (!(interval > 0) || time < next - 1e-6 * dt)
-          return false;
-        while (next <= time + 1e-6 * dt)
-          next += interval;
-        return true;
-      }
-    };
-  } // namespace
-
-
-
   template <int dim>
-  DEMScene<dim>::DEMScene(const DEMSceneData &scene_data, std::ostream &log)
+  DEMScene<dim>::DEMScene(const DEMSceneData &scene_data,
+                          std::ostream       &log,
+                          const MPI_Comm      comm)
     : data(scene_data)
     , log(log)
+    , comm(comm)
   {
     data.time.check("Time");
     for (unsigned int m = 0; m < data.materials.size(); ++m)
@@ -248,20 +212,32 @@ namespace MeltDEM::DEM
     settings.overlap_limit = data.overlap_limit;
     settings.sort_interval = data.sort_interval;
     settings.use_domain    = true;
-    settings.domain_lower =
+    settings.domain.lower =
       Point<dim>(parse_vector<dim>(data.domain_lower, "Domain/lower corner"));
-    settings.domain_upper =
+    settings.domain.upper =
       Point<dim>(parse_vector<dim>(data.domain_upper, "Domain/upper corner"));
     for (int d = 0; d < dim; ++d)
       check_input(
-        settings.domain_lower[d] < settings.domain_upper[d],
+        settings.domain.lower[d] < settings.domain.upper[d],
         "parameter 'Domain/upper corner'",
         "the upper corner is not above the lower corner in direction " +
           std::to_string(d),
         "lower[d] < upper[d] for every d");
-    dem = std::make_unique<DEMSolver<dim>>(properties,
+    for (const auto &axis : split_list(data.periodic_directions))
+      {
+        const int d = axis == "x" ? 0 : (axis == "y" ? 1 : 2);
+        check_input(d < dim,
+                    "parameter 'Domain/periodic directions'",
+                    "direction " + axis + " in a " + std::to_string(dim) +
+                      "D scene",
+                    dim == 3 ? "x, y, z" : "x, y");
+        settings.domain.periodic[d] = true;
+      }
+    settings.rebalance_interval = data.rebalance_interval;
+    dem                         = std::make_unique<DEMSolver<dim>>(properties,
                                            settings,
-                                           data.disk_thickness);
+                                           data.disk_thickness,
+                                           comm);
 
     for (unsigned int w = 0; w < data.walls.size(); ++w)
       dem->add_wall(data.walls[w].create<dim>("Walls/wall " + std::to_string(w),
@@ -287,17 +263,18 @@ namespace MeltDEM::DEM
       wall->set_time(data.time.start_time);
     check_insertion<dim>(specs,
                          dem->walls(),
-                         settings.domain_lower,
-                         settings.domain_upper,
+                         settings.domain,
                          data.insertion.overlap_tolerance);
-    for (unsigned int k = 0; k < specs.size(); ++k)
-      dem->particles().add(k,
-                           specs[k].position,
-                           specs[k].radius,
-                           specs[k].density,
-                           specs[k].material,
-                           specs[k].velocity,
-                           specs[k].angular_velocity);
+    // rank 0 holds the particles at first; initialize() distributes them
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+      for (unsigned int k = 0; k < specs.size(); ++k)
+        dem->particles().add(k,
+                             specs[k].position,
+                             specs[k].radius,
+                             specs[k].density,
+                             specs[k].material,
+                             specs[k].velocity,
+                             specs[k].angular_velocity);
 
     // Expected impact speed: two particles approaching each other at the
     // largest particle speed, or one meeting the fastest wall, plus a free
@@ -313,7 +290,7 @@ namespace MeltDEM::DEM
                      p.velocity[i].norm() +
                        p.angular_velocity[i].norm() * p.radius[i]);
         const double diagonal =
-          (settings.domain_upper - settings.domain_lower).norm();
+          (settings.domain.upper - settings.domain.lower).norm();
         for (const auto &wall : dem->walls())
           wall_speed =
             std::max(wall_speed,
@@ -325,8 +302,8 @@ namespace MeltDEM::DEM
           {
             double height = 0;
             for (int d = 0; d < dim; ++d)
-              height += std::abs(settings.gravity[d]) / g *
-                        (settings.domain_upper[d] - settings.domain_lower[d]);
+              height +=
+                std::abs(settings.gravity[d]) / g * settings.domain.length(d);
             speed += std::sqrt(2. * g * height);
           }
       }
@@ -401,118 +378,32 @@ namespace MeltDEM::DEM
     const double dt = dt_choice.time_step;
 
     // Outputs are opened only now: bad input has been refused before.
-    const auto &out = data.output;
-    create_directories(out.directory);
-    IO::ParticleVTUWriter<dim> vtu(out.directory, out.base_name);
-    IO::CSVWriter              statistics, history, wall_csv;
-    if (out.statistics_interval > 0)
-      statistics.open(out.directory + "/statistics.csv",
-                      {"time",
-                       "step",
-                       "dt",
-                       "particles",
-                       "kinetic_energy_translational",
-                       "kinetic_energy_rotational",
-                       "elastic_energy",
-                       "gravitational_energy",
-                       "total_energy",
-                       "contacts",
-                       "wall_contacts",
-                       "max_overlap_over_radius",
-                       "lost_particles"});
-    if (out.history_interval > 0 && !history_ids.empty())
-      history.open(out.directory + "/history.csv", history_columns<dim>());
-    if (out.statistics_interval > 0 && !dem->walls().empty())
-      {
-        std::vector<std::string> columns = {"time", "wall", "fx", "fy"};
-        if (dim == 3)
-          columns.push_back("fz");
-        wall_csv.open(out.directory + "/wall_forces.csv", columns);
-      }
-
     SectionTimer timer;
     dem->set_timer(timer);
     dem->initialize(start);
-
-    OutputClock stats_clock(start, out.statistics_interval),
-      history_clock(start, out.history_interval),
-      vtu_clock(start, out.particle_interval);
-    const auto write_outputs = [&](const bool final_step) {
-      const double t = dem->time();
-      if (statistics.is_open() && (stats_clock.due(t, dt) || final_step))
-        {
-          const auto s = dem->statistics();
-          statistics.add_row({t,
-                              static_cast<double>(dem->n_steps()),
-                              dt,
-                              static_cast<double>(s.n_particles),
-                              s.translational_kinetic_energy,
-                              s.rotational_kinetic_energy,
-                              s.elastic_energy,
-                              s.gravitational_energy,
-                              s.translational_kinetic_energy +
-                                s.rotational_kinetic_energy + s.elastic_energy +
-                                s.gravitational_energy,
-                              static_cast<double>(s.n_pair_contacts),
-                              static_cast<double>(s.n_wall_contacts),
-                              s.max_overlap_ratio,
-                              static_cast<double>(dem->n_lost())});
-          for (unsigned int w = 0; w < dem->walls().size(); ++w)
-            {
-              std::vector<double> row = {t, static_cast<double>(w)};
-              for (int d = 0; d < dim; ++d)
-                row.push_back(dem->wall_forces()[w][d]);
-              wall_csv.add_row(row);
-            }
-        }
-      if (history.is_open() && (history_clock.due(t, dt) || final_step))
-        {
-          const auto &p = dem->particles();
-          for (const ParticleId id : history_ids)
-            {
-              const int i = p.find(id);
-              if (i < 0)
-                continue; // left the domain
-              std::vector<double> row = {t, static_cast<double>(id)};
-              for (int d = 0; d < dim; ++d)
-                row.push_back(p.position[i][d]);
-              for (int d = 0; d < dim; ++d)
-                row.push_back(p.velocity[i][d]);
-              for (int d = 0; d < axial_dim<dim>; ++d)
-                row.push_back(p.angular_velocity[i][d]);
-              for (int d = 0; d < dim; ++d)
-                row.push_back(p.force[i][d]);
-              for (int d = 0; d < axial_dim<dim>; ++d)
-                row.push_back(p.torque[i][d]);
-              history.add_row(row);
-            }
-        }
-      if (vtu_clock.due(t, dt) || (final_step && out.particle_interval > 0))
-        {
-          SectionTimer::Scope scope(&timer, "output");
-          vtu.write(dem->particles(), dem->contacts_per_particle(), t);
-        }
-    };
-    write_outputs(false);
+    DEMOutput<dim> output(data.output, history_ids, comm);
+    output.open(*dem, start);
+    output.write(*dem, dt, false, &timer);
 
     const unsigned long n_steps =
       static_cast<unsigned long>(std::ceil((end - start) / dt - 1e-9));
-    log << "  " << n_steps << " steps to t = " << end << " s\n";
+    log << "  " << n_steps << " steps to t = " << end << " s on "
+        << dem->decomposition().n_ranks() << " rank(s)\n";
     ProgressReporter progress(log,
                               start,
                               start + n_steps * dt,
-                              out.progress_interval);
+                              data.output.progress_interval);
     for (unsigned long k = 0; k < n_steps; ++k)
       {
         dem->step(dt);
-        write_outputs(k + 1 == n_steps);
+        output.write(*dem, dt, k + 1 == n_steps, &timer);
         progress.update(dem->n_steps(), dem->time());
       }
-    if (out.progress_interval > 0)
+    if (data.output.progress_interval > 0)
       progress.finish(dem->n_steps(), dem->time());
     log << "  neighbour list builds: " << dem->contact_detection().n_builds()
         << ", particles lost: " << dem->n_lost() << "\n";
-    if (out.timer_summary)
+    if (data.output.timer_summary)
       timer.print_summary(log);
   }
 

@@ -1,4 +1,5 @@
 #include <meltdem/core/exceptions.h>
+#include <meltdem/core/mpi_utilities.h>
 #include <meltdem/dem/contact_kernels.h>
 #include <meltdem/dem/dem_solver.h>
 
@@ -16,11 +17,27 @@ namespace MeltDEM::DEM
   template <int dim>
   DEMSolver<dim>::DEMSolver(const ContactProperties      &properties,
                             const DEMSolverSettings<dim> &settings,
-                            const double                  disk_thickness)
+                            const double                  disk_thickness,
+                            const MPI_Comm                comm)
     : properties(properties)
     , settings(settings)
     , store(disk_thickness)
+    , comm(comm)
   {
+    DomainGeometry<dim> geometry = settings.domain;
+    if (!settings.use_domain)
+      {
+        if (Utilities::MPI::n_mpi_processes(comm) > 1)
+          throw std::logic_error(
+            "DEMSolver: more than one rank needs a domain");
+        for (int d = 0; d < dim; ++d)
+          {
+            geometry.lower[d]    = -1e300;
+            geometry.upper[d]    = 1e300;
+            geometry.periodic[d] = false;
+          }
+      }
+    domain = std::make_unique<DomainDecomposition<dim>>(comm, geometry);
   }
 
 
@@ -55,29 +72,50 @@ namespace MeltDEM::DEM
 
   template <int dim>
   void
-  DEMSolver<dim>::initialize(const double start_time)
+  DEMSolver<dim>::set_time(const double t, const unsigned long step)
   {
-    current_time = start_time;
+    current_time = t;
+    steps        = step;
     for (auto &wall : wall_list)
       wall->set_time(current_time);
+  }
+
+
+
+  template <int dim>
+  void
+  DEMSolver<dim>::initialize(const double start_time)
+  {
+    set_time(start_time, steps);
     double r_max = 0;
     for (unsigned int i = 0; i < store.n_owned(); ++i)
       r_max = std::max(r_max, store.radius[i]);
+    r_max             = Utilities::MPI::max(r_max, comm);
     const double skin = settings.skin > 0 ? settings.skin : 0.2 * r_max;
     tangential        = properties.has_friction();
-    // Keep the springs of a previous initialisation (restart).
-    if (!detection || detection->skin() != skin)
-      detection = std::make_unique<ContactDetection<dim>>(
-        skin,
-        properties.max_interaction_gap(),
-        tangential);
+    detection =
+      std::make_unique<ContactDetection<dim>>(skin,
+                                              properties.max_interaction_gap(),
+                                              tangential);
     wall_force.assign(wall_list.size(), Tensor<1, dim>());
-    update_contact_lists(std::numeric_limits<double>::infinity());
+    // first distribution: every particle to its box, balance, again
+    store.clear_ghosts();
+    if (!keep_records)
+      records.clear(store.n_owned());
+    lost_particles += exchange.migrate(store, records, *domain);
+    if (domain->n_ranks() > 1)
+      {
+        domain->balance(store);
+        lost_particles += exchange.migrate(store, records, *domain);
+      }
+    keep_records = true;
+    build_lists();
     for (unsigned int i = 0; i < store.n_owned(); ++i)
       {
         store.predicted_velocity[i]         = store.velocity[i];
         store.predicted_angular_velocity[i] = store.angular_velocity[i];
       }
+    exchange.update_ghosts(store);
     evaluate_forces(0.);
     initialized = true;
   }
@@ -85,33 +123,83 @@ namespace MeltDEM::DEM
 
 
   template <int dim>
-  void
-  DEMSolver<dim>::update_contact_lists(const double max_displacement)
+  ContactRecords<dim>
+  DEMSolver<dim>::current_records() const
   {
-    if (!detection->needs_rebuild(max_displacement, wall_list))
-      return;
-    OptionalScope     scope(timer, "contact detection");
-    std::vector<bool> lost;
-    if (settings.use_domain)
+    ContactRecords<dim> current;
+    detection->collect_records(store, current);
+    return current;
+  }
+
+
+
+  template <int dim>
+  void
+  DEMSolver<dim>::set_records(const ContactRecords<dim> &r)
+  {
+    records      = r;
+    keep_records = true;
+  }
+
+
+
+  template <int dim>
+  void
+  DEMSolver<dim>::rebuild()
+  {
+    OptionalScope scope(timer, "contact detection");
+    detection->collect_records(store, records);
+    store.clear_ghosts();
+    lost_particles += exchange.migrate(store, records, *domain);
+    if (domain->n_ranks() > 1 && settings.rebalance_interval > 0 &&
+        detection->n_builds() % settings.rebalance_interval == 0)
       {
-        lost.assign(store.n_owned(), false);
-        for (unsigned int i = 0; i < store.n_owned(); ++i)
-          for (int d = 0; d < dim; ++d)
-            if (!(store.position[i][d] >= settings.domain_lower[d] &&
-                  store.position[i][d] <= settings.domain_upper[d]))
-              {
-                lost[i] = true;
-                ++lost_particles;
-                break;
-              }
+        domain->balance(store);
+        lost_particles += exchange.migrate(store, records, *domain);
       }
+    build_lists();
+  }
+
+
+
+  template <int dim>
+  void
+  DEMSolver<dim>::build_lists()
+  {
+    double r_max = 0;
+    for (unsigned int i = 0; i < store.n_owned(); ++i)
+      r_max = std::max(r_max, store.radius[i]);
+    r_max = Utilities::MPI::max(r_max, comm);
+    const double cutoff =
+      2. * r_max + detection->skin() + detection->interaction_gap();
+    for (int d = 0; d < dim; ++d)
+      if (domain->geometry().periodic[d] &&
+          domain->geometry().length(d) < 2. * cutoff)
+        {
+          std::ostringstream message;
+          message
+            << "the periodic direction " << d << " is "
+            << domain->geometry().length(d)
+            << " m long, less than two interaction cutoffs 2 (2 R_max + skin) = "
+            << 2. * cutoff
+            << " m: a particle would touch its own image. Enlarge the domain or reduce the "
+               "skin (Contact detection/skin).";
+          throw SimulationError(message.str());
+        }
     const bool sort = settings.sort_interval > 0 &&
                       detection->n_builds() % settings.sort_interval == 0;
-    detection->build(store,
-                     wall_list,
-                     settings.use_domain ? &lost : nullptr,
-                     {},
-                     sort);
+    const std::vector<unsigned int> order =
+      detection->sort_order(store, cutoff, sort);
+    if (sort)
+      {
+        store.permute(order);
+        records.permute(order);
+      }
+    exchange.create_ghosts(store, *domain, cutoff);
+    detection->build(store, wall_list, records);
+    if (domain->n_ranks() > 1)
+      for (double &reach : detection->wall_reaches())
+        reach = Utilities::MPI::max(reach, comm);
   }
 
 
@@ -147,11 +235,12 @@ namespace MeltDEM::DEM
                      (store.position[i] - x_ref[i]).norm_square());
         }
     }
-    current_time += dt;
-    ++steps;
-    for (auto &wall : wall_list)
-      wall->set_time(current_time);
+    set_time(current_time + dt, steps + 1);
 
+    if (!std::isfinite(max_displacement2))
+      max_displacement2 = std::numeric_limits<double>::infinity();
+    if (domain->n_ranks() > 1)
+      max_displacement2 = Utilities::MPI::max(max_displacement2, comm);
     if (!std::isfinite(max_displacement2))
       {
         std::ostringstream message;
@@ -162,7 +251,13 @@ namespace MeltDEM::DEM
                    "the automatic choice).";
         throw SimulationError(message.str());
       }
-    update_contact_lists(std::sqrt(max_displacement2));
+    if (detection->needs_rebuild(std::sqrt(max_displacement2), wall_list))
+      rebuild();
+    else
+      {
+        OptionalScope scope(timer, "ghost update");
+        exchange.update_ghosts(store);
+      }
     evaluate_forces(dt);
 
     OptionalScope        scope(timer, "integration");
@@ -257,12 +352,43 @@ namespace MeltDEM::DEM
             store.torque[i] += external_loads[i].torque;
           }
       }
-    if (max_overlap_ratio > settings.overlap_limit)
+    check_forces();
+  }
+
+
+
+  template <int dim>
+  void
+  DEMSolver<dim>::check_forces()
+  {
+    double worst = max_overlap_ratio, touching = coincident ? 1. : 0.;
+    if (domain->n_ranks() > 1)
+      {
+        worst    = Utilities::MPI::max(worst, comm);
+        touching = Utilities::MPI::max(touching, comm);
+      }
+    if (touching > 0)
       {
         std::ostringstream message;
-        message << "at t = " << current_time << " s (step " << steps
-                << ") particle " << max_overlap_particle
-                << " overlaps a contact partner by " << 100. * max_overlap_ratio
+        message << "two particles";
+        if (coincident)
+          message << " (" << coincident_ids[0] << " and " << coincident_ids[1]
+                  << ")";
+        message
+          << " have coincident centres at t = " << current_time
+          << " s: the contact normal is undefined. Insert particles without overlap "
+             "(Insertion/overlap tolerance) and keep the time step below the stable limit.";
+        throw SimulationError(message.str());
+      }
+    if (worst > settings.overlap_limit)
+      {
+        std::ostringstream message;
+        message << "at t = " << current_time << " s (step " << steps << ") ";
+        if (max_overlap_ratio == worst)
+          message << "particle " << max_overlap_particle;
+        else
+          message << "a particle";
+        message << " overlaps a contact partner by " << 100. * worst
                 << "% of the smaller radius, more than the limit of "
                 << 100. * settings.overlap_limit
                 << "% (Contact detection/overlap limit). The contacts are "
@@ -301,7 +427,9 @@ namespace MeltDEM::DEM
     Tensor<1, dim> *springs = with_tangential ? list.springs.data() : nullptr;
     const double    gap = with_cohesion ? properties.max_interaction_gap() : 0.;
 
-    unsigned int contacts       = 0;
+    coincident = false;
+    double contacts =
+      0; // a pair across ranks or periodic faces counts half at each side
     double       worst_ratio    = 0;
     unsigned int worst_particle = 0;
 
@@ -326,14 +454,10 @@ namespace MeltDEM::DEM
             const double distance = std::sqrt(d2);
             if (!(distance > 1e-12 * reach))
               {
-                std::ostringstream message;
-                message << "particles " << store.id[i] << " and " << store.id[j]
-                        << " have coincident centres at t = " << current_time
-                        << " s: the contact normal is undefined. Insert "
-                           "particles without overlap (Insertion/overlap "
-                           "tolerance) and keep the time step below the "
-                           "stable limit.";
-                throw SimulationError(message.str());
+                coincident        = true;
+                coincident_ids[0] = store.id[i];
+                coincident_ids[1] = store.id[j];
+                continue;
               }
             ContactKinematics<dim> c;
             c.normal           = d / distance;
@@ -369,7 +493,7 @@ namespace MeltDEM::DEM
               }
             if (c.overlap > 0)
               {
-                ++contacts;
+                contacts += j < n ? 1. : 0.5;
                 const double ratio = c.overlap / std::min(ri, r[j]);
                 if (ratio > worst_ratio)
                   {
@@ -471,9 +595,9 @@ namespace MeltDEM::DEM
           m * cross<dim>(Tensor<1, dim>(store.position[i]), store.velocity[i]) +
           store.moment_of_inertia(i) * store.angular_velocity[i];
       }
-    s.n_pair_contacts   = n_pair_contacts;
-    s.n_wall_contacts   = n_wall_contacts;
-    s.max_overlap_ratio = max_overlap_ratio;
+    double pair_contacts = n_pair_contacts;
+    s.n_wall_contacts    = n_wall_contacts;
+    s.max_overlap_ratio  = max_overlap_ratio;
 
     // elastic energy of the contacts
     const PairList<dim> &list = detection->pairs();
@@ -510,6 +634,34 @@ namespace MeltDEM::DEM
             properties(store.material[i], wall_list[wi]->material()),
             tangential ? wall_lists[wi].springs[k] : Tensor<1, dim>());
         }
+    if (domain->n_ranks() > 1)
+      {
+        std::vector<double> sums = {s.translational_kinetic_energy,
+                                    s.rotational_kinetic_energy,
+                                    s.gravitational_energy,
+                                    s.elastic_energy,
+                                    double(s.n_particles),
+                                    pair_contacts,
+                                    double(s.n_wall_contacts)};
+        for (int d = 0; d < dim; ++d)
+          sums.push_back(s.linear_momentum[d]);
+        for (int d = 0; d < axial_dim<dim>; ++d)
+          sums.push_back(s.angular_momentum[d]);
+        sum_over_ranks(sums, comm);
+        s.translational_kinetic_energy = sums[0];
+        s.rotational_kinetic_energy    = sums[1];
+        s.gravitational_energy         = sums[2];
+        s.elastic_energy               = sums[3];
+        s.n_particles                  = static_cast<unsigned int>(sums[4]);
+        pair_contacts                  = sums[5];
+        s.n_wall_contacts              = static_cast<unsigned int>(sums[6]);
+        for (int d = 0; d < dim; ++d)
+          s.linear_momentum[d] = sums[7 + d];
+        for (int d = 0; d < axial_dim<dim>; ++d)
+          s.angular_momentum[d] = sums[7 + dim + d];
+        s.max_overlap_ratio = Utilities::MPI::max(s.max_overlap_ratio, comm);
+      }
+    s.n_pair_contacts = static_cast<unsigned int>(std::lround(pair_contacts));
     return s;
   }
 

@@ -264,8 +264,7 @@ namespace MeltDEM::DEM
   void
   check_insertion(const std::vector<ParticleSpec<dim>>          &particles,
                   const std::vector<std::unique_ptr<Wall<dim>>> &walls,
-                  const Point<dim>                              &domain_lower,
-                  const Point<dim>                              &domain_upper,
+                  const DomainGeometry<dim>                     &domain,
                   const double                                   tolerance)
   {
     double r_max = 0;
@@ -273,8 +272,8 @@ namespace MeltDEM::DEM
       {
         for (int d = 0; d < dim; ++d)
           check_input(
-            p.position[d] >= domain_lower[d] &&
-              p.position[d] <= domain_upper[d],
+            p.position[d] >= domain.lower[d] &&
+              p.position[d] <= domain.upper[d],
             p.origin,
             "the centre lies outside the domain",
             "centres inside Domain/lower corner .. Domain/upper corner");
@@ -298,8 +297,33 @@ namespace MeltDEM::DEM
         }
     if (particles.size() < 2)
       return;
+
+    // the particles and, near periodic faces, their images
+    std::vector<std::pair<unsigned int, Point<dim>>> points;
+    const double                                     h = 2. * r_max;
+    for (unsigned int i = 0; i < particles.size(); ++i)
+      {
+        std::vector<Point<dim>> copies = {particles[i].position};
+        for (int d = 0; d < dim; ++d)
+          if (domain.periodic[d])
+            {
+              const std::size_t n = copies.size();
+              for (std::size_t c = 0; c < n; ++c)
+                {
+                  Point<dim> image = copies[c];
+                  if (image[d] - domain.lower[d] < h)
+                    image[d] += domain.length(d);
+                  else if (domain.upper[d] - image[d] < h)
+                    image[d] -= domain.length(d);
+                  else
+                    continue;
+                  copies.push_back(image);
+                }
+            }
+        for (const auto &x : copies)
+          points.emplace_back(i, x);
+      }
     // hash grid of cell size 2 R_max
-    const double                                             h = 2. * r_max;
     std::unordered_map<long long, std::vector<unsigned int>> cells;
     const auto key = [&](const std::array<long long, dim> &c) {
       long long k = 0;
@@ -310,14 +334,17 @@ namespace MeltDEM::DEM
     const auto cell_of = [&](const Point<dim> &x) {
       std::array<long long, dim> c;
       for (int d = 0; d < dim; ++d)
-        c[d] = static_cast<long long>(std::floor((x[d] - domain_lower[d]) / h));
+        c[d] = static_cast<long long>(std::floor((x[d] - domain.lower[d]) / h));
       return c;
     };
-    for (unsigned int i = 0; i < particles.size(); ++i)
-      cells[key(cell_of(particles[i].position))].push_back(i);
-    for (unsigned int i = 0; i < particles.size(); ++i)
+    for (unsigned int k = 0; k < points.size(); ++k)
+      cells[key(cell_of(points[k].second))].push_back(k);
+    for (unsigned int k = 0; k < points.size(); ++k)
       {
-        const auto                 c = cell_of(particles[i].position);
+        const unsigned int i = points[k].first;
+        if (points[k].second != particles[i].position)
+          continue; // images are only partners
+        const auto                 c = cell_of(points[k].second);
         std::array<long long, dim> o;
         const int                  n_neighbours = dim == 2 ? 9 : 27;
         for (int m = 0; m < n_neighbours; ++m)
@@ -331,22 +358,25 @@ namespace MeltDEM::DEM
             const auto it = cells.find(key(o));
             if (it == cells.end())
               continue;
-            for (const unsigned int j : it->second)
+            for (const unsigned int l : it->second)
               {
+                const unsigned int j = points[l].first;
                 if (j <= i)
                   continue;
                 const auto  &a = particles[i];
                 const auto  &b = particles[j];
-                const double overlap =
-                  a.radius + b.radius - (a.position - b.position).norm();
+                const double distance =
+                  (points[k].second - points[l].second).norm();
+                const double overlap = a.radius + b.radius - distance;
                 const double smaller = std::min(a.radius, b.radius);
                 check_input(overlap <= tolerance * smaller,
                             a.origin + " and " + b.origin,
                             "the two particles overlap by " +
                               to_string(100. * overlap / smaller) +
                               "% of the smaller radius" +
-                              ((a.position - b.position).norm() == 0 ?
-                                 " (same centre)" :
+                              (distance == 0 ? " (same centre)" : "") +
+                              (points[l].second != b.position ?
+                                 " across a periodic face" :
                                  ""),
                             "overlaps up to Insertion/overlap tolerance = " +
                               to_string(100. * tolerance) +
@@ -369,13 +399,11 @@ namespace MeltDEM::DEM
   template void
   check_insertion<2>(const std::vector<ParticleSpec<2>> &,
                      const std::vector<std::unique_ptr<Wall<2>>> &,
-                     const Point<2> &,
-                     const Point<2> &,
+                     const DomainGeometry<2> &,
                      const double);
   template void
   check_insertion<3>(const std::vector<ParticleSpec<3>> &,
                      const std::vector<std::unique_ptr<Wall<3>>> &,
-                     const Point<3> &,
-                     const Point<3> &,
+                     const DomainGeometry<3> &,
                      const double);
 } // namespace MeltDEM::DEM

@@ -23,8 +23,6 @@ namespace MeltDEM::DEM
                           const Vector      &v,
                           const Axial       &w)
   {
-    if (size() != owned)
-      throw std::logic_error("ParticleStore::add() with ghosts present");
     double m, inertia;
     if constexpr (dim == 3)
       {
@@ -37,20 +35,56 @@ namespace MeltDEM::DEM
         m              = M_PI * r * r * h * rho;
         inertia        = 0.5 * m * r * r;
       }
+    const unsigned int i  = add_state(new_id, x, r, 1. / m, 1. / inertia, mat);
+    velocity[i]           = v;
+    angular_velocity[i]   = w;
+    predicted_velocity[i] = v;
+    predicted_angular_velocity[i] = w;
+    return i;
+  }
+
+
+
+  template <int dim>
+  unsigned int
+  ParticleStore<dim>::add_state(const ParticleId    new_id,
+                                const Point<dim>   &x,
+                                const double        r,
+                                const double        im,
+                                const double        ii,
+                                const std::uint32_t mat)
+  {
+    if (size() != owned)
+      throw std::logic_error("ParticleStore::add_state() with ghosts present");
+    add_ghost_state(new_id, r, im, ii, mat);
+    position.back() = x;
+    return owned++;
+  }
+
+
+
+  template <int dim>
+  unsigned int
+  ParticleStore<dim>::add_ghost_state(const ParticleId    new_id,
+                                      const double        r,
+                                      const double        im,
+                                      const double        ii,
+                                      const std::uint32_t mat)
+  {
     id.push_back(new_id);
-    position.push_back(x);
+    position.emplace_back();
     radius.push_back(r);
-    inverse_mass.push_back(1. / m);
-    inverse_inertia.push_back(1. / inertia);
+    inverse_mass.push_back(im);
+    inverse_inertia.push_back(ii);
     material.push_back(mat);
-    velocity.push_back(v);
-    angular_velocity.push_back(w);
-    predicted_velocity.push_back(v);
-    predicted_angular_velocity.push_back(w);
+    velocity.emplace_back();
+    angular_velocity.emplace_back();
+    predicted_velocity.emplace_back();
+    predicted_angular_velocity.emplace_back();
     force.emplace_back();
     torque.emplace_back();
     ghost_source.push_back(-1);
-    return owned++;
+    return size() - 1;
   }
 
 

@@ -53,12 +53,6 @@ namespace MeltDEM::IO
       out << "\n        </DataArray>\n";
     }
 
-    std::string
-    file_name_only(const std::string &path)
-    {
-      const auto slash = path.find_last_of('/');
-      return slash == std::string::npos ? path : path.substr(slash + 1);
-    }
   } // namespace
 
 
@@ -86,9 +80,11 @@ namespace MeltDEM::IO
 
   template <int dim>
   ParticleVTUWriter<dim>::ParticleVTUWriter(const std::string &directory,
-                                            const std::string &base_name)
+                                            const std::string &base_name,
+                                            const MPI_Comm     comm)
     : directory(directory)
     , base_name(base_name)
+    , comm(comm)
   {
   }
 
@@ -100,13 +96,18 @@ namespace MeltDEM::IO
                                 const std::vector<unsigned int> &contacts,
                                 const double                     time)
   {
-    const unsigned int n = p.n_owned();
-    char               name[64];
+    const unsigned int n    = p.n_owned();
+    int                rank = 0, size = 1;
+    MPI_Comm_rank(comm, &rank);
+    MPI_Comm_size(comm, &size);
+    char name[64];
     std::snprintf(name,
                   sizeof(name),
-                  "_%05u.vtu",
+                  "_%05u",
                   static_cast<unsigned int>(frames.size()));
-    const std::string file = base_name + name;
+    const std::string frame = base_name + name;
+    const std::string file =
+      size == 1 ? frame + ".vtu" : frame + "." + std::to_string(rank) + ".vtu";
 
     std::vector<double> points(3 * n), radius(n), velocity(3 * n), omega(3 * n),
       force(3 * n), torque(3 * n);
@@ -167,8 +168,36 @@ namespace MeltDEM::IO
       out
         << "      </PointData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
     });
-    frames.emplace_back(time, file_name_only(file));
-    write_pvd(directory + "/" + base_name + ".pvd", frames);
+    if (size > 1)
+      {
+        MPI_Barrier(comm); // all pieces exist before the .pvtu names them
+        if (rank == 0)
+          write_file_atomically(
+            directory + "/" + frame + ".pvtu",
+            [&](std::ostream &out) {
+              out
+                << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" version=\"0.1\" "
+                   "byte_order=\"LittleEndian\" header_type=\"UInt32\">\n  <PUnstructuredGrid GhostLevel=\"0\">\n"
+                   "    <PPoints><PDataArray type=\"Float64\" NumberOfComponents=\"3\"/></PPoints>\n"
+                   "    <PPointData Scalars=\"radius\" Vectors=\"velocity\">\n"
+                   "      <PDataArray type=\"UInt64\" Name=\"id\"/>\n"
+                   "      <PDataArray type=\"Float64\" Name=\"radius\"/>\n"
+                   "      <PDataArray type=\"Int32\" Name=\"material\"/>\n"
+                   "      <PDataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\"/>\n"
+                   "      <PDataArray type=\"Float64\" Name=\"angular_velocity\" NumberOfComponents=\"3\"/>\n"
+                   "      <PDataArray type=\"Float64\" Name=\"force\" NumberOfComponents=\"3\"/>\n"
+                   "      <PDataArray type=\"Float64\" Name=\"torque\" NumberOfComponents=\"3\"/>\n"
+                   "      <PDataArray type=\"Int32\" Name=\"contacts\"/>\n"
+                   "    </PPointData>\n";
+              for (int r = 0; r < size; ++r)
+                out << "    <Piece Source=\"" << frame << "." << r
+                    << ".vtu\"/>\n";
+              out << "  </PUnstructuredGrid>\n</VTKFile>\n";
+            });
+      }
+    frames.emplace_back(time, size == 1 ? file : frame + ".pvtu");
+    if (rank == 0)
+      write_pvd(directory + "/" + base_name + ".pvd", frames);
   }
 
 

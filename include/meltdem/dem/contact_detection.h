@@ -1,10 +1,11 @@
 #ifndef meltdem_dem_contact_detection_h
 #define meltdem_dem_contact_detection_h
 
+#include <meltdem/dem/contact_records.h>
 #include <meltdem/dem/particle_store.h>
 #include <meltdem/dem/wall.h>
 
-#include <functional>
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -42,14 +43,19 @@ namespace MeltDEM::DEM
 
   /**
    * Contact detection in O(N): particles are binned on a uniform grid of
-   * spacing >= 2 R_max + skin + g* (g*: cohesion range), so every pair closer
-   * than R_i + R_j + skin + g* lies in neighbouring bins, whatever the size
-   * ratio. The lists hold every pair closer than R_i + R_j + skin + g* and
-   * every particle with phi < R + skin + g* of each wall; they remain valid
-   * until a particle has moved more than skin/2 (pairs), or a particle and
-   * a wall together more than skin (walls): needs_rebuild(). On each build
-   * the owned particles are sorted by bin (contact partners close in memory)
-   * and the tangential springs carried over by particle id.
+   * spacing >= the interaction cutoff 2 R_max + skin + g* (g*: cohesion
+   * range), so every pair closer than R_i + R_j + skin + g* lies in
+   * neighbouring bins, whatever the size ratio. The lists hold every pair
+   * closer than R_i + R_j + skin + g* and every particle with phi < R + skin +
+   * g* of each wall; they remain valid until a particle has moved more than
+   * skin/2 (pairs), or a particle and a wall together more than skin
+   * (walls): needs_rebuild().
+   *
+   * A build happens in three stages, with migration and ghosts in between
+   * (see DEMSolver): collect_records() turns the springs of the old lists
+   * into per-particle records, sort_order() bins the owned particles and
+   * orders them by bin, build() makes the new lists for owned and ghost
+   * particles and takes the springs from the records.
    */
   template <int dim>
   class ContactDetection
@@ -64,34 +70,31 @@ namespace MeltDEM::DEM
                      const double interaction_gap,
                      const bool   store_springs);
 
-    /// Hook that appends ghosts (periodic images, particles of other
-    /// ranks) to a store whose owned particles have just been sorted.
-    using GhostMaker = std::function<void(ParticleStore<dim> &, double cutoff)>;
+    /// The springs of the current lists as records of the owned particles.
+    void
+    collect_records(const ParticleStore<dim> &particles,
+                    ContactRecords<dim>      &records) const;
 
     /**
-     * Rebuild the lists for the current positions; with @p sort, first
-     * reorder the owned particles by bin. Owned particles flagged in @p lost
-     * (if given, size n_owned()) are removed from the store.
+     * Set up the bins for the owned particles and interaction cutoff
+     * @p cutoff, and return the order of the owned particles by bin (the
+     * identity without @p sort).
      */
-    void
-    build(ParticleStore<dim>                            &particles,
-          const std::vector<std::unique_ptr<Wall<dim>>> &walls,
-          const std::vector<bool>                       *lost        = nullptr,
-          const GhostMaker                              &make_ghosts = {},
-          const bool                                     sort        = true);
+    std::vector<unsigned int>
+    sort_order(const ParticleStore<dim> &particles,
+               const double              cutoff,
+               const bool                sort);
 
-    /// Largest distance between two particle centres that can interact:
-    /// 2 R_max + skin + g* at the last build.
-    double
-    cutoff() const
-    {
-      return pair_cutoff;
-    }
+    /// Build the lists for owned and ghost particles, springs from @p records.
+    void
+    build(const ParticleStore<dim>                      &particles,
+          const std::vector<std::unique_ptr<Wall<dim>>> &walls,
+          const ContactRecords<dim>                     &records);
 
     /**
      * Whether the lists may miss a contact at the next force evaluation,
-     * given the largest displacement of any owned particle since the last
-     * build (see displacement_since_build()).
+     * given the largest displacement of any particle since the last build
+     * (over all ranks) and the walls' motion.
      */
     bool
     needs_rebuild(const double max_displacement,
@@ -102,6 +105,14 @@ namespace MeltDEM::DEM
     reference_positions() const
     {
       return x_reference;
+    }
+
+    /// Largest distance from a rotating wall's centre of the particles at
+    /// the last build, per wall (set by the solver over all ranks).
+    std::vector<double> &
+    wall_reaches()
+    {
+      return wall_reach;
     }
 
     PairList<dim> &
@@ -132,6 +143,18 @@ namespace MeltDEM::DEM
       return skin_width;
     }
 
+    double
+    interaction_gap() const
+    {
+      return gap;
+    }
+
+    bool
+    stores_springs() const
+    {
+      return with_springs;
+    }
+
     unsigned long
     n_builds() const
     {
@@ -153,11 +176,21 @@ namespace MeltDEM::DEM
     std::vector<double>               wall_path_reference;
     std::vector<double>               wall_angle_reference;
     std::vector<double>               wall_reach;
-    unsigned long                     builds      = 0;
-    double                            pair_cutoff = 0;
+    unsigned long                     builds = 0;
+
+    // bin grid of the current build
+    Point<dim>                    grid_lower;
+    std::array<double, dim>       grid_inverse_size;
+    std::array<unsigned int, dim> grid_n;
+    unsigned int                  grid_total = 1;
+
+    unsigned int
+    bin_coordinate(const double x, const int d) const;
+    unsigned int
+    bin_index(const Point<dim> &x) const;
 
     // scratch space of the build, kept to avoid reallocation
-    std::vector<unsigned int> bin_of, bin_start, bin_members, new_to_old;
+    std::vector<unsigned int> bin_of, bin_start, bin_members;
   };
 } // namespace MeltDEM::DEM
 

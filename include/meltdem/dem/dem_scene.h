@@ -35,10 +35,12 @@ namespace MeltDEM::DEM
   struct DEMSceneData
   {
     TimeStepData time;
-    std::string  domain_lower   = "0, 0, 0";
-    std::string  domain_upper   = "1, 1, 1";
-    std::string  gravity        = "0, 0, 0";
-    double       disk_thickness = 0;
+    std::string  domain_lower        = "0, 0, 0";
+    std::string  domain_upper        = "1, 1, 1";
+    std::string  periodic_directions = "";
+    std::string  gravity             = "0, 0, 0";
+    double       disk_thickness      = 0;
+    unsigned int rebalance_interval  = 20;
 
     std::vector<MaterialData>                  materials;
     std::vector<std::vector<MaterialPairData>> pairs;
@@ -70,7 +72,10 @@ namespace MeltDEM::DEM
   class DEMScene
   {
   public:
-    DEMScene(const DEMSceneData &data, std::ostream &log);
+    /// @p log receives the log on rank 0 (pass a discarding stream elsewhere).
+    DEMScene(const DEMSceneData &data,
+             std::ostream       &log,
+             const MPI_Comm      comm = MPI_COMM_WORLD);
 
     void
     run();
@@ -90,6 +95,7 @@ namespace MeltDEM::DEM
   private:
     const DEMSceneData              data;
     std::ostream                   &log;
+    MPI_Comm                        comm;
     std::unique_ptr<DEMSolver<dim>> dem;
     TimeStepChoice                  dt_choice;
     std::vector<ParticleId>         history_ids;

@@ -4,6 +4,9 @@
 #include <meltdem/core/section_timer.h>
 #include <meltdem/dem/contact_detection.h>
 #include <meltdem/dem/contact_properties.h>
+#include <meltdem/dem/contact_records.h>
+#include <meltdem/dem/domain_decomposition.h>
+#include <meltdem/dem/particle_exchange.h>
 #include <meltdem/dem/particle_load_source.h>
 #include <meltdem/dem/particle_store.h>
 #include <meltdem/dem/wall.h>
@@ -24,11 +27,16 @@ namespace MeltDEM::DEM
     /// Stop with an error when an overlap exceeds this fraction of the
     /// smaller radius of the pair.
     double overlap_limit = 0.5;
-    /// Particles leaving this box are removed (counted in n_lost()).
-    bool       use_domain = false;
-    Point<dim> domain_lower, domain_upper;
+    /// The domain: particles leaving it along a non-periodic direction are
+    /// removed (counted in n_lost()), periodic directions wrap. Without it
+    /// (use_domain = false) space is unbounded (one rank only).
+    bool                use_domain = false;
+    DomainGeometry<dim> domain;
     /// Sort the particles by bin at every k-th list build (0: never).
     unsigned int sort_interval = 1;
+    /// Re-balance the ranks' boxes at every k-th list build (0: only at
+    /// initialisation).
+    unsigned int rebalance_interval = 0;
   };
 
   /// Sums over all owned particles and contacts at the current time.
@@ -66,7 +74,8 @@ namespace MeltDEM::DEM
   public:
     DEMSolver(const ContactProperties      &properties,
               const DEMSolverSettings<dim> &settings,
-              const double                  disk_thickness = 0);
+              const double                  disk_thickness = 0,
+              const MPI_Comm                comm           = MPI_COMM_WORLD);
 
     ParticleStore<dim> &
     particles()
@@ -92,9 +101,15 @@ namespace MeltDEM::DEM
     void
     add_load_source(ParticleLoadSource<dim> &source);
 
-    /// Build the contact lists and evaluate the forces at @p start_time.
+    /// Balance the ranks, build the contact lists and evaluate the forces
+    /// at @p start_time (collective).
     void
     initialize(const double start_time = 0);
+
+    /// Rebuild the contact lists now (migration, sorting, ghosts), keeping
+    /// the forces of the last evaluation (collective).
+    void
+    rebuild();
 
     /// Advance by one step of size @p dt.
     void
@@ -137,9 +152,42 @@ namespace MeltDEM::DEM
       return settings;
     }
 
-    /// Energies, momenta and contact counts now.
+    /// Energies, momenta and contact counts now, summed over all ranks
+    /// (collective).
     DEMStatistics<dim>
     statistics() const;
+
+    const DomainDecomposition<dim> &
+    decomposition() const
+    {
+      return *domain;
+    }
+
+    MPI_Comm
+    communicator() const
+    {
+      return comm;
+    }
+
+    /// Contact records of the owned particles, as of the last rebuild().
+    const ContactRecords<dim> &
+    contact_records() const
+    {
+      return records;
+    }
+
+    /// Springs of the current lists as records of the owned particles (for
+    /// checkpoints).
+    ContactRecords<dim>
+    current_records() const;
+
+    /// Replace the records (restart): used by the next rebuild().
+    void
+    set_records(const ContactRecords<dim> &records);
+
+    /// Set the time (restart) and move the walls there.
+    void
+    set_time(const double t, const unsigned long step);
 
     /// Number of contacts (overlap > 0) of each owned particle.
     std::vector<unsigned int>
@@ -169,17 +217,26 @@ namespace MeltDEM::DEM
     evaluate_forces(const double dt);
 
     void
-    update_contact_lists(const double max_displacement);
+    build_lists();
 
-    const ContactProperties                 properties;
-    DEMSolverSettings<dim>                  settings;
-    ParticleStore<dim>                      store;
-    std::vector<std::unique_ptr<Wall<dim>>> wall_list;
-    std::unique_ptr<ContactDetection<dim>>  detection;
-    std::vector<ParticleLoadSource<dim> *>  load_sources;
-    std::vector<ParticleLoad<dim>>          external_loads;
-    std::vector<Tensor<1, dim>>             wall_force;
-    SectionTimer                           *timer = nullptr;
+    /// Stop all ranks with a SimulationError if one of them found a problem.
+    void
+    check_forces();
+
+    const ContactProperties                   properties;
+    DEMSolverSettings<dim>                    settings;
+    ParticleStore<dim>                        store;
+    std::vector<std::unique_ptr<Wall<dim>>>   wall_list;
+    MPI_Comm                                  comm;
+    std::unique_ptr<DomainDecomposition<dim>> domain;
+    ParticleExchange<dim>                     exchange;
+    ContactRecords<dim>                       records;
+    bool                                      keep_records = false;
+    std::unique_ptr<ContactDetection<dim>>    detection;
+    std::vector<ParticleLoadSource<dim> *>    load_sources;
+    std::vector<ParticleLoad<dim>>            external_loads;
+    std::vector<Tensor<1, dim>>               wall_force;
+    SectionTimer                             *timer = nullptr;
 
     double        current_time   = 0;
     unsigned long steps          = 0;
@@ -188,10 +245,12 @@ namespace MeltDEM::DEM
     bool          tangential     = false;
 
     // from the last force evaluation
-    unsigned int n_pair_contacts      = 0;
+    double       n_pair_contacts      = 0;
     unsigned int n_wall_contacts      = 0;
     double       max_overlap_ratio    = 0;
     ParticleId   max_overlap_particle = 0;
+    bool         coincident           = false;
+    ParticleId   coincident_ids[2]    = {0, 0};
   };
 } // namespace MeltDEM::DEM
 

@@ -2,6 +2,7 @@
 #define meltdem_dem_particle_insertion_h
 
 #include <meltdem/dem/contact_properties.h>
+#include <meltdem/dem/domain_decomposition.h>
 #include <meltdem/dem/wall.h>
 
 #include <deal.II/base/parameter_handler.h>
@@ -66,15 +67,15 @@ namespace MeltDEM::DEM
 
   /**
    * Refuse (InputError) particles whose centre is outside the domain, that
-   * overlap each other or a wall by more than the tolerance, with the
-   * origin of each offending particle in the message. O(N) by binning.
+   * overlap each other (across periodic faces too) or a wall by more than
+   * the tolerance, with the origin of each offending particle in the
+   * message. O(N) by binning.
    */
   template <int dim>
   void
   check_insertion(const std::vector<ParticleSpec<dim>>          &particles,
                   const std::vector<std::unique_ptr<Wall<dim>>> &walls,
-                  const Point<dim>                              &domain_lower,
-                  const Point<dim>                              &domain_upper,
+                  const DomainGeometry<dim>                     &domain,
                   const double overlap_tolerance);
 } // namespace MeltDEM::DEM
 

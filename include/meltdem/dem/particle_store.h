@@ -41,6 +41,24 @@ namespace MeltDEM::DEM
         const Vector      &velocity         = Vector(),
         const Axial       &angular_velocity = Axial());
 
+    /// Add an owned particle from its stored state (migration, restart).
+    unsigned int
+    add_state(const ParticleId    id,
+              const Point<dim>   &position,
+              const double        radius,
+              const double        inverse_mass,
+              const double        inverse_inertia,
+              const std::uint32_t material);
+
+    /// Append a ghost of a particle owned by another rank; its kinematic
+    /// state is set by the caller.
+    unsigned int
+    add_ghost_state(const ParticleId    id,
+                    const double        radius,
+                    const double        inverse_mass,
+                    const double        inverse_inertia,
+                    const std::uint32_t material);
+
     /// Append a ghost: a copy of owned particle @p source with its position
     /// shifted by @p shift (periodic image). Returns its index.
     unsigned int

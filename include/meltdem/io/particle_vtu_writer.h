@@ -7,14 +7,17 @@
 #include <utility>
 #include <vector>
 
+#include <mpi.h>
+
 namespace MeltDEM::IO
 {
   /**
    * Writes the owned particles as a VTK unstructured grid of vertices (.vtu,
    * base64 binary) with the point data id, radius, material, velocity,
    * angular velocity, force, torque and number of contacts, and keeps a
-   * ParaView .pvd series of all files written. Every file is written
-   * atomically (see write_file_atomically()).
+   * ParaView .pvd series of all files written. With several ranks each rank
+   * writes its piece and rank 0 a .pvtu that joins them. Every file is
+   * written atomically (see write_file_atomically()).
    */
   template <int dim>
   class ParticleVTUWriter
@@ -22,9 +25,10 @@ namespace MeltDEM::IO
   public:
     /// Files go to "<directory>/<base_name>_NNNNN.vtu" and "<base_name>.pvd".
     ParticleVTUWriter(const std::string &directory,
-                      const std::string &base_name);
+                      const std::string &base_name,
+                      const MPI_Comm     comm = MPI_COMM_SELF);
 
-    /// Write one frame at @p time and update the .pvd file.
+    /// Write one frame at @p time and update the .pvd file (collective).
     void
     write(const DEM::ParticleStore<dim>   &particles,
           const std::vector<unsigned int> &contacts_per_particle,
@@ -33,6 +37,7 @@ namespace MeltDEM::IO
   private:
     std::string                                 directory;
     std::string                                 base_name;
+    MPI_Comm                                    comm;
     std::vector<std::pair<double, std::string>> frames;
   };
 

@@ -1,0 +1,202 @@
+#include <meltdem/core/atomic_file.h>
+#include <meltdem/core/mpi_utilities.h>
+#include <meltdem/dem/dem_output.h>
+#include <meltdem/dem/dem_scene.h>
+
+#include <algorithm>
+
+namespace MeltDEM::DEM
+{
+  OutputClock::OutputClock(const double start, const double interval)
+    : interval(interval)
+    , next(start)
+  {
+  }
+
+
+
+  bool
+  OutputClock::due(const double time, const double dt)
+  {
+    if (!(interval > 0) || time < next - 1e-6 * dt)
+      return false;
+    while (next <= time + 1e-6 * dt)
+      next += interval;
+    return true;
+  }
+
+
+
+  namespace
+  {
+    template <int dim>
+    std::vector<std::string>
+    history_columns()
+    {
+      if constexpr (dim == 3)
+        return {"time",
+                "id",
+                "x",
+                "y",
+                "z",
+                "vx",
+                "vy",
+                "vz",
+                "wx",
+                "wy",
+                "wz",
+                "fx",
+                "fy",
+                "fz",
+                "tx",
+                "ty",
+                "tz"};
+      else
+        return {"time", "id", "x", "y", "vx", "vy", "w", "fx", "fy", "t"};
+    }
+  } // namespace
+
+
+
+  template <int dim>
+  DEMOutput<dim>::DEMOutput(const DEMOutputData           &data,
+                            const std::vector<ParticleId> &history_ids,
+                            const MPI_Comm                 comm)
+    : data(data)
+    , history_ids(history_ids)
+    , comm(comm)
+    , root(Utilities::MPI::this_mpi_process(comm) == 0)
+    , vtu(data.directory, data.base_name, comm)
+  {
+    std::sort(this->history_ids.begin(), this->history_ids.end());
+  }
+
+
+
+  template <int dim>
+  void
+  DEMOutput<dim>::open(const DEMSolver<dim> &solver, const double start_time)
+  {
+    statistics_clock = OutputClock(start_time, data.statistics_interval);
+    history_clock    = OutputClock(start_time, data.history_interval);
+    vtu_clock        = OutputClock(start_time, data.particle_interval);
+    if (root)
+      {
+        create_directories(data.directory);
+        if (data.statistics_interval > 0)
+          statistics.open(data.directory + "/statistics.csv",
+                          {"time",
+                           "step",
+                           "dt",
+                           "particles",
+                           "kinetic_energy_translational",
+                           "kinetic_energy_rotational",
+                           "elastic_energy",
+                           "gravitational_energy",
+                           "total_energy",
+                           "contacts",
+                           "wall_contacts",
+                           "max_overlap_over_radius",
+                           "lost_particles"});
+        if (data.history_interval > 0 && !history_ids.empty())
+          history.open(data.directory + "/history.csv", history_columns<dim>());
+        if (data.statistics_interval > 0 && !solver.walls().empty())
+          {
+            std::vector<std::string> columns = {"time", "wall", "fx", "fy"};
+            if (dim == 3)
+              columns.push_back("fz");
+            wall_csv.open(data.directory + "/wall_forces.csv", columns);
+          }
+      }
+    MPI_Barrier(comm); // the directory exists before any rank writes into it
+  }
+
+
+
+  template <int dim>
+  void
+  DEMOutput<dim>::write(const DEMSolver<dim> &solver,
+                        const double          dt,
+                        const bool            final,
+                        SectionTimer         *timer)
+  {
+    SectionTimer::Scope scope(timer, "output");
+    const double        t = solver.time();
+    if (data.statistics_interval > 0 && (statistics_clock.due(t, dt) || final))
+      {
+        const auto s = solver.statistics();
+        if (root)
+          statistics.add_row({t,
+                              static_cast<double>(solver.n_steps()),
+                              dt,
+                              static_cast<double>(s.n_particles),
+                              s.translational_kinetic_energy,
+                              s.rotational_kinetic_energy,
+                              s.elastic_energy,
+                              s.gravitational_energy,
+                              s.translational_kinetic_energy +
+                                s.rotational_kinetic_energy + s.elastic_energy +
+                                s.gravitational_energy,
+                              static_cast<double>(s.n_pair_contacts),
+                              static_cast<double>(s.n_wall_contacts),
+                              s.max_overlap_ratio,
+                              static_cast<double>(solver.n_lost())});
+        std::vector<double> forces;
+        for (const auto &f : solver.wall_forces())
+          for (int d = 0; d < dim; ++d)
+            forces.push_back(f[d]);
+        sum_over_ranks(forces, comm);
+        if (root)
+          for (unsigned int w = 0; w < solver.walls().size(); ++w)
+            {
+              std::vector<double> row = {t, static_cast<double>(w)};
+              for (int d = 0; d < dim; ++d)
+                row.push_back(forces[w * dim + d]);
+              wall_csv.add_row(row);
+            }
+      }
+    if (data.history_interval > 0 && !history_ids.empty() &&
+        (history_clock.due(t, dt) || final))
+      {
+        const auto                      &p = solver.particles();
+        std::vector<std::vector<double>> rows;
+        for (const ParticleId id : history_ids)
+          {
+            const int i = p.find(id);
+            if (i < 0)
+              continue; // elsewhere, or left the domain
+            std::vector<double> row = {t, static_cast<double>(id)};
+            for (int d = 0; d < dim; ++d)
+              row.push_back(p.position[i][d]);
+            for (int d = 0; d < dim; ++d)
+              row.push_back(p.velocity[i][d]);
+            for (int d = 0; d < axial_dim<dim>; ++d)
+              row.push_back(p.angular_velocity[i][d]);
+            for (int d = 0; d < dim; ++d)
+              row.push_back(p.force[i][d]);
+            for (int d = 0; d < axial_dim<dim>; ++d)
+              row.push_back(p.torque[i][d]);
+            rows.push_back(row);
+          }
+        const auto gathered = Utilities::MPI::gather(comm, rows, 0);
+        if (root)
+          {
+            std::vector<std::vector<double>> all;
+            for (const auto &part : gathered)
+              all.insert(all.end(), part.begin(), part.end());
+            std::sort(all.begin(), all.end(), [](const auto &a, const auto &b) {
+              return a[1] < b[1];
+            });
+            for (const auto &row : all)
+              history.add_row(row);
+          }
+      }
+    if (vtu_clock.due(t, dt) || (final && data.particle_interval > 0))
+      vtu.write(solver.particles(), solver.contacts_per_particle(), t);
+  }
+
+
+
+  template class DEMOutput<2>;
+  template class DEMOutput<3>;
+} // namespace MeltDEM::DEM
