@@ -36,10 +36,20 @@ project(MeltDEM VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(MELTDEM_ENABLE_TESTS "Build and register the test suite" ON)
 option(MELTDEM_ENABLE_BENCHMARKS "Build the benchmark programs" ON)
+option(MELTDEM_NATIVE "Compile for the instruction set of this machine (-march=native)" OFF)
+if(MELTDEM_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
 
 file(GLOB_RECURSE MELTDEM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/source/*.cc)
 add_library(meltdem SHARED ${MELTDEM_SOURCES})
+# The AVX2 variant of the batched contact kernel; chosen at run time only on
+# CPUs that have AVX2 and FMA, so the library still runs on any x86-64.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/source/dem/contact_batch_avx2.cc
+  PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+
 target_include_directories(meltdem PUBLIC ${CMAKE_SOURCE_DIR}/include)
 DEAL_II_SETUP_TARGET(meltdem)
 

@@ -261,6 +261,12 @@ namespace MeltDEM::DEM
         pair_list.offsets[i + 1] = pair_list.partners.size();
       }
     pair_list.partners.shrink_to_fit();
+    pair_list.first.resize(pair_list.partners.size());
+    for (unsigned int i = 0; i < n; ++i)
+      std::fill(pair_list.first.begin() + pair_list.offsets[i],
+                pair_list.first.begin() + pair_list.offsets[i + 1],
+                i);
+
     if (with_springs)
       {
         pair_list.springs.assign(pair_list.partners.size(), Tensor<1, dim>());
@@ -327,6 +333,7 @@ namespace MeltDEM::DEM
     std::size_t bytes =
       pair_list.offsets.capacity() * sizeof(unsigned int) +
       pair_list.partners.capacity() * sizeof(unsigned int) +
+      pair_list.first.capacity() * sizeof(unsigned int) +
       pair_list.springs.capacity() * sizeof(Tensor<1, dim>) +
       x_reference.capacity() * sizeof(Point<dim>) +
       (bin_of.capacity() + bin_start.capacity() + bin_members.capacity()) *

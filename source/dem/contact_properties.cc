@@ -193,6 +193,9 @@ namespace MeltDEM::DEM
           c.normal_damping = normal_damping_for_restitution(pair.restitution,
                                                             model.normal_force);
           c.tangential_damping = damping_ratio_factor(pair.restitution);
+          c.stiffness_ratio_root =
+            std::sqrt(6. * c.shear_modulus / c.youngs_modulus);
+
           c.non_attractive =
             (model.normal_force == NormalForceModel::hertz_non_attractive);
           c.sliding_friction = pair.sliding_friction;

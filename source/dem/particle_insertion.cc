@@ -17,7 +17,9 @@ namespace MeltDEM::DEM
                       method,
                       "none; csv: from 'file'; lattice: a square (cubic) "
                       "lattice filling the box from 'lower corner' to 'upper "
-                      "corner'.",
+                      "corner' with floor(size/spacing) particles per "
+                      "direction, each at the centre of its cell.",
+
                       Patterns::Selection("none|csv|lattice"));
     prm.add_parameter("file",
                       file,
@@ -212,14 +214,16 @@ namespace MeltDEM::DEM
     double                        total = 1;
     for (int d = 0; d < dim; ++d)
       {
-        const double room = upper[d] - lower[d] - 2. * data.radius;
+        // cells of size spacing, one particle at the centre of each: a box
+        // of n spacings holds n particles (fills a periodic period exactly)
+        const double cells = (upper[d] - lower[d]) / spacing;
         check_input(
-          room >= 0,
+          cells >= 1 - 1e-9,
           "parameter 'Insertion/upper corner'",
-          "the lattice box is narrower than one particle in direction " +
+          "the lattice box is narrower than one spacing in direction " +
             std::to_string(d),
-          "upper - lower >= 2 radius in every direction");
-        n[d] = static_cast<unsigned int>(std::floor(room / spacing + 1e-9)) + 1;
+          "upper - lower >= spacing (default: one diameter) in every direction");
+        n[d] = static_cast<unsigned int>(std::floor(cells + 1e-9));
         total *= n[d];
       }
     check_input(total <= 5e8,
@@ -244,7 +248,8 @@ namespace MeltDEM::DEM
           }
         ParticleSpec<dim> p;
         for (int d = 0; d < dim; ++d)
-          p.position[d] = lower[d] + data.radius + index[d] * spacing;
+          p.position[d] = lower[d] + (index[d] + 0.5) * spacing;
+
         p.radius           = data.radius;
         p.material         = data.material;
         p.density          = data.density > 0 ?

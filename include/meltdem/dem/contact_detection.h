@@ -22,9 +22,12 @@ namespace MeltDEM::DEM
   template <int dim>
   struct PairList
   {
-    std::vector<unsigned int>   offsets;
-    std::vector<unsigned int>   partners;
+    std::vector<unsigned int> offsets;
+    std::vector<unsigned int> partners;
+    /// particle i of each entry (the row), for the batched kernels
+    std::vector<unsigned int>   first;
     std::vector<Tensor<1, dim>> springs;
+
 
     std::size_t
     size() const

@@ -99,11 +99,11 @@ namespace MeltDEM::DEM
             bool                   with_tangential,
             RollingResistanceModel rolling,
             bool                   with_cohesion>
-  inline ContactLoad<dim>
-  contact_load(const ContactKinematics<dim> &c,
-               const PairCoefficients       &p,
-               const double                  dt,
-               Tensor<1, dim>               *spring)
+  inline DEAL_II_ALWAYS_INLINE ContactLoad<dim>
+                               contact_load(const ContactKinematics<dim> &c,
+                                            const PairCoefficients       &p,
+                                            const double                  dt,
+                                            Tensor<1, dim>               *spring)
   {
     ContactLoad<dim>      load;
     const Tensor<1, dim> &n = c.normal;
@@ -119,9 +119,10 @@ namespace MeltDEM::DEM
     const double root_rd  = std::sqrt(c.effective_radius * c.overlap);
     const double k_n      = (4. / 3.) * p.youngs_modulus * root_rd;
     const double v_normal = c.relative_velocity * n;
-    double       f_n      = k_n * c.overlap + p.normal_damping *
-                                     std::sqrt(k_n * c.effective_mass) *
-                                     v_normal;
+    // sqrt(k_n m_e); the tangential dashpot reuses it, as
+    // sqrt(k_t m_e) = sqrt(k_t/k_n) sqrt(k_n m_e) with k_t/k_n = 6 G_e/Y_e
+    const double root_km = std::sqrt(k_n * c.effective_mass);
+    double       f_n = k_n * c.overlap + p.normal_damping * root_km * v_normal;
     if (p.non_attractive && f_n < 0)
       f_n = 0;
     const double f_repulsive = std::max(f_n, 0.);
@@ -143,14 +144,22 @@ namespace MeltDEM::DEM
                 s -= s_normal * n;
                 const double projected2 = s.norm_square();
                 if (projected2 > 0)
-                  s *= std::sqrt(length2 / projected2);
+                  {
+                    // restore the length: scale sqrt(1 + x), x = (s.n)^2 /
+                    // |s_t|^2, by its series while x is tiny (the normal
+                    // turns little per step; error below x^3/16)
+                    const double x = (length2 - projected2) / projected2;
+                    s *=
+                      x < 1e-5 ? 1. + x * (0.5 - 0.125 * x) : std::sqrt(1. + x);
+                  }
               }
             const Tensor<1, dim> &u_mid = c.relative_velocity_midstep;
             s += dt * (u_mid - (u_mid * n) * n);
 
             const double k_t = 8. * p.shear_modulus * root_rd;
             const double eta_t =
-              p.tangential_damping * std::sqrt(k_t * c.effective_mass);
+              p.tangential_damping * p.stiffness_ratio_root * root_km;
+
             const Tensor<1, dim> v_t   = c.relative_velocity - v_normal * n;
             Tensor<1, dim>       f_t   = -k_t * s - eta_t * v_t;
             const double         limit = p.sliding_friction * f_repulsive;

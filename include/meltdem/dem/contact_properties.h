@@ -23,7 +23,10 @@ namespace MeltDEM::DEM
     /// sqrt(k_t m_e), tangential_damping = -2 sqrt(5/6) ln e / sqrt(ln^2 e +
     /// pi^2) (Golshan et al. 2022)
     double tangential_damping = 0;
+    /// sqrt(k_t / k_n) = sqrt(6 G_e / Y_e)
+    double stiffness_ratio_root = 0;
     /// Clip the total normal force at zero
+
     /// (NormalForceModel::hertz_non_attractive)
     bool   non_attractive   = false;
     double restitution      = 1;

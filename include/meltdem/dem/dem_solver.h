@@ -2,6 +2,7 @@
 #define meltdem_dem_dem_solver_h
 
 #include <meltdem/core/section_timer.h>
+#include <meltdem/dem/contact_batch.h>
 #include <meltdem/dem/contact_detection.h>
 #include <meltdem/dem/contact_properties.h>
 #include <meltdem/dem/contact_records.h>
@@ -233,10 +234,13 @@ namespace MeltDEM::DEM
     ContactRecords<dim>                       records;
     bool                                      keep_records = false;
     std::unique_ptr<ContactDetection<dim>>    detection;
-    std::vector<ParticleLoadSource<dim> *>    load_sources;
-    std::vector<ParticleLoad<dim>>            external_loads;
-    std::vector<Tensor<1, dim>>               wall_force;
-    SectionTimer                             *timer = nullptr;
+    /// scratch space of the batched contact kernel
+    std::unique_ptr<PairBatchLoads<dim>> batch_loads =
+      std::make_unique<PairBatchLoads<dim>>();
+    std::vector<ParticleLoadSource<dim> *> load_sources;
+    std::vector<ParticleLoad<dim>>         external_loads;
+    std::vector<Tensor<1, dim>>            wall_force;
+    SectionTimer                          *timer = nullptr;
 
     double        current_time   = 0;
     unsigned long steps          = 0;

@@ -1,0 +1,85 @@
+#include <meltdem/dem/contact_batch.h>
+
+namespace MeltDEM::DEM
+{
+  namespace generic
+  {
+    template <int dim, bool tangential, RollingResistanceModel rolling>
+    void
+    evaluate_pair_batch(const PairBatchInput<dim> &,
+                        const unsigned int,
+                        const unsigned int,
+                        PairBatchLoads<dim> &);
+  }
+  namespace avx2
+  {
+    template <int dim, bool tangential, RollingResistanceModel rolling>
+    void
+    evaluate_pair_batch(const PairBatchInput<dim> &,
+                        const unsigned int,
+                        const unsigned int,
+                        PairBatchLoads<dim> &);
+  }
+
+  namespace
+  {
+    bool
+    cpu_has_avx2()
+    {
+#if defined(__x86_64__) && defined(__GNUC__)
+      static const bool has =
+        __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+      return has;
+#else
+      return false;
+#endif
+    }
+  } // namespace
+
+
+
+  template <int dim, bool tangential, RollingResistanceModel rolling>
+  void
+  evaluate_pair_batch(const PairBatchInput<dim> &input,
+                      const unsigned int         begin,
+                      const unsigned int         end,
+                      PairBatchLoads<dim>       &loads)
+  {
+    if (cpu_has_avx2())
+      avx2::evaluate_pair_batch<dim, tangential, rolling>(input,
+                                                          begin,
+                                                          end,
+                                                          loads);
+    else
+      generic::evaluate_pair_batch<dim, tangential, rolling>(input,
+                                                             begin,
+                                                             end,
+                                                             loads);
+  }
+
+
+
+  const char *
+  pair_batch_instruction_set()
+  {
+    return cpu_has_avx2() ? "AVX2+FMA" : "SSE2";
+  }
+
+
+
+#define MELTDEM_INSTANTIATE(dim, tangential, rolling)          \
+  template void evaluate_pair_batch<dim, tangential, rolling>( \
+    const PairBatchInput<dim> &,                               \
+    const unsigned int,                                        \
+    const unsigned int,                                        \
+    PairBatchLoads<dim> &);
+#define MELTDEM_INSTANTIATE_ALL(dim)                                       \
+  MELTDEM_INSTANTIATE(dim, false, RollingResistanceModel::none)            \
+  MELTDEM_INSTANTIATE(dim, false, RollingResistanceModel::viscous)         \
+  MELTDEM_INSTANTIATE(dim, false, RollingResistanceModel::constant_torque) \
+  MELTDEM_INSTANTIATE(dim, true, RollingResistanceModel::none)             \
+  MELTDEM_INSTANTIATE(dim, true, RollingResistanceModel::viscous)          \
+  MELTDEM_INSTANTIATE(dim, true, RollingResistanceModel::constant_torque)
+  MELTDEM_INSTANTIATE_ALL(2)
+  MELTDEM_INSTANTIATE_ALL(3)
+} // namespace MeltDEM::DEM
