@@ -7,7 +7,7 @@ namespace MeltDEM::DEM
     template <int dim, bool tangential, RollingResistanceModel rolling>
     void
     evaluate_pair_batch(const PairBatchInput<dim> &,
-                        const unsigned int,
+                        const unsigned int *,
                         const unsigned int,
                         PairBatchLoads<dim> &);
   }
@@ -16,7 +16,7 @@ namespace MeltDEM::DEM
     template <int dim, bool tangential, RollingResistanceModel rolling>
     void
     evaluate_pair_batch(const PairBatchInput<dim> &,
-                        const unsigned int,
+                        const unsigned int *,
                         const unsigned int,
                         PairBatchLoads<dim> &);
   }
@@ -41,19 +41,19 @@ namespace MeltDEM::DEM
   template <int dim, bool tangential, RollingResistanceModel rolling>
   void
   evaluate_pair_batch(const PairBatchInput<dim> &input,
-                      const unsigned int         begin,
-                      const unsigned int         end,
+                      const unsigned int        *entries,
+                      const unsigned int         count,
                       PairBatchLoads<dim>       &loads)
   {
     if (cpu_has_avx2())
       avx2::evaluate_pair_batch<dim, tangential, rolling>(input,
-                                                          begin,
-                                                          end,
+                                                          entries,
+                                                          count,
                                                           loads);
     else
       generic::evaluate_pair_batch<dim, tangential, rolling>(input,
-                                                             begin,
-                                                             end,
+                                                             entries,
+                                                             count,
                                                              loads);
   }
 
@@ -70,7 +70,7 @@ namespace MeltDEM::DEM
 #define MELTDEM_INSTANTIATE(dim, tangential, rolling)          \
   template void evaluate_pair_batch<dim, tangential, rolling>( \
     const PairBatchInput<dim> &,                               \
-    const unsigned int,                                        \
+    const unsigned int *,                                      \
     const unsigned int,                                        \
     PairBatchLoads<dim> &);
 #define MELTDEM_INSTANTIATE_ALL(dim)                                       \

@@ -159,8 +159,8 @@ namespace MeltDEM::DEM::MELTDEM_BATCH_NAMESPACE
   template <int dim, bool tangential, RollingResistanceModel rolling>
   void
   evaluate_pair_batch(const PairBatchInput<dim> &in,
-                      const unsigned int         begin,
-                      const unsigned int         end,
+                      const unsigned int        *entries,
+                      const unsigned int         count,
                       PairBatchLoads<dim>       &out)
   {
     constexpr int             A            = axial_dim<dim>;
@@ -176,15 +176,15 @@ namespace MeltDEM::DEM::MELTDEM_BATCH_NAMESPACE
               mu1  = splat(only.sliding_friction),
               mur1 = splat(only.rolling_friction);
 
-    for (unsigned int base = begin; base < end; base += 4)
+    for (unsigned int base = 0; base < count; base += 4)
       {
-        const unsigned int lanes = std::min(4u, end - base);
-        unsigned int       ii[4], jj[4];
+        const unsigned int lanes = std::min(4u, count - base);
+        unsigned int       ii[4], jj[4], kk[4];
         for (unsigned int l = 0; l < 4; ++l)
           {
-            const unsigned int k = base + std::min(l, lanes - 1);
-            ii[l]                = in.first[k];
-            jj[l]                = in.second[k];
+            kk[l] = entries[base + std::min(l, lanes - 1)];
+            ii[l] = in.first[kk[l]];
+            jj[l] = in.second[kk[l]];
           }
         // gather
         const Tensor<1, dim> *positions =
@@ -201,14 +201,11 @@ namespace MeltDEM::DEM::MELTDEM_BATCH_NAMESPACE
         V<A>   wi, wj;
         if constexpr (tangential)
           {
-            vi = gather<dim, dim>(p.velocity.data(), ii);
-            vj = gather<dim, dim>(p.velocity.data(), jj);
-            wi = gather<dim, A>(p.angular_velocity.data(), ii);
-            wj = gather<dim, A>(p.angular_velocity.data(), jj);
-            unsigned int entries[4];
-            for (unsigned int l = 0; l < 4; ++l)
-              entries[l] = base + std::min(l, lanes - 1);
-            spring = gather<dim, dim>(in.springs, entries);
+            vi     = gather<dim, dim>(p.velocity.data(), ii);
+            vj     = gather<dim, dim>(p.velocity.data(), jj);
+            wi     = gather<dim, A>(p.angular_velocity.data(), ii);
+            wj     = gather<dim, A>(p.angular_velocity.data(), jj);
+            spring = gather<dim, dim>(in.springs, kk);
           }
         const v4d ri  = gather1(p.radius.data(), ii),
                   rj  = gather1(p.radius.data(), jj);
@@ -336,7 +333,7 @@ namespace MeltDEM::DEM::MELTDEM_BATCH_NAMESPACE
               }
             for (unsigned int l = 0; l < lanes; ++l)
               for (int d = 0; d < dim; ++d)
-                in.springs[base + l][d] = s.c[d][l];
+                in.springs[kk[l]][d] = s.c[d][l];
             const V<A> nf = cross_ab<dim>(n, f_t);
             for (int d = 0; d < A; ++d)
               {
@@ -383,7 +380,7 @@ namespace MeltDEM::DEM::MELTDEM_BATCH_NAMESPACE
 
         for (unsigned int l = 0; l < lanes; ++l)
           {
-            const unsigned int e = base - begin + l;
+            const unsigned int e = base + l;
             for (int d = 0; d < dim; ++d)
               out.force[d][e] = force.c[d][l];
             for (int d = 0; d < A; ++d)
@@ -402,7 +399,7 @@ namespace MeltDEM::DEM::MELTDEM_BATCH_NAMESPACE
 #define MELTDEM_INSTANTIATE(dim, tangential, rolling)          \
   template void evaluate_pair_batch<dim, tangential, rolling>( \
     const PairBatchInput<dim> &,                               \
-    const unsigned int,                                        \
+    const unsigned int *,                                      \
     const unsigned int,                                        \
     PairBatchLoads<dim> &);
 #define MELTDEM_INSTANTIATE_ALL(dim)                                       \

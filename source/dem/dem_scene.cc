@@ -254,6 +254,21 @@ namespace MeltDEM::DEM
       }
     else if (data.insertion.method == "lattice")
       specs = lattice_particles<dim>(data.insertion, properties);
+    for (auto &wall : dem->walls())
+      wall->set_time(data.time.start_time);
+    if (data.insertion.method == "random")
+      {
+        // every rank draws the same waves (same seed, same inputs); rank 0
+        // adds them
+        inserter =
+          std::make_unique<RandomInserter<dim>>(data.insertion, properties);
+        std::string shortfall;
+        specs = inserter->insert({}, dem->walls(), shortfall);
+        check_input(shortfall.empty(),
+                    "subsection 'Insertion' (random)",
+                    shortfall);
+      }
+    next_id = specs.size();
     check_input(data.insertion.overlap_tolerance >= 0 &&
                   data.insertion.overlap_tolerance < 1,
                 "parameter 'Insertion/overlap tolerance'",
@@ -266,15 +281,11 @@ namespace MeltDEM::DEM
                          settings.domain,
                          data.insertion.overlap_tolerance);
     // rank 0 holds the particles at first; initialize() distributes them
-    if (Utilities::MPI::this_mpi_process(comm) == 0)
-      for (unsigned int k = 0; k < specs.size(); ++k)
-        dem->particles().add(k,
-                             specs[k].position,
-                             specs[k].radius,
-                             specs[k].density,
-                             specs[k].material,
-                             specs[k].velocity,
-                             specs[k].angular_velocity);
+    dem->add_particles(Utilities::MPI::this_mpi_process(comm) == 0 ?
+                         specs :
+                         std::vector<ParticleSpec<dim>>(),
+                       0);
+
 
     // Expected impact speed: two particles approaching each other at the
     // largest particle speed, or one meeting the fastest wall, plus a free
@@ -315,7 +326,9 @@ namespace MeltDEM::DEM
 
     for (const auto &entry : split_list(data.output.history_ids))
       history_ids.push_back(std::stoull(entry));
-    for (const ParticleId id : history_ids)
+    for (const ParticleId id :
+         (data.insertion.waves > 1 ? std::vector<ParticleId>() : history_ids))
+
       check_input(id < specs.size(),
                   "parameter 'Output/history particle ids'",
                   "there is no particle with id " + std::to_string(id),
@@ -393,9 +406,18 @@ namespace MeltDEM::DEM
                               start,
                               start + n_steps * dt,
                               data.output.progress_interval);
+    OutputClock      waves(start + data.insertion.wave_interval,
+                      data.insertion.wave_interval);
+    unsigned int     waves_done = 1;
     for (unsigned long k = 0; k < n_steps; ++k)
       {
         dem->step(dt);
+        if (inserter && waves_done < data.insertion.waves &&
+            waves.due(dem->time(), dt))
+          {
+            insert_wave();
+            ++waves_done;
+          }
         output.write(*dem, dt, k + 1 == n_steps, &timer);
         progress.update(dem->n_steps(), dem->time());
       }
@@ -409,6 +431,55 @@ namespace MeltDEM::DEM
 
 
 
+  template <int dim>
+  void
+  DEMScene<dim>::insert_wave()
+  {
+    // the particles near the region, from all ranks, so that every rank
+    // draws the same wave
+    const auto  &p = dem->particles();
+    const double margin =
+      inserter->max_diameter() + 2 * dem->contact_detection().skin();
+    std::vector<double> local;
+    for (unsigned int i = 0; i < p.n_owned(); ++i)
+      {
+        bool near = true;
+        for (int d = 0; d < dim; ++d)
+          near = near &&
+                 p.position[i][d] >
+                   inserter->region_lower()[d] - margin - p.radius[i] &&
+                 p.position[i][d] <
+                   inserter->region_upper()[d] + margin + p.radius[i];
+        if (near)
+          {
+            for (int d = 0; d < dim; ++d)
+              local.push_back(p.position[i][d]);
+            local.push_back(p.radius[i]);
+          }
+      }
+    std::vector<std::pair<Point<dim>, double>> existing;
+    for (const auto &part : Utilities::MPI::all_gather(comm, local))
+      for (std::size_t k = 0; k + dim < part.size() + 1; k += dim + 1)
+        {
+          Point<dim> x;
+          for (int d = 0; d < dim; ++d)
+            x[d] = part[k + d];
+          existing.emplace_back(x, part[k + dim]);
+        }
+    std::string shortfall;
+    const auto  specs = inserter->insert(existing, dem->walls(), shortfall);
+    if (!shortfall.empty())
+      log << "  note at t = " << dem->time() << " s: " << shortfall << "\n";
+    dem->add_particles(Utilities::MPI::this_mpi_process(comm) == 0 ?
+                         specs :
+                         std::vector<ParticleSpec<dim>>(),
+                       next_id);
+    next_id += specs.size();
+  }
+
+
+
   template class DEMScene<2>;
+
   template class DEMScene<3>;
 } // namespace MeltDEM::DEM

@@ -54,7 +54,40 @@ namespace MeltDEM::DEM
 
   template <int dim>
   void
+  DEMSolver<dim>::add_particles(const std::vector<ParticleSpec<dim>> &particles,
+                                const ParticleId                      first_id)
+  {
+    if (initialized)
+      {
+        detection->collect_records(store, records);
+        store.clear_ghosts();
+      }
+    for (unsigned int k = 0; k < particles.size(); ++k)
+      {
+        const auto &s = particles[k];
+        store.add(first_id + k,
+                  s.position,
+                  s.radius,
+                  s.density,
+                  s.material,
+                  s.velocity,
+                  s.angular_velocity);
+        if (initialized)
+          records.append(nullptr, nullptr, 0);
+      }
+    if (initialized)
+      {
+        lost_particles += exchange.migrate(store, records, *domain);
+        build_lists();
+      }
+  }
+
+
+
+  template <int dim>
+  void
   DEMSolver<dim>::add_load_source(ParticleLoadSource<dim> &source)
+
   {
     load_sources.push_back(&source);
   }
@@ -442,29 +475,42 @@ namespace MeltDEM::DEM
                                         partners,
                                         springs,
                                         dt};
-        constexpr unsigned int    chunk = PairBatchLoads<dim>::capacity;
-        PairBatchLoads<dim>      &loads = *batch_loads;
-        for (unsigned int begin = 0; begin < list.size(); begin += chunk)
+        // Entries that touch (or sit closer than 1e-12 of the radii sum)
+        // go to the kernel, chunk by chunk; the others only lose their
+        // spring.
+        constexpr unsigned int chunk = PairBatchLoads<dim>::capacity;
+        PairBatchLoads<dim>   &loads = *batch_loads;
+        unsigned int           active[chunk];
+        const unsigned int     size = list.size();
+        for (unsigned int k = 0; k < size;)
           {
-            const unsigned int end =
-              std::min<unsigned int>(begin + chunk, list.size());
-            evaluate_pair_batch<dim, with_tangential, rolling>(input,
-                                                               begin,
-                                                               end,
-                                                               loads);
-            for (unsigned int e = 0; e < end - begin; ++e)
+            unsigned int count = 0;
+            for (; k < size && count < chunk; ++k)
               {
-                const double overlap = loads.overlap[e];
+                const unsigned int i = list.first[k], j = partners[k];
+                const double       reach = r[i] + r[j];
+                if ((x[j] - x[i]).norm_square() < reach * reach)
+                  active[count++] = k;
+                else if constexpr (with_tangential)
+                  springs[k] = Tensor<1, dim>();
+              }
+            evaluate_pair_batch<dim, with_tangential, rolling>(input,
+                                                               active,
+                                                               count,
+                                                               loads);
+            for (unsigned int e = 0; e < count; ++e)
+              {
+                const unsigned int entry = active[e];
+                const unsigned int i = list.first[entry], j = partners[entry];
                 if (loads.coincident[e])
                   {
                     coincident        = true;
-                    coincident_ids[0] = store.id[list.first[begin + e]];
-                    coincident_ids[1] = store.id[partners[begin + e]];
+                    coincident_ids[0] = store.id[i];
+                    coincident_ids[1] = store.id[j];
                   }
+                const double overlap = loads.overlap[e];
                 if (!(overlap > 0))
                   continue;
-                const unsigned int i = list.first[begin + e],
-                                   j = partners[begin + e];
                 for (int d = 0; d < dim; ++d)
                   f[i][d] += loads.force[d][e];
                 for (int d = 0; d < axial_dim<dim>; ++d)

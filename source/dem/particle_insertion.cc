@@ -20,7 +20,8 @@ namespace MeltDEM::DEM
                       "corner' with floor(size/spacing) particles per "
                       "direction, each at the centre of its cell.",
 
-                      Patterns::Selection("none|csv|lattice"));
+                      Patterns::Selection("none|csv|lattice|random"));
+
     prm.add_parameter("file",
                       file,
                       "csv: file with a header row naming the columns x, y, "
@@ -55,8 +56,74 @@ namespace MeltDEM::DEM
     prm.add_parameter(
       "angular velocity",
       angular_velocity,
-      "lattice: initial angular velocity [rad/s] (2D: one value).",
+      "lattice, random: initial angular velocity [rad/s] (2D: one value).",
       vector_pattern());
+    prm.add_parameter(
+      "count",
+      count,
+      "random: particles per wave; 0 fills the region to 'volume fraction'.");
+    prm.add_parameter(
+      "volume fraction",
+      volume_fraction,
+      "random (count = 0): solid fraction of the region each wave reaches, "
+      "0 < phi < 0.5 (random sequential addition jams near 0.38 in 3D).");
+    prm.add_parameter(
+      "seed",
+      seed,
+      "random: seed of the random generator (same seed, same bed).");
+    prm.add_parameter(
+      "attempts",
+      attempts,
+      "random: tries to place one particle before the insertion stops short.");
+    prm.add_parameter(
+      "size distribution",
+      distribution,
+      "random: uniform (min..max diameter, by number), normal (mean, deviation), "
+      "lognormal (median, deviation of ln d), both truncated to min..max, or "
+      "discrete (diameters with fractions).",
+      Patterns::Selection("uniform|normal|lognormal|discrete"));
+    prm.add_parameter("min diameter",
+                      min_diameter,
+                      "random: smallest diameter [m].");
+    prm.add_parameter("max diameter",
+                      max_diameter,
+                      "random: largest diameter [m].");
+    prm.add_parameter("mean diameter",
+                      mean_diameter,
+                      "random, normal: mean diameter [m].");
+    prm.add_parameter(
+      "diameter deviation",
+      diameter_deviation,
+      "random, normal: standard deviation of the diameter [m].");
+    prm.add_parameter("median diameter",
+                      median_diameter,
+                      "random, lognormal: median diameter [m].");
+    prm.add_parameter("log deviation",
+                      log_deviation,
+                      "random, lognormal: standard deviation of ln(diameter).");
+    prm.add_parameter("diameters",
+                      diameters,
+                      "random, discrete: the bin diameters [m].",
+                      Patterns::List(Patterns::Double(0), 1, 1000, ","));
+    prm.add_parameter(
+      "fractions",
+      fractions,
+      "random, discrete: the share of each bin (normalised to 1).",
+      Patterns::List(Patterns::Double(0), 1, 1000, ","));
+    prm.add_parameter(
+      "fraction basis",
+      fraction_basis,
+      "random, discrete: whether the fractions are of the solid volume or of "
+      "the number of particles.",
+      Patterns::Selection("volume|number"));
+    prm.add_parameter(
+      "waves",
+      waves,
+      "random: number of insertions, the first at the start time, then one "
+      "every 'wave interval' (a hopper feeding the scene).");
+    prm.add_parameter("wave interval",
+                      wave_interval,
+                      "random: time between waves [s].");
   }
 
 

@@ -36,18 +36,19 @@ namespace MeltDEM::DEM
 
   /**
    * The contact law of contact_load() (without cohesion) for the list
-   * entries [begin, end), end - begin <= PairBatchLoads::capacity, four
-   * entries at a time in SIMD lanes (AVX2 and FMA when the CPU has them,
-   * SSE2 otherwise). Entries that do not touch get zero loads and a reset
-   * spring. The scalar contact_load() is the reference
-   * (tests/unit/test_contact_batch.cc).
+   * entries entries[0 ... count), count <= PairBatchLoads::capacity (the
+   * loads in the same order), four entries at a time in SIMD lanes (AVX2
+   * and FMA when the CPU has them, SSE2 otherwise). Entries that do not
+   * touch get zero loads and a reset spring. The scalar contact_load() is
+   * the reference (tests/unit/test_contact_batch.cc).
    */
   template <int dim, bool tangential, RollingResistanceModel rolling>
   void
   evaluate_pair_batch(const PairBatchInput<dim> &input,
-                      const unsigned int         begin,
-                      const unsigned int         end,
+                      const unsigned int        *entries,
+                      const unsigned int         count,
                       PairBatchLoads<dim>       &loads);
+
 
   /// The instruction set evaluate_pair_batch() uses on this CPU.
   const char *

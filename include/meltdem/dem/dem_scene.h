@@ -4,6 +4,7 @@
 #include <meltdem/dem/dem_solver.h>
 #include <meltdem/dem/material.h>
 #include <meltdem/dem/particle_insertion.h>
+#include <meltdem/dem/random_insertion.h>
 #include <meltdem/dem/time_step.h>
 #include <meltdem/dem/wall.h>
 
@@ -93,12 +94,18 @@ namespace MeltDEM::DEM
     }
 
   private:
-    const DEMSceneData              data;
-    std::ostream                   &log;
-    MPI_Comm                        comm;
-    std::unique_ptr<DEMSolver<dim>> dem;
-    TimeStepChoice                  dt_choice;
-    std::vector<ParticleId>         history_ids;
+    const DEMSceneData                   data;
+    std::ostream                        &log;
+    MPI_Comm                             comm;
+    std::unique_ptr<DEMSolver<dim>>      dem;
+    TimeStepChoice                       dt_choice;
+    std::vector<ParticleId>              history_ids;
+    std::unique_ptr<RandomInserter<dim>> inserter;
+    ParticleId                           next_id = 0;
+
+    /// The next wave of the random insertion (collective).
+    void
+    insert_wave();
   };
 } // namespace MeltDEM::DEM
 

@@ -8,6 +8,7 @@
 #include <meltdem/dem/contact_records.h>
 #include <meltdem/dem/domain_decomposition.h>
 #include <meltdem/dem/particle_exchange.h>
+#include <meltdem/dem/particle_insertion.h>
 #include <meltdem/dem/particle_load_source.h>
 #include <meltdem/dem/particle_store.h>
 #include <meltdem/dem/wall.h>
@@ -97,6 +98,15 @@ namespace MeltDEM::DEM
     {
       return wall_list;
     }
+
+    /**
+     * Add particles during a run (collective; the particles are given on
+     * any one rank, typically 0): they join the store and the contact lists
+     * are rebuilt. Before initialize() they are only stored.
+     */
+    void
+    add_particles(const std::vector<ParticleSpec<dim>> &particles,
+                  const ParticleId                      first_id);
 
     /// Register an outside load model (not owned).
     void

@@ -29,7 +29,7 @@ namespace MeltDEM::DEM
   /// Parameters of subsection "Insertion".
   struct InsertionData
   {
-    std::string method = "none"; ///< none | csv | lattice
+    std::string method = "none"; ///< none | csv | lattice | random
     std::string file;
     /// Largest overlap of two inserted particles (or a particle and a wall)
     /// accepted, as a fraction of the smaller radius.
@@ -43,6 +43,23 @@ namespace MeltDEM::DEM
     unsigned int material         = 0;
     std::string  velocity         = "0, 0, 0";
     std::string  angular_velocity = "0, 0, 0";
+    // random
+    unsigned int count = 0; ///< particles per wave; 0: by volume fraction
+    double       volume_fraction    = 0.3; ///< of the region, per wave
+    unsigned int seed               = 1;
+    unsigned int attempts           = 2000; ///< tries per particle
+    std::string  distribution       = "uniform";
+    double       min_diameter       = 1e-3;
+    double       max_diameter       = 1e-3;
+    double       mean_diameter      = 1e-3;
+    double       diameter_deviation = 0;
+    double       median_diameter    = 1e-3;
+    double       log_deviation      = 0.1;
+    std::string  diameters          = "0.001";
+    std::string  fractions          = "1";
+    std::string  fraction_basis     = "volume";
+    unsigned int waves              = 1;
+    double       wave_interval      = 0;
 
     void
     add_parameters(ParameterHandler &prm);

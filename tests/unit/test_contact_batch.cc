@@ -1,0 +1,208 @@
+// The vectorised pair kernel (both instruction-set variants) equals the
+// scalar reference kernel contact_load() on random contacts.
+#include <meltdem/dem/contact_batch.h>
+#include <meltdem/dem/contact_kernels.h>
+
+#include <random>
+
+#include "dem_test_helpers.h"
+#include <catch2/catch.hpp>
+
+namespace MeltDEM::DEM
+{
+  namespace generic
+  {
+    template <int dim, bool tangential, RollingResistanceModel rolling>
+    void
+    evaluate_pair_batch(const PairBatchInput<dim> &,
+                        const unsigned int *,
+                        const unsigned int,
+                        PairBatchLoads<dim> &);
+  }
+  namespace avx2
+  {
+    template <int dim, bool tangential, RollingResistanceModel rolling>
+    void
+    evaluate_pair_batch(const PairBatchInput<dim> &,
+                        const unsigned int *,
+                        const unsigned int,
+                        PairBatchLoads<dim> &);
+  }
+} // namespace MeltDEM::DEM
+
+using namespace MeltDEM;
+using namespace MeltDEM::Testing;
+
+namespace
+{
+  template <int dim, bool tangential, RollingResistanceModel rolling>
+  void
+  compare(const NormalForceModel normal, const bool use_avx2)
+  {
+    // two materials, so that lanes hold different pair coefficients
+    MaterialData a, b;
+    a.youngs_modulus     = 1e7;
+    b.youngs_modulus     = 5e8;
+    b.poisson_ratio      = 0.2;
+    MaterialPairData p00 = pair_data(0.5, 0.3, 0.05),
+                     p01 = pair_data(0.8, 0.0, 0.1),
+                     p11 = pair_data(0.2, 0.9, 0.02);
+    ContactModelData model;
+    model.normal_force       = normal;
+    model.rolling_resistance = rolling;
+    const ContactProperties properties({a, b}, {{p00, p01}, {p01, p11}}, model);
+
+    std::mt19937                           rng(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    ParticleStore<dim>                     store;
+    const unsigned int                     n = 103; // not a multiple of 4
+    std::vector<unsigned int>              first, second;
+    for (unsigned int k = 0; k < n; ++k)
+      {
+        Point<dim>         x, y;
+        Tensor<1, dim>     v, w_lin;
+        AngularVector<dim> w;
+        for (int d = 0; d < dim; ++d)
+          {
+            x[d] = u(rng) * 1e-3;
+            v[d] = u(rng);
+          }
+        for (int d = 0; d < axial_dim<dim>; ++d)
+          w[d] = 100 * u(rng);
+        const double r0 = 1e-3 * (1 + 0.5 * u(rng)),
+                     r1 = 1e-3 * (1 + 0.5 * u(rng));
+        Tensor<1, dim> dir;
+        for (int d = 0; d < dim; ++d)
+          dir[d] = u(rng);
+        dir /= dir.norm();
+        // overlaps from -5% (a gap) to +5% of the radii sum
+        y                    = x + (r0 + r1) * (1 - 0.05 * u(rng)) * dir;
+        const unsigned int i = store.add(2 * k, x, r0, 2500, k % 2, v, w);
+        const unsigned int j =
+          store.add(2 * k + 1, y, r1, 4000, (k / 2) % 2, -v, -0.5 * w);
+        store.predicted_velocity[i] += 0.01 * v;
+        store.predicted_angular_velocity[j] *= 1.1;
+        first.push_back(i);
+        second.push_back(j);
+      }
+    std::vector<Tensor<1, dim>> springs(n), reference_springs;
+    for (auto &s : springs)
+      for (int d = 0; d < dim; ++d)
+        s[d] = 1e-6 * u(rng);
+    springs[0] = Tensor<1, dim>(); // the fresh-contact case
+
+    reference_springs                                 = springs;
+    const std::vector<Tensor<1, dim>> initial_springs = springs;
+
+
+    const double              dt = 1e-6;
+    const PairBatchInput<dim> input{store,
+                                    properties,
+                                    first.data(),
+                                    second.data(),
+                                    tangential ? springs.data() : nullptr,
+                                    dt};
+    PairBatchLoads<dim>       loads;
+    std::vector<unsigned int> entries(n);
+    for (unsigned int k = 0; k < n; ++k)
+      entries[k] = k;
+    if (use_avx2)
+      avx2::evaluate_pair_batch<dim, tangential, rolling>(input,
+                                                          entries.data(),
+                                                          n,
+                                                          loads);
+    else
+      generic::evaluate_pair_batch<dim, tangential, rolling>(input,
+                                                             entries.data(),
+                                                             n,
+                                                             loads);
+
+    unsigned int contacts = 0;
+    for (unsigned int k = 0; k < n; ++k)
+      {
+        const unsigned int     i = first[k], j = second[k];
+        const Tensor<1, dim>   dx       = store.position[j] - store.position[i];
+        const double           distance = dx.norm();
+        ContactKinematics<dim> c;
+        c.normal           = dx / distance;
+        c.overlap          = store.radius[i] + store.radius[j] - distance;
+        c.effective_radius = store.radius[i] * store.radius[j] /
+                             (store.radius[i] + store.radius[j]);
+        c.effective_mass = 1. / (store.inverse_mass[i] + store.inverse_mass[j]);
+        c.lever_i        = store.radius[i] - 0.5 * c.overlap;
+        c.lever_j        = store.radius[j] - 0.5 * c.overlap;
+        c.relative_velocity =
+          store.predicted_velocity[i] - store.predicted_velocity[j] +
+          cross<dim>(c.lever_i * store.predicted_angular_velocity[i] +
+                       c.lever_j * store.predicted_angular_velocity[j],
+                     c.normal);
+        c.relative_velocity_midstep =
+          store.velocity[i] - store.velocity[j] +
+          cross<dim>(c.lever_i * store.angular_velocity[i] +
+                       c.lever_j * store.angular_velocity[j],
+                     c.normal);
+        c.relative_angular_velocity = store.predicted_angular_velocity[i] -
+                                      store.predicted_angular_velocity[j];
+        c.inverse_inertia_sum =
+          store.inverse_inertia[i] + store.inverse_inertia[j];
+        CHECK(std::abs(loads.overlap[k] - c.overlap) <= 1e-15);
+        ContactLoad<dim> reference;
+        if (c.overlap > 0)
+          {
+            ++contacts;
+            reference = contact_load<dim, tangential, rolling, false>(
+              c,
+              properties(store.material[i], store.material[j]),
+              dt,
+              tangential ? &reference_springs[k] : nullptr);
+          }
+        else if (tangential)
+          reference_springs[k] = Tensor<1, dim>();
+        const double scale = reference.force.norm() + 1e-30;
+        for (int d = 0; d < dim; ++d)
+          CHECK(std::abs(loads.force[d][k] - reference.force[d]) <=
+                1e-12 * scale);
+        const double torque_scale =
+          reference.torque_i.norm() + reference.torque_j.norm() + 1e-30;
+        for (int d = 0; d < axial_dim<dim>; ++d)
+          {
+            CHECK(std::abs(loads.torque_i[d][k] - reference.torque_i[d]) <=
+                  1e-12 * torque_scale);
+            CHECK(std::abs(loads.torque_j[d][k] - reference.torque_j[d]) <=
+                  1e-12 * torque_scale);
+          }
+        // the spring update s_new = s_rotated + dt v_t cancels (|s_new| can be
+        // much smaller than |s_old|): round-off is relative to the larger
+        if (tangential)
+          CHECK((springs[k] - reference_springs[k]).norm() <=
+                1e-12 * (std::max(reference_springs[k].norm(),
+                                  initial_springs[k].norm()) +
+                         1e-30));
+      }
+    CHECK(contacts > n / 3);
+  }
+} // namespace
+
+
+
+TEST_CASE("The vectorised pair kernel equals the scalar contact law",
+          "[dem][batch]")
+{
+  for (const bool use_avx2 : {false, true})
+    {
+      if (use_avx2 && std::string(pair_batch_instruction_set()) != "AVX2+FMA")
+        continue; // this CPU cannot run the AVX2 variant
+      INFO((use_avx2 ? "AVX2" : "SSE2") << " variant");
+      for (const auto normal :
+           {NormalForceModel::hertz, NormalForceModel::hertz_non_attractive})
+        {
+          compare<3, true, RollingResistanceModel::constant_torque>(normal,
+                                                                    use_avx2);
+          compare<3, true, RollingResistanceModel::viscous>(normal, use_avx2);
+          compare<3, false, RollingResistanceModel::none>(normal, use_avx2);
+          compare<2, true, RollingResistanceModel::constant_torque>(normal,
+                                                                    use_avx2);
+          compare<2, true, RollingResistanceModel::none>(normal, use_avx2);
+        }
+    }
+}
