@@ -183,7 +183,7 @@ namespace MeltDEM::DEM::MELTDEM_BATCH_NAMESPACE
         for (unsigned int l = 0; l < 4; ++l)
           {
             kk[l] = entries[base + std::min(l, lanes - 1)];
-            ii[l] = in.first[kk[l]];
+            ii[l] = in.first[base + std::min(l, lanes - 1)];
             jj[l] = in.second[kk[l]];
           }
         // gather

@@ -173,6 +173,9 @@ namespace MeltDEM::DEM
           order[i] = i;
         return order;
       }
+    // Counting sort by bin index (x fastest): the neighbours of a particle
+    // lie at three regular strides, which the hardware prefetchers follow
+    // (a Morton order measured 20-40% slower at 1e6 particles).
     bin_of.resize(n);
     bin_start.assign(grid_total + 1, 0);
     for (unsigned int i = 0; i < n; ++i)
@@ -261,11 +264,6 @@ namespace MeltDEM::DEM
         pair_list.offsets[i + 1] = pair_list.partners.size();
       }
     pair_list.partners.shrink_to_fit();
-    pair_list.first.resize(pair_list.partners.size());
-    for (unsigned int i = 0; i < n; ++i)
-      std::fill(pair_list.first.begin() + pair_list.offsets[i],
-                pair_list.first.begin() + pair_list.offsets[i + 1],
-                i);
 
     if (with_springs)
       {
@@ -333,7 +331,6 @@ namespace MeltDEM::DEM
     std::size_t bytes =
       pair_list.offsets.capacity() * sizeof(unsigned int) +
       pair_list.partners.capacity() * sizeof(unsigned int) +
-      pair_list.first.capacity() * sizeof(unsigned int) +
       pair_list.springs.capacity() * sizeof(Tensor<1, dim>) +
       x_reference.capacity() * sizeof(Point<dim>) +
       (bin_of.capacity() + bin_start.capacity() + bin_members.capacity()) *

@@ -149,7 +149,10 @@ namespace MeltDEM::DEM
         store.predicted_angular_velocity[i] = store.angular_velocity[i];
       }
     exchange.update_ghosts(store);
+    std::fill(store.force.begin(), store.force.end(), Tensor<1, dim>());
+    std::fill(store.torque.begin(), store.torque.end(), AngularVector<dim>());
     evaluate_forces(0.);
+
     initialized = true;
   }
 
@@ -263,6 +266,9 @@ namespace MeltDEM::DEM
             store.angular_velocity[i] + half * alpha;
           store.angular_velocity[i]           = w_half;
           store.predicted_angular_velocity[i] = w_half + half * alpha;
+          // read for the last time: the next evaluation accumulates anew
+          store.force[i]  = Tensor<1, dim>();
+          store.torque[i] = AngularVector<dim>();
           max_displacement2 =
             std::max(max_displacement2,
                      (store.position[i] - x_ref[i]).norm_square());
@@ -314,9 +320,10 @@ namespace MeltDEM::DEM
     const unsigned int n = store.n_owned();
     {
       OptionalScope scope(timer, "contact forces");
-      std::fill(store.force.begin(), store.force.end(), Tensor<1, dim>());
-      std::fill(store.torque.begin(), store.torque.end(), AngularVector<dim>());
+      // the owned forces and torques were zeroed by the first half step
+      // (or initialize()), as they were read for the last time
       std::fill(wall_force.begin(), wall_force.end(), Tensor<1, dim>());
+
       const ContactModelData &model = properties.model();
       const bool              coh   = model.cohesion;
       switch (model.rolling_resistance)
@@ -469,28 +476,34 @@ namespace MeltDEM::DEM
     if constexpr (!with_cohesion)
       {
         // batched, vectorised kernel (contact_batch.h), then accumulation
-        const PairBatchInput<dim> input{store,
-                                        properties,
-                                        list.first.data(),
-                                        partners,
-                                        springs,
-                                        dt};
         // Entries that touch (or sit closer than 1e-12 of the radii sum)
         // go to the kernel, chunk by chunk; the others only lose their
         // spring.
-        constexpr unsigned int chunk = PairBatchLoads<dim>::capacity;
-        PairBatchLoads<dim>   &loads = *batch_loads;
-        unsigned int           active[chunk];
-        const unsigned int     size = list.size();
-        for (unsigned int k = 0; k < size;)
+        constexpr unsigned int    chunk = PairBatchLoads<dim>::capacity;
+        PairBatchLoads<dim>      &loads = *batch_loads;
+        unsigned int              active[chunk], active_first[chunk];
+        const PairBatchInput<dim> input{store,
+                                        properties,
+                                        active_first,
+                                        partners,
+                                        springs,
+                                        dt};
+        const unsigned int        size = list.size();
+        for (unsigned int k = 0, i = 0; k < size;)
           {
             unsigned int count = 0;
             for (; k < size && count < chunk; ++k)
               {
-                const unsigned int i = list.first[k], j = partners[k];
+                while (offsets[i + 1] <= k)
+                  ++i;
+                const unsigned int j     = partners[k];
                 const double       reach = r[i] + r[j];
                 if ((x[j] - x[i]).norm_square() < reach * reach)
-                  active[count++] = k;
+                  {
+                    active[count]       = k;
+                    active_first[count] = i;
+                    ++count;
+                  }
                 else if constexpr (with_tangential)
                   springs[k] = Tensor<1, dim>();
               }
@@ -500,8 +513,7 @@ namespace MeltDEM::DEM
                                                                loads);
             for (unsigned int e = 0; e < count; ++e)
               {
-                const unsigned int entry = active[e];
-                const unsigned int i = list.first[entry], j = partners[entry];
+                const unsigned int i = active_first[e], j = partners[active[e]];
                 if (loads.coincident[e])
                   {
                     coincident        = true;

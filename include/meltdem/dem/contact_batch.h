@@ -28,7 +28,7 @@ namespace MeltDEM::DEM
   {
     const ParticleStore<dim> &particles;
     const ContactProperties  &properties;
-    const unsigned int       *first;  ///< particle i of each list entry
+    const unsigned int       *first;  ///< particle i of entries[e], for each e
     const unsigned int       *second; ///< particle j of each list entry
     Tensor<1, dim> *springs;          ///< per entry; nullptr without tangential
     double          dt;

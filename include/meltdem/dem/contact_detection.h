@@ -22,10 +22,8 @@ namespace MeltDEM::DEM
   template <int dim>
   struct PairList
   {
-    std::vector<unsigned int> offsets;
-    std::vector<unsigned int> partners;
-    /// particle i of each entry (the row), for the batched kernels
-    std::vector<unsigned int>   first;
+    std::vector<unsigned int>   offsets;
+    std::vector<unsigned int>   partners;
     std::vector<Tensor<1, dim>> springs;
 
 
