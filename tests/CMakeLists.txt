@@ -21,3 +21,12 @@ add_test(NAME app/print_parameters
           -P ${CMAKE_CURRENT_SOURCE_DIR}/print_parameters.cmake)
 set_tests_properties(app/print_parameters PROPERTIES
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+add_test(NAME app/restart
+  COMMAND ${CMAKE_COMMAND} -DMELTDEM=$<TARGET_FILE:meltdem_app>
+          -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/app
+          -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/app/restart
+          -DNUMDIFF=${NUMDIFF_EXECUTABLE}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/restart.cmake)
+set_tests_properties(app/restart PROPERTIES
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

@@ -75,39 +75,58 @@ namespace MeltDEM::DEM
 
   template <int dim>
   void
-  DEMOutput<dim>::open(const DEMSolver<dim> &solver, const double start_time)
+  DEMOutput<dim>::open(const DEMSolver<dim> &solver,
+                       const double          start_time,
+                       const double          restart_time)
   {
-    statistics_clock = OutputClock(start_time, data.statistics_interval);
-    history_clock    = OutputClock(start_time, data.history_interval);
-    vtu_clock        = OutputClock(start_time, data.particle_interval);
+    statistics_clock   = OutputClock(start_time, data.statistics_interval);
+    history_clock      = OutputClock(start_time, data.history_interval);
+    vtu_clock          = OutputClock(start_time, data.particle_interval);
+    const bool restart = restart_time > start_time;
+    if (restart)
+      {
+        // what is due at the restart time was written before the checkpoint
+        statistics_clock.due(restart_time, 0);
+        history_clock.due(restart_time, 0);
+        vtu_clock.due(restart_time, 0);
+      }
     if (root)
       {
         create_directories(data.directory);
+        const std::vector<std::string> statistics_columns = {
+          "time",
+          "step",
+          "dt",
+          "particles",
+          "kinetic_energy_translational",
+          "kinetic_energy_rotational",
+          "elastic_energy",
+          "gravitational_energy",
+          "total_energy",
+          "contacts",
+          "wall_contacts",
+          "max_overlap_over_radius",
+          "lost_particles"};
+        std::vector<std::string> wall_columns = {"time", "wall", "fx", "fy"};
+        if (dim == 3)
+          wall_columns.push_back("fz");
+        const auto start_file = [&](IO::CSVWriter     &writer,
+                                    const std::string &name,
+                                    const auto        &columns) {
+          if (restart)
+            writer.resume(data.directory + "/" + name, columns, restart_time);
+          else
+            writer.open(data.directory + "/" + name, columns);
+        };
         if (data.statistics_interval > 0)
-          statistics.open(data.directory + "/statistics.csv",
-                          {"time",
-                           "step",
-                           "dt",
-                           "particles",
-                           "kinetic_energy_translational",
-                           "kinetic_energy_rotational",
-                           "elastic_energy",
-                           "gravitational_energy",
-                           "total_energy",
-                           "contacts",
-                           "wall_contacts",
-                           "max_overlap_over_radius",
-                           "lost_particles"});
+          start_file(statistics, "statistics.csv", statistics_columns);
         if (data.history_interval > 0 && !history_ids.empty())
-          history.open(data.directory + "/history.csv", history_columns<dim>());
+          start_file(history, "history.csv", history_columns<dim>());
         if (data.statistics_interval > 0 && !solver.walls().empty())
-          {
-            std::vector<std::string> columns = {"time", "wall", "fx", "fy"};
-            if (dim == 3)
-              columns.push_back("fz");
-            wall_csv.open(data.directory + "/wall_forces.csv", columns);
-          }
+          start_file(wall_csv, "wall_forces.csv", wall_columns);
       }
+    if (restart)
+      vtu.resume(restart_time);
     MPI_Barrier(comm); // the directory exists before any rank writes into it
   }
 

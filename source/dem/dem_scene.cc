@@ -159,6 +159,10 @@ namespace MeltDEM::DEM
     prm.enter_subsection("Output");
     output.add_parameters(prm);
     prm.leave_subsection();
+
+    prm.enter_subsection("Checkpoint");
+    checkpoint.add_parameters(prm);
+    prm.leave_subsection();
   }
 
 
@@ -393,23 +397,68 @@ namespace MeltDEM::DEM
     // Outputs are opened only now: bad input has been refused before.
     SectionTimer timer;
     dem->set_timer(timer);
-    dem->initialize(start);
+    const std::string checkpoints  = data.checkpoint.directory.empty() ?
+                                       data.output.directory + "/checkpoints" :
+                                       data.checkpoint.directory;
+    unsigned int      waves_done   = 1;
+    double            restart_time = start;
+    if (data.checkpoint.restart)
+      {
+        // the scene's own particles only fixed the time step; the
+        // checkpoint brings the particles of the interrupted run
+        dem->particles().remove(
+          std::vector<bool>(dem->particles().n_owned(), true));
+        const CheckpointHeader header = read_checkpoint<dim>(checkpoints, *dem);
+        next_id                       = header.next_id;
+        waves_done                    = std::max(header.waves_done, 1u);
+        if (inserter && !header.random_state.empty())
+          {
+            std::istringstream state(header.random_state);
+            state >> inserter->random_engine();
+          }
+        restart_time = header.time;
+        log << "  restarted from " << checkpoints << " at t = " << header.time
+            << " s, step " << header.step << ", "
+            << dem->statistics().n_particles << " particles\n";
+      }
+    else
+      dem->initialize(start);
     DEMOutput<dim> output(data.output, history_ids, comm);
-    output.open(*dem, start);
-    output.write(*dem, dt, false, &timer);
+    output.open(*dem, start, restart_time);
+    if (!data.checkpoint.restart)
+      output.write(*dem, dt, false, &timer);
 
     const unsigned long n_steps =
       static_cast<unsigned long>(std::ceil((end - start) / dt - 1e-9));
     log << "  " << n_steps << " steps to t = " << end << " s on "
         << dem->decomposition().n_ranks() << " rank(s)\n";
     ProgressReporter progress(log,
-                              start,
+                              restart_time,
                               start + n_steps * dt,
                               data.output.progress_interval);
     OutputClock      waves(start + data.insertion.wave_interval,
                       data.insertion.wave_interval);
-    unsigned int     waves_done = 1;
-    for (unsigned long k = 0; k < n_steps; ++k)
+    OutputClock      checkpoint_clock(start + data.checkpoint.interval,
+                                 data.checkpoint.interval);
+    if (data.checkpoint.restart)
+      {
+        waves.due(restart_time, 0);
+        checkpoint_clock.due(restart_time, 0);
+      }
+    const auto save = [&]() {
+      SectionTimer::Scope scope(&timer, "checkpoint");
+      CheckpointHeader    header;
+      header.next_id    = next_id;
+      header.waves_done = waves_done;
+      if (inserter)
+        {
+          std::ostringstream state;
+          state << inserter->random_engine();
+          header.random_state = state.str();
+        }
+      write_checkpoint<dim>(checkpoints, *dem, header, data.checkpoint.keep);
+    };
+    while (dem->n_steps() < n_steps)
       {
         dem->step(dt);
         if (inserter && waves_done < data.insertion.waves &&
@@ -418,7 +467,11 @@ namespace MeltDEM::DEM
             insert_wave();
             ++waves_done;
           }
-        output.write(*dem, dt, k + 1 == n_steps, &timer);
+        const bool final = dem->n_steps() == n_steps;
+        output.write(*dem, dt, final, &timer);
+        if (data.checkpoint.interval > 0 &&
+            (checkpoint_clock.due(dem->time(), dt) || final))
+          save();
         progress.update(dem->n_steps(), dem->time());
       }
     if (data.output.progress_interval > 0)

@@ -179,9 +179,144 @@ namespace MeltDEM::DEM
 
 
 
+  namespace
+  {
+    constexpr std::uint64_t particle_block_magic =
+      0x4d656c7444454d50ULL; // "MeltDEMP"
+
+    template <typename T>
+    void
+    write_pod(std::ostream &out, const T &value)
+    {
+      out.write(reinterpret_cast<const char *>(&value), sizeof(T));
+    }
+
+    template <typename T>
+    T
+    read_pod(std::istream &in)
+    {
+      T value;
+      in.read(reinterpret_cast<char *>(&value), sizeof(T));
+      if (!in)
+        throw std::runtime_error("checkpoint: truncated particle data");
+      return value;
+    }
+  } // namespace
+
+
+
+  template <int dim>
+  void
+  DEMSolver<dim>::write_particles(std::ostream &out) const
+  {
+    const ContactRecords<dim> r = current_records();
+    write_pod(out, particle_block_magic);
+    write_pod(out, static_cast<std::uint32_t>(dim));
+    write_pod(out, static_cast<std::uint64_t>(store.n_owned()));
+    for (unsigned int i = 0; i < store.n_owned(); ++i)
+      {
+        write_pod(out, store.id[i]);
+        write_pod(out, store.position[i]);
+        write_pod(out, store.radius[i]);
+        write_pod(out, store.inverse_mass[i]);
+        write_pod(out, store.inverse_inertia[i]);
+        write_pod(out, store.material[i]);
+        write_pod(out, store.velocity[i]);
+        write_pod(out, store.angular_velocity[i]);
+        write_pod(out, store.force[i]);
+        write_pod(out, store.torque[i]);
+        write_pod(out, static_cast<std::uint32_t>(r.start[i + 1] - r.start[i]));
+        for (unsigned int k = r.start[i]; k < r.start[i + 1]; ++k)
+          {
+            write_pod(out, r.partner[k]);
+            write_pod(out, r.spring[k]);
+          }
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  DEMSolver<dim>::read_particles(std::istream &in)
+  {
+    if (read_pod<std::uint64_t>(in) != particle_block_magic ||
+        read_pod<std::uint32_t>(in) != dim)
+      throw std::runtime_error(
+        "checkpoint: not a MeltDEM particle block of this dimension");
+    if (store.n_owned() == 0 && !keep_records)
+      records.clear(0);
+    const auto                  n = read_pod<std::uint64_t>(in);
+    std::vector<std::uint64_t>  codes;
+    std::vector<Tensor<1, dim>> springs;
+    for (std::uint64_t k = 0; k < n; ++k)
+      {
+        const auto         id       = read_pod<ParticleId>(in);
+        const auto         x        = read_pod<Point<dim>>(in);
+        const auto         r        = read_pod<double>(in);
+        const auto         im       = read_pod<double>(in);
+        const auto         ii       = read_pod<double>(in);
+        const auto         mat      = read_pod<std::uint32_t>(in);
+        const unsigned int i        = store.add_state(id, x, r, im, ii, mat);
+        store.velocity[i]           = read_pod<Tensor<1, dim>>(in);
+        store.angular_velocity[i]   = read_pod<AngularVector<dim>>(in);
+        store.predicted_velocity[i] = store.velocity[i];
+        store.predicted_angular_velocity[i] = store.angular_velocity[i];
+        store.force[i]                      = read_pod<Tensor<1, dim>>(in);
+        store.torque[i]                     = read_pod<AngularVector<dim>>(in);
+        const auto m                        = read_pod<std::uint32_t>(in);
+        codes.resize(m);
+        springs.resize(m);
+        for (unsigned int q = 0; q < m; ++q)
+          {
+            codes[q]   = read_pod<std::uint64_t>(in);
+            springs[q] = read_pod<Tensor<1, dim>>(in);
+          }
+        records.append(codes.data(), springs.data(), m);
+      }
+    keep_records = true;
+  }
+
+
+
+  template <int dim>
+  void
+  DEMSolver<dim>::resume(const double                                time,
+                         const unsigned long                         step,
+                         const unsigned long                         builds,
+                         const std::array<std::vector<double>, dim> *cuts)
+  {
+    set_time(time, step);
+    double r_max = 0;
+    for (unsigned int i = 0; i < store.n_owned(); ++i)
+      r_max = std::max(r_max, store.radius[i]);
+    r_max             = Utilities::MPI::max(r_max, comm);
+    const double skin = settings.skin > 0 ? settings.skin : 0.2 * r_max;
+    tangential        = properties.has_friction();
+    detection =
+      std::make_unique<ContactDetection<dim>>(skin,
+                                              properties.max_interaction_gap(),
+                                              tangential);
+    detection->set_n_builds(builds);
+    wall_force.assign(wall_list.size(), Tensor<1, dim>());
+    if (cuts)
+      domain->set_cuts(*cuts);
+    lost_particles += exchange.migrate(store, records, *domain);
+    if (!cuts && domain->n_ranks() > 1)
+      {
+        domain->balance(store);
+        lost_particles += exchange.migrate(store, records, *domain);
+      }
+    build_lists();
+    initialized = true;
+  }
+
+
+
   template <int dim>
   void
   DEMSolver<dim>::rebuild()
+
   {
     OptionalScope scope(timer, "contact detection");
     detection->collect_records(store, records);

@@ -1,3 +1,4 @@
+#include <meltdem/core/atomic_file.h>
 #include <meltdem/core/exceptions.h>
 #include <meltdem/core/parameter_file.h>
 #include <meltdem/io/csv.h>
@@ -129,6 +130,42 @@ namespace MeltDEM::IO
     for (std::size_t c = 0; c < columns.size(); ++c)
       out << (c ? "," : "") << columns[c];
     out << '\n' << std::flush;
+  }
+
+
+
+  void
+  CSVWriter::resume(const std::string              &filename,
+                    const std::vector<std::string> &columns,
+                    const double                    time)
+  {
+    std::ifstream in(filename);
+    if (!in)
+      {
+        open(filename, columns);
+        return;
+      }
+    std::vector<std::string> kept;
+    std::string              line;
+    if (std::getline(in, line))
+      kept.push_back(line);
+    while (std::getline(in, line))
+      {
+        const double t = std::atof(line.c_str());
+        if (t <= time * (1 + 1e-12) + 1e-300)
+          kept.push_back(line);
+      }
+    in.close();
+    write_file_atomically(filename, [&](std::ostream &out) {
+      for (const auto &l : kept)
+        out << l << '\n';
+    });
+    name      = filename;
+    n_columns = columns.size();
+    out.open(filename, std::ios::app);
+    if (!out)
+      throw std::runtime_error("cannot open '" + filename + "' for appending");
+    out << std::setprecision(10);
   }
 
 

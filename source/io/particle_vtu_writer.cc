@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <ostream>
 
 namespace MeltDEM::IO
@@ -198,6 +199,28 @@ namespace MeltDEM::IO
     frames.emplace_back(time, size == 1 ? file : frame + ".pvtu");
     if (rank == 0)
       write_pvd(directory + "/" + base_name + ".pvd", frames);
+  }
+
+
+
+  template <int dim>
+  void
+  ParticleVTUWriter<dim>::resume(const double time)
+  {
+    frames.clear();
+    std::ifstream in(directory + "/" + base_name + ".pvd");
+    std::string   line;
+    while (std::getline(in, line))
+      {
+        const auto t = line.find("timestep=\""), f = line.find("file=\"");
+        if (t == std::string::npos || f == std::string::npos)
+          continue;
+        const double      frame_time = std::atof(line.c_str() + t + 10);
+        const auto        end        = line.find('"', f + 6);
+        const std::string file       = line.substr(f + 6, end - f - 6);
+        if (frame_time <= time * (1 + 1e-12) + 1e-300)
+          frames.emplace_back(frame_time, file);
+      }
   }
 
 

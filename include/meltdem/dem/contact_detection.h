@@ -162,6 +162,14 @@ namespace MeltDEM::DEM
       return builds;
     }
 
+    /// Set the build counter (restart: sorting and re-balancing follow it).
+    void
+    set_n_builds(const unsigned long n)
+    {
+      builds = n;
+    }
+
+
     /// Bytes held by the lists and the bins.
     std::size_t
     memory_consumption() const;

@@ -39,9 +39,16 @@ namespace MeltDEM::DEM
               const std::vector<ParticleId> &history_ids,
               const MPI_Comm                 comm);
 
-    /// Create the directory and open the files (rank 0), at @p start_time.
+    /**
+     * Create the directory and open the files (rank 0) for a run from
+     * @p start_time; for a run restarted at @p restart_time (> start) the
+     * files are continued, and what was written after that time is dropped.
+     */
     void
-    open(const DEMSolver<dim> &solver, const double start_time);
+    open(const DEMSolver<dim> &solver,
+         const double          start_time,
+         const double          restart_time);
+
 
     /// Write whatever is due at the solver's time; everything if @p final.
     /// Collective.

@@ -1,6 +1,7 @@
 #ifndef meltdem_dem_dem_scene_h
 #define meltdem_dem_dem_scene_h
 
+#include <meltdem/dem/dem_checkpoint.h>
 #include <meltdem/dem/dem_solver.h>
 #include <meltdem/dem/material.h>
 #include <meltdem/dem/particle_insertion.h>
@@ -53,6 +54,7 @@ namespace MeltDEM::DEM
     std::vector<WallData> walls;
     InsertionData         insertion;
     DEMOutputData         output;
+    CheckpointData        checkpoint;
 
     /// Declare all parameters for @p n_materials materials and @p n_walls
     /// walls (the counts are read in a first pass, see

@@ -138,7 +138,15 @@ namespace MeltDEM::DEM
       return steps;
     }
 
+    /// Set the count of removed particles (restart).
+    void
+    set_n_lost(const unsigned long n)
+    {
+      lost_particles = n;
+    }
+
     /// Particles removed because they left the domain.
+
     unsigned long
     n_lost() const
     {
@@ -195,6 +203,32 @@ namespace MeltDEM::DEM
     /// Replace the records (restart): used by the next rebuild().
     void
     set_records(const ContactRecords<dim> &records);
+
+    /**
+     * Write the owned particles (complete state, forces included) and their
+     * contact records, binary. Call right after rebuild(), so that a run
+     * resumed from this state continues bit for bit (see resume()).
+     */
+    void
+    write_particles(std::ostream &out) const;
+
+    /// Append particles and records written by write_particles().
+    void
+    read_particles(std::istream &in);
+
+    /**
+     * Continue from read particles at @p time after @p step steps and
+     * @p builds list builds, with the ranks' boxes @p cuts (if the number
+     * of ranks is the one of the checkpoint; else the particles are
+     * redistributed): the lists are built as the checkpointed run built
+     * them, the forces are the stored ones (collective).
+     */
+    void
+    resume(const double                                time,
+           const unsigned long                         step,
+           const unsigned long                         builds,
+           const std::array<std::vector<double>, dim> *cuts);
+
 
     /// Set the time (restart) and move the walls there.
     void

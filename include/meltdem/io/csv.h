@@ -45,6 +45,18 @@ namespace MeltDEM::IO
     void
     open(const std::string &filename, const std::vector<std::string> &columns);
 
+    /**
+     * Continue a file of a run that restarts at @p time: the rows of
+     * @p filename with a first column above @p time (written after the
+     * checkpoint) are dropped, the file is rewritten atomically and opened
+     * for appending. Without such a file this is open().
+     */
+    void
+    resume(const std::string              &filename,
+           const std::vector<std::string> &columns,
+           const double                    time);
+
+
     bool
     is_open() const;
 

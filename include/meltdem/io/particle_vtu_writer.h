@@ -28,7 +28,13 @@ namespace MeltDEM::IO
                       const std::string &base_name,
                       const MPI_Comm     comm = MPI_COMM_SELF);
 
+    /// Restart at @p time: take over the frames of the existing .pvd file
+    /// up to that time (later ones are dropped).
+    void
+    resume(const double time);
+
     /// Write one frame at @p time and update the .pvd file (collective).
+
     void
     write(const DEM::ParticleStore<dim>   &particles,
           const std::vector<unsigned int> &contacts_per_particle,
