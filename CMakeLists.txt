@@ -51,6 +51,9 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/source/dem/contact_batch_avx2.cc
   PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
 
 target_include_directories(meltdem PUBLIC ${CMAKE_SOURCE_DIR}/include)
+# scripts (plots) are found in the source tree
+target_compile_definitions(meltdem PRIVATE MELTDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 DEAL_II_SETUP_TARGET(meltdem)
 
 add_executable(meltdem_app applications/meltdem.cc)

@@ -175,6 +175,11 @@ namespace MeltDEM::DEM::MELTDEM_BATCH_NAMESPACE
               ct1  = splat(only.tangential_damping * only.stiffness_ratio_root),
               mu1  = splat(only.sliding_friction),
               mur1 = splat(only.rolling_friction);
+    const bool cohesion = in.properties.model().cohesion;
+    const v4d  po1      = splat(only.pull_off_per_radius),
+              ham1      = splat(only.hamaker_sixth),
+              g01       = splat(only.cohesion_inner_gap),
+              gs1       = splat(only.cohesion_outer_gap);
 
     for (unsigned int base = 0; base < count; base += 4)
       {
@@ -213,6 +218,7 @@ namespace MeltDEM::DEM::MELTDEM_BATCH_NAMESPACE
                   imj = gather1(p.inverse_mass.data(), jj);
         v4d iii, iij;
         v4d Y = Y1, G = G1, cn = cn1, ct = ct1, mu = mu1, mur = mur1;
+        v4d po = po1, ham = ham1, g0 = g01, gs = gs1;
         for (unsigned int l = 0; l < 4; ++l)
           {
             const unsigned int a = ii[l], b = jj[l];
@@ -232,6 +238,10 @@ namespace MeltDEM::DEM::MELTDEM_BATCH_NAMESPACE
                 ct[l]  = c.tangential_damping * c.stiffness_ratio_root;
                 mu[l]  = c.sliding_friction;
                 mur[l] = c.rolling_friction;
+                po[l]  = c.pull_off_per_radius;
+                ham[l] = c.hamaker_sixth;
+                g0[l]  = c.cohesion_inner_gap;
+                gs[l]  = c.cohesion_outer_gap;
               }
           }
 
@@ -278,6 +288,18 @@ namespace MeltDEM::DEM::MELTDEM_BATCH_NAMESPACE
         V<A> ti, tj;
         for (int d = 0; d < A; ++d)
           ti.c[d] = tj.c[d] = splat(0.);
+        if (cohesion)
+          {
+            // cohesion_force(): F_po = 4 pi gamma R_e up to g0 (also in
+            // contact), A R_e / (6 g^2) up to g*, along +n
+            const v4d gap   = near ? -overlap : splat(1e300);
+            const v4d safe2 = gap > 0. ? gap * gap : splat(1.);
+            v4d       f_c   = gap <= g0 ? po * R_e : ham * R_e / safe2;
+            f_c             = (gap < gs) & (po > 0.) ? f_c : splat(0.);
+            for (int d = 0; d < dim; ++d)
+              force.c[d] += f_c * n.c[d];
+          }
+
 
         if constexpr (tangential)
           {

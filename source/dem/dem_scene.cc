@@ -163,6 +163,10 @@ namespace MeltDEM::DEM
     prm.enter_subsection("Checkpoint");
     checkpoint.add_parameters(prm);
     prm.leave_subsection();
+
+    prm.enter_subsection("Layer analysis");
+    layer.add_parameters(prm);
+    prm.leave_subsection();
   }
 
 
@@ -476,6 +480,9 @@ namespace MeltDEM::DEM
       }
     if (data.output.progress_interval > 0)
       progress.finish(dem->n_steps(), dem->time());
+    if (data.layer.enabled)
+      analyze_spread_layer();
+
     log << "  neighbour list builds: " << dem->contact_detection().n_builds()
         << ", particles lost: " << dem->n_lost() << "\n";
     if (data.output.timer_summary)
@@ -532,7 +539,65 @@ namespace MeltDEM::DEM
 
 
 
+  template <int dim>
+  void
+  DEMScene<dim>::analyze_spread_layer()
+  {
+    const auto  &domain        = dem->decomposition().geometry();
+    const double lower         = dim == 3 ? domain.lower[1] : 0,
+                 upper         = dim == 3 ? domain.upper[1] : 0;
+    const std::string  profile = data.output.directory + "/layer_profile.csv";
+    const LayerMetrics m       = analyze_layer<dim>(dem->particles(),
+                                              data.layer,
+                                              lower,
+                                              upper,
+                                              profile,
+                                              comm);
+    if (Utilities::MPI::this_mpi_process(comm) != 0)
+      return;
+    IO::CSVWriter metrics(data.output.directory + "/layer_metrics.csv",
+                          {"time",
+                           "x_min",
+                           "x_max",
+                           "layer_height",
+                           "packing_fraction",
+                           "mean_surface_height",
+                           "surface_height_deviation",
+                           "uncovered_fraction",
+                           "particles_in_layer"});
+    metrics.add_row({dem->time(),
+                     data.layer.x_min,
+                     data.layer.x_max,
+                     data.layer.layer_height,
+                     m.packing_fraction,
+                     m.mean_height,
+                     m.height_deviation,
+                     m.uncovered_fraction,
+                     double(m.particles)});
+    log << "  spread layer over x = " << data.layer.x_min << " .. "
+        << data.layer.x_max << " m, height " << data.layer.layer_height
+        << " m: packing fraction " << m.packing_fraction << ", surface height "
+        << m.mean_height << " +- " << m.height_deviation << " m, uncovered "
+        << 100 * m.uncovered_fraction << "% of the substrate, " << m.particles
+        << " particles (layer_metrics.csv, layer_profile.csv)\\n";
+    if (data.layer.plot)
+      {
+        const std::string script =
+          std::string(MELTDEM_SOURCE_DIR) + "/scripts/plot_layer_profile.py";
+        const std::string command = "/usr/bin/python3 " + script + " " +
+                                    profile + " " + data.output.directory +
+                                    "/layer_profile.png > /dev/null 2>&1";
+        if (std::system(command.c_str()) != 0)
+          log
+            << "  note: layer_profile.png not written (needs /usr/bin/python3 with matplotlib and "
+            << script << ")\\n";
+      }
+  }
+
+
+
   template class DEMScene<2>;
+
 
   template class DEMScene<3>;
 } // namespace MeltDEM::DEM

@@ -608,150 +608,78 @@ namespace MeltDEM::DEM
     double       worst_ratio    = 0;
     unsigned int worst_particle = 0;
 
-    if constexpr (!with_cohesion)
-      {
-        // batched, vectorised kernel (contact_batch.h), then accumulation
-        // Entries that touch (or sit closer than 1e-12 of the radii sum)
-        // go to the kernel, chunk by chunk; the others only lose their
-        // spring.
-        constexpr unsigned int    chunk = PairBatchLoads<dim>::capacity;
-        PairBatchLoads<dim>      &loads = *batch_loads;
-        unsigned int              active[chunk], active_first[chunk];
-        const PairBatchInput<dim> input{store,
-                                        properties,
-                                        active_first,
-                                        partners,
-                                        springs,
-                                        dt};
-        const unsigned int        size = list.size();
-        for (unsigned int k = 0, i = 0; k < size;)
-          {
-            unsigned int count = 0;
-            for (; k < size && count < chunk; ++k)
-              {
-                while (offsets[i + 1] <= k)
-                  ++i;
-                const unsigned int j     = partners[k];
-                const double       reach = r[i] + r[j];
-                if ((x[j] - x[i]).norm_square() < reach * reach)
-                  {
-                    active[count]       = k;
-                    active_first[count] = i;
-                    ++count;
-                  }
-                else if constexpr (with_tangential)
-                  springs[k] = Tensor<1, dim>();
-              }
-            evaluate_pair_batch<dim, with_tangential, rolling>(input,
-                                                               active,
-                                                               count,
-                                                               loads);
-            for (unsigned int e = 0; e < count; ++e)
-              {
-                const unsigned int i = active_first[e], j = partners[active[e]];
-                if (loads.coincident[e])
-                  {
-                    coincident        = true;
-                    coincident_ids[0] = store.id[i];
-                    coincident_ids[1] = store.id[j];
-                  }
-                const double overlap = loads.overlap[e];
-                if (!(overlap > 0))
-                  continue;
-                for (int d = 0; d < dim; ++d)
-                  f[i][d] += loads.force[d][e];
-                for (int d = 0; d < axial_dim<dim>; ++d)
-                  t[i][d] += loads.torque_i[d][e];
-                if (j < n)
-                  {
-                    for (int d = 0; d < dim; ++d)
-                      f[j][d] -= loads.force[d][e];
-                    for (int d = 0; d < axial_dim<dim>; ++d)
-                      t[j][d] += loads.torque_j[d][e];
-                  }
-                contacts += j < n ? 1. : 0.5;
-                const double smaller = std::min(r[i], r[j]);
-                if (overlap > worst_ratio * smaller)
-                  {
-                    worst_ratio    = overlap / smaller;
-                    worst_particle = i;
-                  }
-              }
-          }
-      }
-    else
-      for (unsigned int i = 0; i < n; ++i)
+    {
+      // batched, vectorised kernel (contact_batch.h), then accumulation
+      // Entries that touch (or sit closer than 1e-12 of the radii sum)
+      // go to the kernel, chunk by chunk; the others only lose their
+      // spring.
+      constexpr unsigned int    chunk = PairBatchLoads<dim>::capacity;
+      PairBatchLoads<dim>      &loads = *batch_loads;
+      unsigned int              active[chunk], active_first[chunk];
+      const PairBatchInput<dim> input{store,
+                                      properties,
+                                      active_first,
+                                      partners,
+                                      springs,
+                                      dt};
+      const unsigned int        size = list.size();
+      for (unsigned int k = 0, i = 0; k < size;)
         {
-          const Point<dim>   xi = x[i];
-          const double       ri = r[i];
-          Tensor<1, dim>     fi;
-          AngularVector<dim> ti;
-          for (unsigned int k = offsets[i]; k < offsets[i + 1]; ++k)
+          unsigned int count = 0;
+          for (; k < size && count < chunk; ++k)
             {
-              const unsigned int   j     = partners[k];
-              const Tensor<1, dim> d     = x[j] - xi;
-              const double         d2    = d.norm_square();
-              const double         reach = ri + r[j] + gap;
-              if (d2 >= reach * reach)
+              while (offsets[i + 1] <= k)
+                ++i;
+              const unsigned int j     = partners[k];
+              const double       reach = r[i] + r[j] + gap;
+              if ((x[j] - x[i]).norm_square() < reach * reach)
                 {
-                  if constexpr (with_tangential)
-                    springs[k] = Tensor<1, dim>();
-                  continue;
+                  active[count]       = k;
+                  active_first[count] = i;
+                  ++count;
                 }
-              const double distance = std::sqrt(d2);
-              if (!(distance > 1e-12 * reach))
+              else if constexpr (with_tangential)
+                springs[k] = Tensor<1, dim>();
+            }
+          evaluate_pair_batch<dim, with_tangential, rolling>(input,
+                                                             active,
+                                                             count,
+                                                             loads);
+          for (unsigned int e = 0; e < count; ++e)
+            {
+              const unsigned int i = active_first[e], j = partners[active[e]];
+              if (loads.coincident[e])
                 {
                   coincident        = true;
                   coincident_ids[0] = store.id[i];
                   coincident_ids[1] = store.id[j];
-                  continue;
                 }
-              ContactKinematics<dim> c;
-              c.normal           = d / distance;
-              c.overlap          = ri + r[j] - distance;
-              c.effective_radius = ri * r[j] / (ri + r[j]);
-              c.effective_mass   = 1. / (im[i] + im[j]);
-              c.lever_i          = ri - 0.5 * c.overlap;
-              c.lever_j          = r[j] - 0.5 * c.overlap;
-              c.relative_velocity =
-                vp[i] - vp[j] +
-                cross<dim>(c.lever_i * wp[i] + c.lever_j * wp[j], c.normal);
-              if constexpr (with_tangential)
-                c.relative_velocity_midstep =
-                  v[i] - v[j] +
-                  cross<dim>(c.lever_i * w[i] + c.lever_j * w[j], c.normal);
-              if constexpr (rolling != RollingResistanceModel::none)
-                {
-                  c.relative_angular_velocity = wp[i] - wp[j];
-                  c.inverse_inertia_sum       = ii[i] + ii[j];
-                }
-              const ContactLoad<dim> load =
-                contact_load<dim, with_tangential, rolling, with_cohesion>(
-                  c,
-                  properties(mat[i], mat[j]),
-                  dt,
-                  with_tangential ? springs + k : nullptr);
-              fi += load.force;
-              ti += load.torque_i;
+              const double overlap = loads.overlap[e];
+              if (!(overlap > 0) && !with_cohesion)
+                continue;
+              for (int d = 0; d < dim; ++d)
+                f[i][d] += loads.force[d][e];
+              for (int d = 0; d < axial_dim<dim>; ++d)
+                t[i][d] += loads.torque_i[d][e];
               if (j < n)
                 {
-                  f[j] -= load.force;
-                  t[j] += load.torque_j;
+                  for (int d = 0; d < dim; ++d)
+                    f[j][d] -= loads.force[d][e];
+                  for (int d = 0; d < axial_dim<dim>; ++d)
+                    t[j][d] += loads.torque_j[d][e];
                 }
-              if (c.overlap > 0)
+              if (!(overlap > 0))
+                continue;
+              contacts += j < n ? 1. : 0.5;
+              const double smaller = std::min(r[i], r[j]);
+              if (overlap > worst_ratio * smaller)
                 {
-                  contacts += j < n ? 1. : 0.5;
-                  const double smaller = std::min(ri, r[j]);
-                  if (c.overlap > worst_ratio * smaller)
-                    {
-                      worst_ratio    = c.overlap / smaller;
-                      worst_particle = i;
-                    }
+                  worst_ratio    = overlap / smaller;
+                  worst_particle = i;
                 }
             }
-          f[i] += fi;
-          t[i] += ti;
         }
+    }
     n_pair_contacts = contacts;
 
     // walls

@@ -3,6 +3,7 @@
 #include <meltdem/dem/contact_batch.h>
 #include <meltdem/dem/contact_kernels.h>
 
+#include <limits>
 #include <random>
 
 #include "dem_test_helpers.h"
@@ -37,7 +38,9 @@ namespace
 {
   template <int dim, bool tangential, RollingResistanceModel rolling>
   void
-  compare(const NormalForceModel normal, const bool use_avx2)
+  compare(const NormalForceModel normal,
+          const bool             use_avx2,
+          const bool             cohesion = false)
   {
     // two materials, so that lanes hold different pair coefficients
     MaterialData a, b;
@@ -50,6 +53,10 @@ namespace
     ContactModelData model;
     model.normal_force       = normal;
     model.rolling_resistance = rolling;
+    model.cohesion           = cohesion;
+    model.hamaker_constant =
+      1e-15; // a long van der Waals range (~1 um) for the test
+    p00.surface_energy = p11.surface_energy = 0.05;
     const ContactProperties properties({a, b}, {{p00, p01}, {p01, p11}}, model);
 
     std::mt19937                           rng(7);
@@ -75,8 +82,9 @@ namespace
         for (int d = 0; d < dim; ++d)
           dir[d] = u(rng);
         dir /= dir.norm();
-        // overlaps from -5% (a gap) to +5% of the radii sum
-        y                    = x + (r0 + r1) * (1 - 0.05 * u(rng)) * dir;
+        // overlaps from -5% (a gap) to +5% of the radii sum; with cohesion
+        // gaps within the van der Waals range
+        y = x + (r0 + r1) * (1 - (cohesion ? 1e-4 : 0.05) * u(rng)) * dir;
         const unsigned int i = store.add(2 * k, x, r0, 2500, k % 2, v, w);
         const unsigned int j =
           store.add(2 * k + 1, y, r1, 4000, (k / 2) % 2, -v, -0.5 * w);
@@ -150,34 +158,62 @@ namespace
         if (c.overlap > 0)
           {
             ++contacts;
-            reference = contact_load<dim, tangential, rolling, false>(
-              c,
-              properties(store.material[i], store.material[j]),
-              dt,
-              tangential ? &reference_springs[k] : nullptr);
+            const auto &pair = properties(store.material[i], store.material[j]);
+            Tensor<1, dim> *spring =
+              tangential ? &reference_springs[k] : nullptr;
+            reference = cohesion ?
+                          contact_load<dim, tangential, rolling, true>(c,
+                                                                       pair,
+                                                                       dt,
+                                                                       spring) :
+                          contact_load<dim, tangential, rolling, false>(c,
+                                                                        pair,
+                                                                        dt,
+                                                                        spring);
           }
-        else if (tangential)
-          reference_springs[k] = Tensor<1, dim>();
+        else
+          {
+            if (tangential)
+              reference_springs[k] = Tensor<1, dim>();
+            if (cohesion)
+              reference.force = cohesion_force(-c.overlap,
+                                               c.effective_radius,
+                                               properties(store.material[i],
+                                                          store.material[j])) *
+                                c.normal;
+          }
+
         const double scale = reference.force.norm() + 1e-30;
+        // The overlap rsum - |x_j - x_i| carries a round-off of a few ulps
+        // of rsum, which the two kernels (FMA or not) may round differently:
+        // relative to a small overlap that is 10 eps rsum / |delta|.
+        const double tolerance =
+          1e-12 + 10 * std::numeric_limits<double>::epsilon() *
+                    (store.radius[i] + store.radius[j]) / std::abs(c.overlap);
+        INFO(
+          "entry "
+          << k << " overlap " << c.overlap << " outer gap "
+          << properties(store.material[i], store.material[j]).cohesion_outer_gap
+          << " materials " << store.material[i] << store.material[j]);
         for (int d = 0; d < dim; ++d)
           CHECK(std::abs(loads.force[d][k] - reference.force[d]) <=
-                1e-12 * scale);
+                tolerance * scale);
         const double torque_scale =
           reference.torque_i.norm() + reference.torque_j.norm() + 1e-30;
         for (int d = 0; d < axial_dim<dim>; ++d)
           {
             CHECK(std::abs(loads.torque_i[d][k] - reference.torque_i[d]) <=
-                  1e-12 * torque_scale);
+                  tolerance * torque_scale);
             CHECK(std::abs(loads.torque_j[d][k] - reference.torque_j[d]) <=
-                  1e-12 * torque_scale);
+                  tolerance * torque_scale);
           }
         // the spring update s_new = s_rotated + dt v_t cancels (|s_new| can be
         // much smaller than |s_old|): round-off is relative to the larger
         if (tangential)
           CHECK((springs[k] - reference_springs[k]).norm() <=
-                1e-12 * (std::max(reference_springs[k].norm(),
-                                  initial_springs[k].norm()) +
-                         1e-30));
+                tolerance * (std::max(reference_springs[k].norm(),
+                                      initial_springs[k].norm()) +
+                             1e-30));
       }
     CHECK(contacts > n / 3);
   }
@@ -203,6 +239,12 @@ TEST_CASE("The vectorised pair kernel equals the scalar contact law",
           compare<2, true, RollingResistanceModel::constant_torque>(normal,
                                                                     use_avx2);
           compare<2, true, RollingResistanceModel::none>(normal, use_avx2);
+          compare<3, true, RollingResistanceModel::constant_torque>(normal,
+                                                                    use_avx2,
+                                                                    true);
+          compare<2, false, RollingResistanceModel::viscous>(normal,
+                                                             use_avx2,
+                                                             true);
         }
     }
 }

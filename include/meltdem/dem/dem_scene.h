@@ -3,6 +3,7 @@
 
 #include <meltdem/dem/dem_checkpoint.h>
 #include <meltdem/dem/dem_solver.h>
+#include <meltdem/dem/layer_analysis.h>
 #include <meltdem/dem/material.h>
 #include <meltdem/dem/particle_insertion.h>
 #include <meltdem/dem/random_insertion.h>
@@ -55,6 +56,7 @@ namespace MeltDEM::DEM
     InsertionData         insertion;
     DEMOutputData         output;
     CheckpointData        checkpoint;
+    LayerAnalysisData     layer;
 
     /// Declare all parameters for @p n_materials materials and @p n_walls
     /// walls (the counts are read in a first pass, see
@@ -108,6 +110,11 @@ namespace MeltDEM::DEM
     /// The next wave of the random insertion (collective).
     void
     insert_wave();
+
+    /// Measure the spread layer: layer_metrics.csv, layer_profile.csv and
+    /// .png (collective).
+    void
+    analyze_spread_layer();
   };
 } // namespace MeltDEM::DEM
 
