@@ -457,9 +457,10 @@ main(int argc, char **argv)
 
   if (mpi)
     {
-      std::vector<double> seconds;
+      std::vector<double> seconds, peer_seconds;
       double              contacts = 0;
       const unsigned int  n = 60, steps = 300;
+
       for (unsigned int r = 0; r < repeats; ++r)
         {
           const auto v = result_numbers(run_child({"mpirun",
@@ -476,15 +477,40 @@ main(int argc, char **argv)
               seconds.push_back(v[0]);
               contacts = v[1];
             }
+          if (peer)
+            {
+              const auto p = run_child({"mpirun",
+                                        "--allow-run-as-root",
+                                        "-np",
+                                        "2",
+                                        liggghts,
+                                        "-in",
+                                        inputs + "/sc_bed.in",
+                                        "-var",
+                                        "n",
+                                        std::to_string(n),
+                                        "-var",
+                                        "steps",
+                                        std::to_string(steps),
+                                        "-log",
+                                        "none"},
+                                       "/tmp");
+              const auto t = loop_times(p.output);
+              if (t.size() >= 2)
+                peer_seconds.push_back(t.back());
+            }
         }
+      // memory columns are left empty: peak RSS of one of two processes
       print_row("sc_bed_2_ranks",
                 216000,
                 steps,
                 median(seconds),
                 contacts,
                 -1,
-                -1,
+                peer_seconds.empty() ? -1 :
+                                       216000. * steps / median(peer_seconds),
                 -1);
+
       if (serial_seconds_60 > 0 && !seconds.empty())
         std::cerr
           << "dem_throughput: parallel efficiency on 2 ranks (216000 particles) = "

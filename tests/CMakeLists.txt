@@ -30,3 +30,11 @@ add_test(NAME app/restart
           -P ${CMAKE_CURRENT_SOURCE_DIR}/restart.cmake)
 set_tests_properties(app/restart PROPERTIES
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# the flow physics tests (same tolerances) on two ranks: the mesh, the
+# multigrid hierarchy and the obstacle forces split between the ranks
+add_test(NAME flow/stokes.mpirun=2
+  COMMAND ${DEAL_II_MPIEXEC} -np 2 $<TARGET_FILE:meltdem_unit_tests> "[flow]")
+set_tests_properties(flow/stokes.mpirun=2 PROPERTIES
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
+  PROCESSORS 2)

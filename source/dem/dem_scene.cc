@@ -579,7 +579,7 @@ namespace MeltDEM::DEM
         << " m: packing fraction " << m.packing_fraction << ", surface height "
         << m.mean_height << " +- " << m.height_deviation << " m, uncovered "
         << 100 * m.uncovered_fraction << "% of the substrate, " << m.particles
-        << " particles (layer_metrics.csv, layer_profile.csv)\\n";
+        << " particles (layer_metrics.csv, layer_profile.csv)\n";
     if (data.layer.plot)
       {
         const std::string script =
@@ -590,7 +590,7 @@ namespace MeltDEM::DEM
         if (std::system(command.c_str()) != 0)
           log
             << "  note: layer_profile.png not written (needs /usr/bin/python3 with matplotlib and "
-            << script << ")\\n";
+            << script << ")\n";
       }
   }
 

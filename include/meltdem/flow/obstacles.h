@@ -1,0 +1,111 @@
+#ifndef meltdem_flow_obstacles_h
+#define meltdem_flow_obstacles_h
+
+#include <deal.II/base/bounding_box.h>
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+
+#include <vector>
+
+namespace MeltDEM::Flow
+{
+  using namespace dealii;
+
+  /// Angular velocity: a scalar about z in 2D, a vector in 3D.
+  template <int dim>
+  using AngularVelocity = Tensor<1, dim == 2 ? 1 : 3>;
+
+  /**
+   * State of one rigid obstacle (a sphere, a disk in 2D) as the flow sees
+   * it: what the DEM hands to the flow every step.
+   */
+  template <int dim>
+  struct ObstacleState
+  {
+    Point<dim>           centre;
+    double               radius = 0;
+    Tensor<1, dim>       velocity;
+    AngularVelocity<dim> angular_velocity;
+
+    /// Rigid-body velocity v + omega x (x - c) [m/s] at @p x.
+    Tensor<1, dim>
+    velocity_at(const Point<dim> &x) const;
+  };
+
+  /// Hydrodynamic load on one obstacle: what the flow hands back.
+  template <int dim>
+  struct HydrodynamicLoad
+  {
+    Tensor<1, dim>       force;  ///< [N] (3D), [N/m] (2D, per unit depth)
+    AngularVelocity<dim> torque; ///< about the centre [N m] ([N] in 2D)
+  };
+
+  /**
+   * A set of obstacles entering the flow by Brinkman volume penalisation.
+   * The indicator of obstacle i is a smoothed Heaviside of the signed
+   * distance d = |x - c_i| - R_i over a band of width w,
+   *   chi_i(x) = 1 (d < -w/2),  (1 - sin(pi d / w)) / 2 (|d| <= w/2),
+   *   0 (d > w/2),
+   * evaluated at quadrature points, so the mask (and the force) varies
+   * continuously as an obstacle moves across cells. The profile is odd
+   * about d = 0, so the masked volume equals the sphere's volume up to
+   * O(w^2 / R^2): the effective radius stays R.
+   * Obstacles are binned on a uniform grid so that a point or a cell
+   * queries only the obstacles near it (cost per cell independent of the
+   * number of obstacles).
+   */
+  template <int dim>
+  class ObstacleSet
+  {
+  public:
+    ObstacleSet() = default;
+
+    /// Replace the states; @p width is the smoothing width w [m].
+    void
+    reinit(const std::vector<ObstacleState<dim>> &states, const double width);
+
+    const std::vector<ObstacleState<dim>> &
+    states() const
+    {
+      return obstacles;
+    }
+
+    double
+    width() const
+    {
+      return band;
+    }
+
+    /// chi of obstacle @p i at @p x, in [0, 1].
+    double
+    indicator(const unsigned int i, const Point<dim> &x) const;
+
+    /// Indices of the obstacles whose band can reach into @p box.
+    void
+    candidates(const BoundingBox<dim>    &box,
+               std::vector<unsigned int> &indices) const;
+
+    /**
+     * Combined indicator chi(x) = sum_i chi_i(x) and the chi-weighted
+     * obstacle velocity u_s(x) = sum_i chi_i u_i(x) / chi(x), over @p near
+     * (from candidates()). Not clipped to 1 where two bands overlap, so that
+     * the penalty chi (u - u_s) / eta is exactly the sum of the obstacles'
+     * penalties and their forces add up to the momentum removed.
+     */
+
+    double
+    mask(const Point<dim>                &x,
+         const std::vector<unsigned int> &near,
+         Tensor<1, dim>                  &obstacle_velocity) const;
+
+  private:
+    std::vector<ObstacleState<dim>>        obstacles;
+    double                                 band = 0;
+    Point<dim>                             origin;
+    double                                 bin_size = 1;
+    std::array<unsigned int, dim>          n_bins;
+    std::vector<std::vector<unsigned int>> bins;
+  };
+} // namespace MeltDEM::Flow
+
+#endif

@@ -1,0 +1,38 @@
+#ifndef meltdem_flow_stokes_data_h
+#define meltdem_flow_stokes_data_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+
+namespace MeltDEM::Flow
+{
+  using namespace dealii;
+
+  /// Parameters of the incompressible flow solver (subsection "Flow").
+  struct StokesData
+  {
+    /// Velocity degree k of the Taylor-Hood pair Q_k / Q_{k-1}, k = 2 or 3.
+    unsigned int velocity_degree = 2;
+    double       viscosity       = 1e-3; ///< dynamic viscosity mu [Pa s]
+    double       density         = 1;    ///< rho [kg/m^3]
+    /// Brinkman penalty time eta [s]: the obstacle term is
+    /// rho chi (u - u_s) / eta (per volume).
+    double penalty = 1e-8;
+    /// Width of the smoothed obstacle indicator, in smallest cell sizes.
+    double       mask_width     = 1.0;
+    double       tolerance      = 1e-10; ///< relative residual of FGMRES
+    unsigned int max_iterations = 500;
+    /// Chebyshev degree of the multigrid smoother (velocity block).
+    unsigned int smoother_degree = 5;
+
+    void
+    add_parameters(ParameterHandler &prm);
+
+    /// Throws InputError naming the parameter in @p section.
+    void
+    check(const std::string &section) const;
+  };
+} // namespace MeltDEM::Flow
+
+#endif

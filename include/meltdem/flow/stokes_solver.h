@@ -1,0 +1,102 @@
+#ifndef meltdem_flow_stokes_solver_h
+#define meltdem_flow_stokes_solver_h
+
+#include <meltdem/flow/obstacles.h>
+#include <meltdem/flow/stokes_data.h>
+
+#include <deal.II/base/function.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/lac/la_parallel_block_vector.h>
+
+#include <map>
+#include <memory>
+
+namespace MeltDEM::Flow
+{
+  /// What one linear solve took.
+  struct SolverInfo
+  {
+    unsigned int iterations = 0;
+    double       residual   = 0; ///< final residual relative to the initial
+  };
+
+  /**
+   * Steady Stokes flow with immersed rigid obstacles by Brinkman volume
+   * penalisation, on a distributed p4est mesh, Taylor-Hood Q_k / Q_{k-1}:
+   *   sigma u - div(2 mu eps(u)) + grad p = f,   div u = 0,
+   * with sigma(x) = rho chi(x) / eta and the obstacle velocity u_s entering
+   * the right-hand side as rho chi u_s / eta (both implicit, so a stiff
+   * penalty does not limit anything but the conditioning).
+   * All operators are evaluated matrix-free. The saddle-point system is
+   * solved by FGMRES with a block upper-triangular preconditioner: one
+   * geometric multigrid V-cycle (Chebyshev-Jacobi smoothing, float levels)
+   * for the velocity block, and mu M_p^{-1} (lumped pressure mass) for the
+   * Schur complement (Silvester-Wathen). Boundaries without a Dirichlet
+   * condition are do-nothing (traction-free) outflows.
+   *
+   * Loads: the force and torque on obstacle i are the momentum its penalty
+   * removes, F_i = int rho chi_i (u - u_i) / eta dx (the fluid pushes the
+   * obstacle along the relative velocity); on a body-fitted Dirichlet
+   * boundary, the force is the residual (volume) form
+   * F . e = - R(u_h, p_h; v_e), v_e the velocity test functions of the
+   * boundary's degrees of freedom in direction e.
+   */
+  template <int dim, int degree>
+  class StokesSolver
+  {
+  public:
+    StokesSolver(const parallel::distributed::Triangulation<dim> &mesh,
+                 const StokesData                                &data);
+    ~StokesSolver();
+
+    /// A prescribed velocity on boundary @p id (before setup()).
+    void
+    set_dirichlet(const types::boundary_id                    id,
+                  const std::shared_ptr<const Function<dim>> &velocity);
+
+    /// Force per volume f [N/m^3] (dim components); default none.
+    void
+    set_body_force(const std::shared_ptr<const Function<dim>> &force);
+
+    /// Degrees of freedom, constraints, matrix-free data, multigrid.
+    void
+    setup();
+
+    /// Obstacle states (also after setup(); rebuilds the coefficients).
+    void
+    set_obstacles(const std::vector<ObstacleState<dim>> &states);
+
+    /// Solve for the steady state.
+    SolverInfo
+    solve();
+
+    /// Force and torque on each obstacle of set_obstacles().
+    std::vector<HydrodynamicLoad<dim>>
+    obstacle_loads() const;
+
+    /// Force of the fluid on the Dirichlet boundary @p id (residual form).
+    Tensor<1, dim>
+    boundary_force(const types::boundary_id id) const;
+
+    const DoFHandler<dim> &
+    velocity_dof_handler() const;
+    const DoFHandler<dim> &
+    pressure_dof_handler() const;
+    /// Block 0 velocity, block 1 pressure (ghosted).
+    const LinearAlgebra::distributed::BlockVector<double> &
+    solution() const;
+    const Mapping<dim> &
+    mapping() const;
+    /// Smallest cell size h (edge length) of the mesh.
+    double
+    cell_size() const;
+
+  private:
+    class Implementation;
+    std::unique_ptr<Implementation> impl;
+  };
+} // namespace MeltDEM::Flow
+
+#endif

@@ -1,0 +1,55 @@
+#include <meltdem/core/exceptions.h>
+#include <meltdem/flow/stokes_data.h>
+
+#include <cmath>
+
+namespace MeltDEM::Flow
+{
+  void
+  StokesData::add_parameters(ParameterHandler &prm)
+  {
+    prm.add_parameter("velocity degree",
+                      velocity_degree,
+                      "Degree k of the Taylor-Hood pair Q_k/Q_(k-1).",
+                      Patterns::Integer(2, 2));
+    prm.add_parameter("viscosity", viscosity, "Dynamic viscosity mu [Pa s].");
+    prm.add_parameter("density", density, "Density rho [kg/m^3].");
+    prm.add_parameter("penalty",
+                      penalty,
+                      "Brinkman penalty time eta [s]: obstacle term "
+                      "rho chi (u - u_s)/eta; the velocity error inside an "
+                      "obstacle scales like sqrt(eta mu/rho)/R.");
+    prm.add_parameter("mask width",
+                      mask_width,
+                      "Width of the smoothed obstacle indicator in smallest "
+                      "cell sizes (0: sharp).");
+    prm.add_parameter("tolerance",
+                      tolerance,
+                      "Relative residual at which FGMRES stops.");
+    prm.add_parameter("max iterations", max_iterations, "FGMRES iterations.");
+    prm.add_parameter("smoother degree",
+                      smoother_degree,
+                      "Chebyshev degree of the multigrid smoother.");
+  }
+
+
+
+  void
+  StokesData::check(const std::string &section) const
+  {
+    const auto positive = [&](const double v, const std::string &name) {
+      check_input(v > 0 && std::isfinite(v),
+                  "parameter '" + section + "/" + name + "'",
+                  to_string(v),
+                  "a finite number > 0");
+    };
+    positive(viscosity, "viscosity");
+    positive(density, "density");
+    positive(penalty, "penalty");
+    positive(tolerance, "tolerance");
+    check_input(mask_width >= 0 && std::isfinite(mask_width),
+                "parameter '" + section + "/mask width'",
+                to_string(mask_width),
+                "a number >= 0");
+  }
+} // namespace MeltDEM::Flow

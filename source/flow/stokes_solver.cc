@@ -1,0 +1,1043 @@
+#include <meltdem/core/exceptions.h>
+#include <meltdem/flow/stokes_solver.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/table.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/precondition.h>
+#include <deal.II/lac/solver_gmres.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+#include <deal.II/matrix_free/fe_evaluation.h>
+#include <deal.II/matrix_free/matrix_free.h>
+#include <deal.II/matrix_free/operators.h>
+#include <deal.II/matrix_free/tools.h>
+#include <deal.II/multigrid/mg_coarse.h>
+#include <deal.II/multigrid/mg_constrained_dofs.h>
+#include <deal.II/multigrid/mg_matrix.h>
+#include <deal.II/multigrid/mg_smoother.h>
+#include <deal.II/multigrid/mg_transfer_matrix_free.h>
+#include <deal.II/multigrid/multigrid.h>
+#include <deal.II/numerics/vector_tools.h>
+
+
+namespace MeltDEM::Flow
+{
+  namespace
+  {
+    template <typename Number>
+    using Vector      = LinearAlgebra::distributed::Vector<Number>;
+    using BlockVector = LinearAlgebra::distributed::BlockVector<double>;
+
+    /**
+     * Coefficients at the quadrature points of every cell batch of a
+     * MatrixFree object: viscosity mu and reaction sigma = rho chi / eta,
+     * and (active level only) the penalty source rho chi u_s / eta. The
+     * obstacles are looked up once per cell.
+     */
+    template <int dim, typename Number>
+    struct CellCoefficients
+    {
+      Table<2, VectorizedArray<Number>>                 mu, sigma;
+      Table<2, Tensor<1, dim, VectorizedArray<Number>>> source;
+
+      template <int degree>
+      void
+      fill(const MatrixFree<dim, Number> &mf,
+           const unsigned int             dof_index,
+           const StokesData              &data,
+           const ObstacleSet<dim>        &obstacles,
+           const bool                     with_source)
+      {
+        FEEvaluation<dim, degree, degree + 1, dim, Number> phi(mf, dof_index);
+        const unsigned int n_cells = mf.n_cell_batches(), n_q = phi.n_q_points;
+        mu.reinit(n_cells, n_q);
+        sigma.reinit(n_cells, n_q);
+        if (with_source)
+          source.reinit(n_cells, n_q);
+        std::vector<unsigned int> near;
+        for (unsigned int cell = 0; cell < n_cells; ++cell)
+          {
+            phi.reinit(cell);
+            for (unsigned int v = 0;
+                 v < mf.n_active_entries_per_cell_batch(cell);
+                 ++v)
+              {
+                Point<dim> lo, hi;
+                for (unsigned int q = 0; q < n_q; ++q)
+                  for (int d = 0; d < dim; ++d)
+                    {
+                      const double x = phi.quadrature_point(q)[d][v];
+                      lo[d]          = q == 0 ? x : std::min(lo[d], x);
+                      hi[d]          = q == 0 ? x : std::max(hi[d], x);
+                    }
+                obstacles.candidates(BoundingBox<dim>({lo, hi}), near);
+                for (unsigned int q = 0; q < n_q; ++q)
+                  {
+                    Point<dim> x;
+                    for (int d = 0; d < dim; ++d)
+                      x[d] = phi.quadrature_point(q)[d][v];
+                    Tensor<1, dim> us;
+                    const double   chi =
+                      near.empty() ? 0. : obstacles.mask(x, near, us);
+                    const double s    = data.density * chi / data.penalty;
+                    mu(cell, q)[v]    = data.viscosity;
+                    sigma(cell, q)[v] = s;
+                    if (with_source)
+                      for (int d = 0; d < dim; ++d)
+                        source(cell, q)[d][v] = s * us[d];
+                  }
+              }
+          }
+      }
+    };
+
+
+
+    /// sigma u - div(2 mu eps(u)) on one cell: the velocity block A.
+    template <int dim, int degree, typename Number>
+    inline void
+    velocity_kernel(FEEvaluation<dim, degree, degree + 1, dim, Number> &phi,
+                    const CellCoefficients<dim, Number>                &c,
+                    const unsigned int                                  cell)
+    {
+      for (unsigned int q = 0; q < phi.n_q_points; ++q)
+        {
+          phi.submit_symmetric_gradient(2. * c.mu(cell, q) *
+                                          phi.get_symmetric_gradient(q),
+                                        q);
+          phi.submit_value(c.sigma(cell, q) * phi.get_value(q), q);
+        }
+    }
+
+
+
+    /**
+     * The velocity block on a multigrid level (float): the operator that
+     * the Chebyshev smoothers see.
+     */
+    template <int dim, int degree, typename Number>
+    class VelocityOperator
+      : public MatrixFreeOperators::Base<dim, Vector<Number>>
+    {
+    public:
+      using FEEval = FEEvaluation<dim, degree, degree + 1, dim, Number>;
+
+      void
+      set_coefficients(const StokesData &data, const ObstacleSet<dim> &obst)
+      {
+        coefficients.template fill<degree>(*this->data, 0, data, obst, false);
+      }
+
+      void
+      compute_diagonal() override
+      {
+        this->inverse_diagonal_entries =
+          std::make_shared<DiagonalMatrix<Vector<Number>>>();
+        Vector<Number> &diagonal = this->inverse_diagonal_entries->get_vector();
+        this->data->initialize_dof_vector(diagonal);
+        MatrixFreeTools::compute_diagonal(*this->data,
+                                          diagonal,
+                                          &VelocityOperator::local_cell,
+                                          this);
+        this->set_constrained_entries_to_one(diagonal);
+        for (auto &d : diagonal)
+          d = std::abs(d) > 0 ? Number(1) / d : Number(1);
+      }
+
+    private:
+      void
+      local_cell(FEEval &phi) const
+      {
+        phi.evaluate(EvaluationFlags::values | EvaluationFlags::gradients);
+        velocity_kernel(phi, coefficients, phi.get_current_cell_index());
+        phi.integrate(EvaluationFlags::values | EvaluationFlags::gradients);
+      }
+
+      void
+      apply_add(Vector<Number> &dst, const Vector<Number> &src) const override
+      {
+        const std::function<void(const MatrixFree<dim, Number> &,
+                                 Vector<Number> &,
+                                 const Vector<Number> &,
+                                 const std::pair<unsigned int, unsigned int> &)>
+          kernel = [&](const MatrixFree<dim, Number>               &mf,
+                       Vector<Number>                              &out,
+                       const Vector<Number>                        &in,
+                       const std::pair<unsigned int, unsigned int> &range) {
+            FEEval phi(mf);
+            for (unsigned int cell = range.first; cell < range.second; ++cell)
+              {
+                phi.reinit(cell);
+                phi.gather_evaluate(in,
+                                    EvaluationFlags::values |
+                                      EvaluationFlags::gradients);
+                velocity_kernel(phi, coefficients, cell);
+                phi.integrate_scatter(EvaluationFlags::values |
+                                        EvaluationFlags::gradients,
+                                      out);
+              }
+          };
+        this->data->cell_loop(kernel, dst, src);
+      }
+
+      CellCoefficients<dim, Number> coefficients;
+    };
+  } // namespace
+
+
+
+  template <int dim, int degree>
+  class StokesSolver<dim, degree>::Implementation
+  {
+  public:
+    static_assert(degree >= 2, "Taylor-Hood needs a velocity degree >= 2");
+    using LevelOperator = VelocityOperator<dim, degree, float>;
+    using UEval         = FEEvaluation<dim, degree, degree + 1, dim, double>;
+    using PEval         = FEEvaluation<dim, degree - 1, degree + 1, 1, double>;
+    static constexpr unsigned int u_constrained = 0, u_plain = 1, p_index = 2;
+
+    Implementation(const parallel::distributed::Triangulation<dim> &mesh,
+                   const StokesData                                &data)
+      : mesh(mesh)
+      , data(data)
+      , mapping(degree)
+      , fe_u(FE_Q<dim>(degree), dim)
+      , fe_p(degree - 1)
+      , dof_u(mesh)
+      , dof_p(mesh)
+    {
+    }
+
+    const parallel::distributed::Triangulation<dim> &mesh;
+    StokesData                                       data;
+    MappingQ<dim>                                    mapping;
+    FESystem<dim>                                    fe_u;
+    FE_Q<dim>                                        fe_p;
+    DoFHandler<dim>                                  dof_u, dof_p;
+    std::map<types::boundary_id, std::shared_ptr<const Function<dim>>>
+                                         dirichlet;
+    std::shared_ptr<const Function<dim>> body_force;
+    AffineConstraints<double>     constraints_u, hanging_u, constraints_p;
+    MatrixFree<dim, double>       mf;
+    CellCoefficients<dim, double> coefficients;
+    ObstacleSet<dim>              obstacles;
+    double                        h_min              = 0;
+    bool                          pressure_nullspace = false;
+
+    MGConstrainedDoFs                                      mg_constrained;
+    MGLevelObject<std::shared_ptr<MatrixFree<dim, float>>> mg_data;
+    MGLevelObject<LevelOperator>                           mg_operators;
+    std::unique_ptr<MGTransferMatrixFree<dim, float>>      mg_transfer;
+    Vector<double> pressure_mass_inverse;
+    /// -div(c grad p), c = 1 / (sigma + sigma_0), and its AMG.
+    TrilinosWrappers::SparseMatrix    pressure_laplace;
+    TrilinosWrappers::PreconditionAMG pressure_amg;
+    bool                              use_penalty_schur = false;
+
+    BlockVector solution, lifting;
+
+    void
+    initialize(BlockVector &v) const
+    {
+      v.reinit(2);
+      mf.initialize_dof_vector(v.block(0), u_constrained);
+      mf.initialize_dof_vector(v.block(1), p_index);
+      v.collect_sizes();
+    }
+
+    // ---------------------------------------------------------- setup
+    void
+    setup()
+    {
+      check_input(degree == data.velocity_degree,
+                  "parameter 'Flow/velocity degree'",
+                  std::to_string(data.velocity_degree),
+                  "2 or 3");
+      dof_u.distribute_dofs(fe_u);
+      dof_u.distribute_mg_dofs();
+      dof_p.distribute_dofs(fe_p);
+      h_min = GridTools::minimal_cell_diameter(mesh) / std::sqrt(double(dim));
+
+      IndexSet relevant_u, relevant_p;
+      DoFTools::extract_locally_relevant_dofs(dof_u, relevant_u);
+      DoFTools::extract_locally_relevant_dofs(dof_p, relevant_p);
+      hanging_u.reinit(relevant_u);
+      DoFTools::make_hanging_node_constraints(dof_u, hanging_u);
+      hanging_u.close();
+      constraints_u.reinit(relevant_u);
+      DoFTools::make_hanging_node_constraints(dof_u, constraints_u);
+      for (const auto &bc : dirichlet)
+        VectorTools::interpolate_boundary_values(mapping,
+                                                 dof_u,
+                                                 bc.first,
+                                                 Functions::ZeroFunction<dim>(
+                                                   dim),
+                                                 constraints_u);
+      constraints_u.close();
+      constraints_p.reinit(relevant_p);
+      DoFTools::make_hanging_node_constraints(dof_p, constraints_p);
+      constraints_p.close();
+
+      // a pressure constant is free unless some boundary is an outflow
+      std::set<types::boundary_id> ids;
+      for (const auto &cell : mesh.active_cell_iterators())
+        for (const auto f : cell->face_indices())
+          if (cell->at_boundary(f))
+            ids.insert(cell->face(f)->boundary_id());
+      pressure_nullspace = true;
+      for (const auto id : Utilities::MPI::compute_set_union(
+             std::vector<types::boundary_id>(ids.begin(), ids.end()),
+             mesh.get_communicator()))
+        if (dirichlet.count(id) == 0)
+          pressure_nullspace = false;
+
+      typename MatrixFree<dim, double>::AdditionalData ad;
+      ad.tasks_parallel_scheme = MatrixFree<dim, double>::AdditionalData::none;
+      ad.mapping_update_flags  = update_values | update_gradients |
+                                update_JxW_values | update_quadrature_points;
+      mf.reinit(mapping,
+                std::vector<const DoFHandler<dim> *>{&dof_u, &dof_u, &dof_p},
+                std::vector<const AffineConstraints<double> *>{&constraints_u,
+                                                               &hanging_u,
+                                                               &constraints_p},
+                std::vector<QGauss<1>>{QGauss<1>(degree + 1)},
+                ad);
+
+      // lumped pressure mass: the Schur complement preconditioner
+      mf.initialize_dof_vector(pressure_mass_inverse, p_index);
+      {
+        const std::function<void(PEval &)> mass = [](PEval &p) {
+          p.evaluate(EvaluationFlags::values);
+          for (unsigned int q = 0; q < p.n_q_points; ++q)
+            p.submit_value(p.get_value(q), q);
+          p.integrate(EvaluationFlags::values);
+        };
+        MatrixFreeTools::compute_diagonal(mf,
+                                          pressure_mass_inverse,
+                                          mass,
+                                          p_index);
+        for (auto &m : pressure_mass_inverse)
+          m = m > 0 ? 1. / m : 0.;
+      }
+
+      // multigrid hierarchy for the velocity block
+      const unsigned int n_levels = mesh.n_global_levels();
+      mg_constrained.clear();
+      mg_constrained.initialize(dof_u);
+      std::set<types::boundary_id> dirichlet_ids;
+      for (const auto &bc : dirichlet)
+        dirichlet_ids.insert(bc.first);
+      mg_constrained.make_zero_boundary_constraints(dof_u, dirichlet_ids);
+      mg_data.resize(0, n_levels - 1);
+      mg_operators.resize(0, n_levels - 1);
+      for (unsigned int level = 0; level < n_levels; ++level)
+        {
+          IndexSet relevant;
+          DoFTools::extract_locally_relevant_level_dofs(dof_u, level, relevant);
+          AffineConstraints<double> level_constraints;
+          level_constraints.reinit(relevant);
+          level_constraints.add_lines(
+            mg_constrained.get_boundary_indices(level));
+          level_constraints.close();
+          typename MatrixFree<dim, float>::AdditionalData lad;
+          lad.tasks_parallel_scheme =
+            MatrixFree<dim, float>::AdditionalData::none;
+          lad.mapping_update_flags = update_values | update_gradients |
+                                     update_JxW_values |
+                                     update_quadrature_points;
+          lad.mg_level   = level;
+          mg_data[level] = std::make_shared<MatrixFree<dim, float>>();
+          mg_data[level]->reinit(mapping,
+                                 dof_u,
+                                 level_constraints,
+                                 QGauss<1>(degree + 1),
+                                 lad);
+          mg_operators[level].initialize(mg_data[level], mg_constrained, level);
+        }
+      mg_transfer =
+        std::make_unique<MGTransferMatrixFree<dim, float>>(mg_constrained);
+      mg_transfer->build(dof_u);
+
+      initialize(solution);
+      initialize(lifting);
+      set_obstacles(obstacles.states());
+    }
+
+    void
+    set_obstacles(const std::vector<ObstacleState<dim>> &states)
+    {
+      for (const auto &o : states)
+        check_input(o.radius > 0 && std::isfinite(o.radius),
+                    "obstacle radius",
+                    to_string(o.radius),
+                    "a finite radius > 0");
+      obstacles.reinit(states, data.mask_width * h_min);
+      if (dof_u.n_dofs() == 0)
+        return;
+      coefficients.template fill<degree>(mf,
+                                         u_constrained,
+                                         data,
+                                         obstacles,
+                                         true);
+      for (unsigned int level = mg_operators.min_level();
+           level <= mg_operators.max_level();
+           ++level)
+        {
+          mg_operators[level].set_coefficients(data, obstacles);
+          mg_operators[level].compute_diagonal();
+        }
+      use_penalty_schur = !states.empty();
+      if (use_penalty_schur)
+        assemble_pressure_laplace();
+    }
+
+    /**
+     * Where the penalty dominates, A ~ sigma M and the Schur complement
+     * B A^{-1} B^T ~ -div(sigma^{-1} grad): the Cahouet-Chabard idea with a
+     * variable reaction. S^{-1} ~ -(mu M_p^{-1} + L_c^{-1}) with
+     * L_c = -div(c grad), c = 1/(sigma + sigma_0), sigma_0 = mu / L^2 for
+     * the domain size L (its part vanishes where no obstacle is), Dirichlet
+     * p = 0 on outflow boundaries; L_c^{-1} is one AMG V-cycle.
+     */
+    void
+    assemble_pressure_laplace()
+    {
+      const double extent  = std::pow(GridTools::volume(mesh), 1. / dim);
+      const double sigma_0 = data.viscosity / (extent * extent);
+      AffineConstraints<double> c;
+      {
+        IndexSet relevant;
+        DoFTools::extract_locally_relevant_dofs(dof_p, relevant);
+        c.reinit(relevant);
+        DoFTools::make_hanging_node_constraints(dof_p, c);
+        std::set<types::boundary_id> outflow;
+        for (const auto &cell : mesh.active_cell_iterators())
+          for (const auto f : cell->face_indices())
+            if (cell->at_boundary(f) &&
+                dirichlet.count(cell->face(f)->boundary_id()) == 0)
+              outflow.insert(cell->face(f)->boundary_id());
+        for (const auto id : outflow)
+          VectorTools::interpolate_boundary_values(
+            mapping,
+            dof_p,
+            id,
+            Functions::ZeroFunction<dim>(),
+            c);
+        c.close();
+      }
+      TrilinosWrappers::SparsityPattern sp(dof_p.locally_owned_dofs(),
+                                           mesh.get_communicator());
+      DoFTools::make_sparsity_pattern(dof_p, sp, c, false);
+      sp.compress();
+      pressure_laplace.reinit(sp);
+      const QGauss<dim>                    quadrature(degree + 1);
+      FEValues<dim>                        fe_values(mapping,
+                              fe_p,
+                              quadrature,
+                              update_gradients | update_JxW_values |
+                                update_quadrature_points);
+      const unsigned int                   n = fe_p.n_dofs_per_cell();
+      FullMatrix<double>                   cell_matrix(n, n);
+      std::vector<types::global_dof_index> indices(n);
+      std::vector<unsigned int>            near;
+      for (const auto &cell : dof_p.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            cell_matrix = 0;
+            obstacles.candidates(cell->bounding_box(), near);
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              {
+                Tensor<1, dim> us;
+                const double   chi =
+                  near.empty() ?
+                      0. :
+                      obstacles.mask(fe_values.quadrature_point(q), near, us);
+                const double coefficient =
+                  1. / (data.density * chi / data.penalty + sigma_0);
+                for (unsigned int i = 0; i < n; ++i)
+                  for (unsigned int j = 0; j < n; ++j)
+                    cell_matrix(i, j) +=
+                      coefficient * fe_values.shape_grad(i, q) *
+                      fe_values.shape_grad(j, q) * fe_values.JxW(q);
+              }
+            cell->get_dof_indices(indices);
+            c.distribute_local_to_global(cell_matrix,
+                                         indices,
+                                         pressure_laplace);
+          }
+      pressure_laplace.compress(VectorOperation::add);
+      TrilinosWrappers::PreconditionAMG::AdditionalData amg;
+      amg.elliptic              = true;
+      amg.higher_order_elements = degree > 2;
+      amg.smoother_sweeps       = 2;
+      amg.aggregation_threshold = 0.02;
+      pressure_amg.initialize(pressure_laplace, amg);
+    }
+
+    // ---------------------------------------------------------- operators
+    /**
+     * dst = [A B^T; B 0] src on the velocity space @p u_index (constrained:
+     * the system; plain: the residual of every velocity DoF).
+     */
+    void
+    apply_system(BlockVector       &dst,
+                 const BlockVector &src,
+                 const unsigned int u_index) const
+    {
+      const std::function<void(const MatrixFree<dim, double> &,
+                               BlockVector &,
+                               const BlockVector &,
+                               const std::pair<unsigned int, unsigned int> &)>
+        kernel = [&](const MatrixFree<dim, double>               &m,
+                     BlockVector                                 &out,
+                     const BlockVector                           &in,
+                     const std::pair<unsigned int, unsigned int> &range) {
+          UEval u(m, u_index);
+          PEval p(m, p_index);
+          for (unsigned int cell = range.first; cell < range.second; ++cell)
+            {
+              u.reinit(cell);
+              p.reinit(cell);
+              u.gather_evaluate(in.block(0),
+                                EvaluationFlags::values |
+                                  EvaluationFlags::gradients);
+              p.gather_evaluate(in.block(1), EvaluationFlags::values);
+              for (unsigned int q = 0; q < u.n_q_points; ++q)
+                {
+                  auto       eps = u.get_symmetric_gradient(q);
+                  const auto div = trace(eps);
+                  eps *= 2. * coefficients.mu(cell, q);
+                  for (int d = 0; d < dim; ++d)
+                    eps[d][d] -= p.get_value(q);
+                  u.submit_symmetric_gradient(eps, q);
+                  u.submit_value(coefficients.sigma(cell, q) * u.get_value(q),
+                                 q);
+                  p.submit_value(-div, q);
+                }
+              u.integrate_scatter(EvaluationFlags::values |
+                                    EvaluationFlags::gradients,
+                                  out.block(0));
+              p.integrate_scatter(EvaluationFlags::values, out.block(1));
+            }
+        };
+      mf.cell_loop(kernel, dst, src, true);
+    }
+
+    /// dst = B^T p (velocity space, constrained).
+    void
+    apply_gradient(Vector<double> &dst, const Vector<double> &p_src) const
+    {
+      const std::function<void(const MatrixFree<dim, double> &,
+                               Vector<double> &,
+                               const Vector<double> &,
+                               const std::pair<unsigned int, unsigned int> &)>
+        kernel = [&](const MatrixFree<dim, double>               &m,
+                     Vector<double>                              &out,
+                     const Vector<double>                        &in,
+                     const std::pair<unsigned int, unsigned int> &range) {
+          UEval u(m, u_constrained);
+          PEval p(m, p_index);
+          for (unsigned int cell = range.first; cell < range.second; ++cell)
+            {
+              u.reinit(cell);
+              p.reinit(cell);
+              p.gather_evaluate(in, EvaluationFlags::values);
+              for (unsigned int q = 0; q < u.n_q_points; ++q)
+                {
+                  SymmetricTensor<2, dim, VectorizedArray<double>> s;
+                  for (int d = 0; d < dim; ++d)
+                    s[d][d] = -p.get_value(q);
+                  u.submit_symmetric_gradient(s, q);
+                }
+              u.integrate_scatter(EvaluationFlags::gradients, out);
+            }
+        };
+      mf.cell_loop(kernel, dst, p_src, true);
+    }
+
+    /// Load vector: body force and penalty source, on velocity space u_index.
+    void
+    assemble_load(Vector<double> &dst, const unsigned int u_index) const
+    {
+      mf.initialize_dof_vector(dst, u_index);
+      UEval u(mf, u_index);
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        {
+          u.reinit(cell);
+          for (unsigned int q = 0; q < u.n_q_points; ++q)
+            {
+              Tensor<1, dim, VectorizedArray<double>> f =
+                coefficients.source(cell, q);
+              if (body_force)
+                for (unsigned int v = 0;
+                     v < mf.n_active_entries_per_cell_batch(cell);
+                     ++v)
+                  {
+                    Point<dim> x;
+                    for (int d = 0; d < dim; ++d)
+                      x[d] = u.quadrature_point(q)[d][v];
+                    for (int d = 0; d < dim; ++d)
+                      f[d][v] += body_force->value(x, d);
+                  }
+              u.submit_value(f, q);
+            }
+          u.integrate_scatter(EvaluationFlags::values, dst);
+        }
+      dst.compress(VectorOperation::add);
+    }
+
+    /**
+     * Right-hand side of the homogeneous problem for u_0 = u - u_D:
+     * velocity rows f + penalty source - a(u_D, v), pressure rows
+     * int q div u_D, with u_D the lifting of the Dirichlet values (read
+     * without constraints, so the values on constrained DoFs count).
+     */
+    void
+    assemble_rhs(BlockVector &rhs, BlockVector &lift) const
+    {
+      lift.update_ghost_values();
+      UEval u(mf, u_constrained);
+      PEval p(mf, p_index);
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        {
+          u.reinit(cell);
+          p.reinit(cell);
+          u.read_dof_values_plain(lift.block(0));
+          u.evaluate(EvaluationFlags::values | EvaluationFlags::gradients);
+          for (unsigned int q = 0; q < u.n_q_points; ++q)
+            {
+              Tensor<1, dim, VectorizedArray<double>> f =
+                coefficients.source(cell, q);
+              if (body_force)
+                for (unsigned int v = 0;
+                     v < mf.n_active_entries_per_cell_batch(cell);
+                     ++v)
+                  {
+                    Point<dim> x;
+                    for (int d = 0; d < dim; ++d)
+                      x[d] = u.quadrature_point(q)[d][v];
+                    for (int d = 0; d < dim; ++d)
+                      f[d][v] += body_force->value(x, d);
+                  }
+              const auto eps = u.get_symmetric_gradient(q);
+              p.submit_value(trace(eps), q);
+              u.submit_symmetric_gradient(-2. * coefficients.mu(cell, q) * eps,
+                                          q);
+              u.submit_value(f - coefficients.sigma(cell, q) * u.get_value(q),
+                             q);
+            }
+          u.integrate_scatter(EvaluationFlags::values |
+                                EvaluationFlags::gradients,
+                              rhs.block(0));
+          p.integrate_scatter(EvaluationFlags::values, rhs.block(1));
+        }
+      rhs.compress(VectorOperation::add);
+      lift.zero_out_ghost_values();
+    }
+
+    // ---------------------------------------------------------- solve
+    SolverInfo
+    solve()
+    {
+      // lifting of the Dirichlet values (with hanging nodes)
+      AffineConstraints<double> values;
+      {
+        IndexSet relevant;
+        DoFTools::extract_locally_relevant_dofs(dof_u, relevant);
+        values.reinit(relevant);
+        DoFTools::make_hanging_node_constraints(dof_u, values);
+        for (const auto &bc : dirichlet)
+          VectorTools::interpolate_boundary_values(mapping,
+                                                   dof_u,
+                                                   bc.first,
+                                                   *bc.second,
+                                                   values);
+        values.close();
+      }
+      BlockVector lift;
+      initialize(lift);
+      values.distribute(lift.block(0));
+      BlockVector rhs;
+      initialize(rhs);
+      assemble_rhs(rhs, lift);
+      if (pressure_nullspace)
+        remove_constant(rhs.block(1)); // consistent up to round-off
+
+      // preconditioner pieces
+      using SmootherType = PreconditionChebyshev<LevelOperator, Vector<float>>;
+      mg::SmootherRelaxation<SmootherType, Vector<float>>  smoother;
+      MGLevelObject<typename SmootherType::AdditionalData> smoother_data(
+        mg_operators.min_level(),
+        mg_operators.max_level());
+      for (unsigned int level = mg_operators.min_level();
+           level <= mg_operators.max_level();
+           ++level)
+        {
+          if (level > 0)
+            {
+              smoother_data[level].smoothing_range     = 20.;
+              smoother_data[level].degree              = data.smoother_degree;
+              smoother_data[level].eig_cg_n_iterations = 12;
+            }
+          else
+            {
+              smoother_data[0].smoothing_range = 1e-3;
+              smoother_data[0].degree          = numbers::invalid_unsigned_int;
+              smoother_data[0].eig_cg_n_iterations = mg_operators[0].m();
+            }
+          smoother_data[level].preconditioner =
+            mg_operators[level].get_matrix_diagonal_inverse();
+        }
+      smoother.initialize(mg_operators, smoother_data);
+      MGCoarseGridApplySmoother<Vector<float>> coarse;
+      coarse.initialize(smoother);
+      mg::Matrix<Vector<float>> mg_matrix(mg_operators);
+      MGLevelObject<MatrixFreeOperators::MGInterfaceOperator<LevelOperator>>
+        interface_operators(mg_operators.min_level(), mg_operators.max_level());
+      for (unsigned int level = mg_operators.min_level();
+           level <= mg_operators.max_level();
+           ++level)
+        interface_operators[level].initialize(mg_operators[level]);
+      mg::Matrix<Vector<float>> mg_interface(interface_operators);
+      Multigrid<Vector<float>>  mg(mg_matrix,
+                                  coarse,
+                                  *mg_transfer,
+                                  smoother,
+                                  smoother);
+      mg.set_edge_matrices(mg_interface, mg_interface);
+      PreconditionMG<dim, Vector<float>, MGTransferMatrixFree<dim, float>>
+        velocity_preconditioner(dof_u, mg, *mg_transfer);
+
+      struct SystemMatrix
+      {
+        const Implementation *self;
+        void
+        vmult(BlockVector &dst, const BlockVector &src) const
+        {
+          self->apply_system(dst, src, u_constrained);
+          // constrained rows: identity
+          for (const auto &i : self->constraints_u.get_lines())
+            if (dst.block(0).locally_owned_elements().is_element(i.index))
+              dst.block(0)[i.index] = src.block(0)[i.index];
+        }
+      } system{this};
+
+      struct BlockPreconditioner
+      {
+        const Implementation                                   *self;
+        const PreconditionMG<dim,
+                             Vector<float>,
+                             MGTransferMatrixFree<dim, float>> *velocity;
+        mutable Vector<double>                                  tmp, ptmp;
+        void
+        vmult(BlockVector &dst, const BlockVector &src) const
+        {
+          // p = S^{-1} r_p with S ~ -M_p / mu
+          dst.block(1) = src.block(1);
+          dst.block(1).scale(self->pressure_mass_inverse);
+          dst.block(1) *= -self->data.viscosity;
+
+          // ... - L_c^{-1} r_p where the penalty dominates
+          if (self->use_penalty_schur)
+            {
+              if (ptmp.size() == 0)
+                ptmp.reinit(src.block(1));
+              self->pressure_amg.vmult(ptmp, src.block(1));
+              dst.block(1).add(-1., ptmp);
+            }
+
+          if (self->pressure_nullspace)
+            self->remove_constant(dst.block(1));
+          // u = A^{-1} (r_u - B^T p)
+          if (tmp.size() == 0)
+            tmp.reinit(src.block(0));
+          self->apply_gradient(tmp, dst.block(1));
+          self->constraints_u.set_zero(tmp);
+          tmp.sadd(-1., 1., src.block(0));
+          velocity->vmult(dst.block(0), tmp);
+
+          self->constraints_u.set_zero(dst.block(0));
+        }
+      } preconditioner{this, &velocity_preconditioner, {}, {}};
+
+      BlockVector x;
+      initialize(x);
+      SolverControl control(data.max_iterations,
+                            data.tolerance * rhs.l2_norm(),
+                            false,
+                            false);
+      typename SolverFGMRES<BlockVector>::AdditionalData gmres_data;
+      gmres_data.max_basis_size = 100;
+      SolverFGMRES<BlockVector> gmres(control, gmres_data);
+      SolverInfo                info;
+      try
+        {
+          if (rhs.l2_norm() > 0)
+            gmres.solve(system, x, rhs, preconditioner);
+        }
+      catch (const SolverControl::NoConvergence &e)
+        {
+          throw SimulationError(
+            "the Stokes solver did not converge in " +
+            std::to_string(e.last_step) + " iterations (residual " +
+            to_string(e.last_residual / rhs.l2_norm()) +
+            " relative). Raise 'Flow/max iterations', or a penalty "
+            "'Flow/penalty' far below the mesh's diffusion time makes the "
+            "system ill-conditioned: raise it.");
+        }
+      info.iterations = control.last_step();
+      info.residual =
+        rhs.l2_norm() > 0 ? control.last_value() / rhs.l2_norm() : 0.;
+
+      // u = u_0 + u_D: hanging nodes of u_0 from its free values, then the
+      // lifting (Dirichlet values and its own hanging nodes)
+      solution.reinit(x);
+      solution = x;
+      constraints_u.distribute(solution.block(0));
+      solution.block(0) += lift.block(0);
+      if (pressure_nullspace)
+        remove_mean_pressure(solution.block(1));
+      solution.update_ghost_values();
+      return info;
+    }
+
+    void
+    remove_constant(Vector<double> &p) const
+    {
+      p.add(-p.mean_value());
+    }
+
+    /// Subtract the integral mean of the pressure.
+    void
+    remove_mean_pressure(Vector<double> &p) const
+    {
+      p.update_ghost_values();
+      PEval  phi(mf, p_index);
+      double integral = 0, volume = 0;
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        {
+          phi.reinit(cell);
+          phi.gather_evaluate(p, EvaluationFlags::values);
+          for (unsigned int q = 0; q < phi.n_q_points; ++q)
+            for (unsigned int v = 0;
+                 v < mf.n_active_entries_per_cell_batch(cell);
+                 ++v)
+              {
+                integral += phi.get_value(q)[v] * phi.JxW(q)[v];
+                volume += phi.JxW(q)[v];
+              }
+        }
+      integral = Utilities::MPI::sum(integral, mesh.get_communicator());
+      volume   = Utilities::MPI::sum(volume, mesh.get_communicator());
+      p.zero_out_ghost_values();
+      p.add(-integral / volume);
+    }
+
+    // ---------------------------------------------------------- loads
+    std::vector<HydrodynamicLoad<dim>>
+    obstacle_loads() const
+    {
+      const auto                        &states = obstacles.states();
+      std::vector<HydrodynamicLoad<dim>> loads(states.size());
+      if (states.empty())
+        return loads;
+      UEval                     u(mf, u_constrained);
+      std::vector<unsigned int> near;
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        {
+          u.reinit(cell);
+          u.gather_evaluate(solution.block(0), EvaluationFlags::values);
+          for (unsigned int v = 0; v < mf.n_active_entries_per_cell_batch(cell);
+               ++v)
+            {
+              Point<dim> lo, hi;
+              for (unsigned int q = 0; q < u.n_q_points; ++q)
+                for (int d = 0; d < dim; ++d)
+                  {
+                    const double x = u.quadrature_point(q)[d][v];
+                    lo[d]          = q == 0 ? x : std::min(lo[d], x);
+                    hi[d]          = q == 0 ? x : std::max(hi[d], x);
+                  }
+              obstacles.candidates(BoundingBox<dim>({lo, hi}), near);
+              for (const unsigned int i : near)
+                for (unsigned int q = 0; q < u.n_q_points; ++q)
+                  {
+                    Point<dim> x;
+                    for (int d = 0; d < dim; ++d)
+                      x[d] = u.quadrature_point(q)[d][v];
+                    const double chi = obstacles.indicator(i, x);
+                    if (chi == 0)
+                      continue;
+                    Tensor<1, dim> uq;
+                    for (int d = 0; d < dim; ++d)
+                      uq[d] = u.get_value(q)[d][v];
+                    const Tensor<1, dim> f = data.density * chi / data.penalty *
+                                             (uq - states[i].velocity_at(x)) *
+                                             u.JxW(q)[v];
+                    loads[i].force += f;
+                    const Tensor<1, dim> r = x - states[i].centre;
+                    if constexpr (dim == 2)
+                      loads[i].torque[0] += r[0] * f[1] - r[1] * f[0];
+                    else
+                      loads[i].torque += cross_product_3d(r, f);
+                  }
+            }
+        }
+      for (auto &l : loads)
+        {
+          l.force  = Utilities::MPI::sum(l.force, mesh.get_communicator());
+          l.torque = Utilities::MPI::sum(l.torque, mesh.get_communicator());
+        }
+      return loads;
+    }
+
+    Tensor<1, dim>
+    boundary_force(const types::boundary_id id) const
+    {
+      // residual of every velocity DoF at the solution
+      BlockVector s(2), r(2);
+      mf.initialize_dof_vector(s.block(0), u_plain);
+      mf.initialize_dof_vector(s.block(1), p_index);
+      s.collect_sizes();
+      r.reinit(s);
+      s.block(0).copy_locally_owned_data_from(solution.block(0));
+      s.block(1).copy_locally_owned_data_from(solution.block(1));
+      apply_system(r, s, u_plain);
+      Vector<double> load;
+      assemble_load(load, u_plain);
+      r.block(0) -= load;
+
+      // the boundary's DoFs, by component
+      const std::vector<IndexSet> on_boundary = [&] {
+        std::vector<IndexSet> sets;
+        for (int d = 0; d < dim; ++d)
+          {
+            ComponentMask mask(dim, false);
+            mask.set(d, true);
+            sets.push_back(DoFTools::extract_boundary_dofs(dof_u, mask, {id}));
+          }
+        return sets;
+      }();
+      Tensor<1, dim> force;
+      for (int d = 0; d < dim; ++d)
+        for (const auto i : on_boundary[d])
+          if (r.block(0).locally_owned_elements().is_element(i))
+            force[d] -= r.block(0)[i];
+      return Utilities::MPI::sum(force, mesh.get_communicator());
+    }
+  };
+
+
+
+  template <int dim, int degree>
+  StokesSolver<dim, degree>::StokesSolver(
+    const parallel::distributed::Triangulation<dim> &mesh,
+    const StokesData                                &data)
+    : impl(std::make_unique<Implementation>(mesh, data))
+  {
+  }
+
+  template <int dim, int degree>
+  StokesSolver<dim, degree>::~StokesSolver() = default;
+
+  template <int dim, int degree>
+  void
+  StokesSolver<dim, degree>::set_dirichlet(
+    const types::boundary_id                    id,
+    const std::shared_ptr<const Function<dim>> &velocity)
+  {
+    impl->dirichlet[id] = velocity;
+  }
+
+  template <int dim, int degree>
+  void
+  StokesSolver<dim, degree>::set_body_force(
+    const std::shared_ptr<const Function<dim>> &force)
+  {
+    impl->body_force = force;
+  }
+
+  template <int dim, int degree>
+  void
+  StokesSolver<dim, degree>::setup()
+  {
+    impl->setup();
+  }
+
+  template <int dim, int degree>
+  void
+  StokesSolver<dim, degree>::set_obstacles(
+    const std::vector<ObstacleState<dim>> &states)
+  {
+    impl->set_obstacles(states);
+  }
+
+  template <int dim, int degree>
+  SolverInfo
+  StokesSolver<dim, degree>::solve()
+  {
+    return impl->solve();
+  }
+
+  template <int dim, int degree>
+  std::vector<HydrodynamicLoad<dim>>
+  StokesSolver<dim, degree>::obstacle_loads() const
+  {
+    return impl->obstacle_loads();
+  }
+
+  template <int dim, int degree>
+  Tensor<1, dim>
+  StokesSolver<dim, degree>::boundary_force(const types::boundary_id id) const
+  {
+    return impl->boundary_force(id);
+  }
+
+  template <int dim, int degree>
+  const DoFHandler<dim> &
+  StokesSolver<dim, degree>::velocity_dof_handler() const
+  {
+    return impl->dof_u;
+  }
+
+  template <int dim, int degree>
+  const DoFHandler<dim> &
+  StokesSolver<dim, degree>::pressure_dof_handler() const
+  {
+    return impl->dof_p;
+  }
+
+  template <int dim, int degree>
+  const LinearAlgebra::distributed::BlockVector<double> &
+  StokesSolver<dim, degree>::solution() const
+  {
+    return impl->solution;
+  }
+
+  template <int dim, int degree>
+  const Mapping<dim> &
+  StokesSolver<dim, degree>::mapping() const
+  {
+    return impl->mapping;
+  }
+
+  template <int dim, int degree>
+  double
+  StokesSolver<dim, degree>::cell_size() const
+  {
+    return impl->h_min;
+  }
+
+
+
+  template class StokesSolver<2, 2>;
+  template class StokesSolver<3, 2>;
+} // namespace MeltDEM::Flow

@@ -1,0 +1,223 @@
+// Steady Stokes flow, matrix-free Taylor-Hood Q2/Q1 with multigrid:
+// convergence orders on a manufactured solution, the drag of a cylinder in
+// a concentric cylinder (body-fitted, residual force), and the same drag by
+// Brinkman penalisation of an immersed disk.
+#include <meltdem/flow/stokes_solver.h>
+
+#include <deal.II/base/function.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <cmath>
+
+#include <catch2/catch.hpp>
+
+using namespace dealii;
+using namespace MeltDEM::Flow;
+
+namespace
+{
+  /// u = curl psi, psi = sin(pi x) sin(pi y); p = cos(pi x) cos(pi y).
+  class ExactVelocity : public Function<2>
+  {
+  public:
+    ExactVelocity()
+      : Function<2>(2)
+    {
+    }
+    double
+    value(const Point<2> &x, const unsigned int c) const override
+    {
+      return c == 0 ? M_PI * std::sin(M_PI * x[0]) * std::cos(M_PI * x[1]) :
+                      -M_PI * std::cos(M_PI * x[0]) * std::sin(M_PI * x[1]);
+    }
+  };
+
+  class ExactPressure : public Function<2>
+  {
+  public:
+    double
+    value(const Point<2> &x, const unsigned int) const override
+    {
+      return std::cos(M_PI * x[0]) * std::cos(M_PI * x[1]);
+    }
+  };
+
+  /// f = -mu Laplace u + grad p, mu = 1 (Laplace u = -2 pi^2 u).
+  class Forcing : public Function<2>
+  {
+  public:
+    Forcing()
+      : Function<2>(2)
+    {
+    }
+    double
+    value(const Point<2> &x, const unsigned int c) const override
+    {
+      const double grad_p =
+        c == 0 ? -M_PI * std::sin(M_PI * x[0]) * std::cos(M_PI * x[1]) :
+                 -M_PI * std::cos(M_PI * x[0]) * std::sin(M_PI * x[1]);
+      return 2 * M_PI * M_PI * ExactVelocity().value(x, c) + grad_p;
+    }
+  };
+
+  template <int dim>
+  double
+  l2_error(const StokesSolver<dim, 2>                       &solver,
+           const DoFHandler<dim>                            &dofs,
+           const LinearAlgebra::distributed::Vector<double> &v,
+           const Function<dim>                              &exact,
+           const parallel::distributed::Triangulation<dim>  &mesh)
+  {
+    Vector<float> cellwise(mesh.n_active_cells());
+    VectorTools::integrate_difference(solver.mapping(),
+                                      dofs,
+                                      v,
+                                      exact,
+                                      cellwise,
+                                      QGauss<dim>(4),
+                                      VectorTools::L2_norm);
+    return VectorTools::compute_global_error(mesh,
+                                             cellwise,
+                                             VectorTools::L2_norm);
+  }
+
+  /// Drag per unit length on a cylinder of radius a at rest in a
+  /// concentric cylinder of radius b moving at U (Stokes flow):
+  /// F = 4 pi mu U / (ln(b/a) - (b^2 - a^2)/(b^2 + a^2)) (Happel & Brenner,
+  /// Low Reynolds number hydrodynamics, 1965).
+  double
+  annulus_drag(const double a, const double b, const double mu, const double U)
+  {
+    const double b2 = b * b, a2 = a * a;
+    return 4 * M_PI * mu * U / (std::log(b / a) - (b2 - a2) / (b2 + a2));
+  }
+} // namespace
+
+TEST_CASE("Stokes Q2/Q1 converges at orders 3 (velocity) and 2 (pressure) "
+          "with mesh-independent iterations",
+          "[flow][stokes]")
+{
+  std::vector<double>       eu, ep;
+  std::vector<unsigned int> iterations;
+  for (unsigned int refinement = 3; refinement <= 5; ++refinement)
+    {
+      parallel::distributed::Triangulation<2> mesh(
+        MPI_COMM_WORLD,
+        Triangulation<2>::limit_level_difference_at_vertices,
+        parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
+      GridGenerator::hyper_cube(mesh, 0, 1);
+      mesh.refine_global(refinement);
+      StokesData data;
+      data.viscosity = 1;
+      StokesSolver<2, 2> solver(mesh, data);
+      solver.set_dirichlet(0, std::make_shared<ExactVelocity>());
+      solver.set_body_force(std::make_shared<Forcing>());
+      solver.setup();
+      const SolverInfo info = solver.solve();
+      iterations.push_back(info.iterations);
+      eu.push_back(l2_error(solver,
+                            solver.velocity_dof_handler(),
+                            solver.solution().block(0),
+                            ExactVelocity(),
+                            mesh));
+      ep.push_back(l2_error(solver,
+                            solver.pressure_dof_handler(),
+                            solver.solution().block(1),
+                            ExactPressure(),
+                            mesh));
+    }
+  for (unsigned int k = 1; k < eu.size(); ++k)
+    {
+      const double order_u = std::log2(eu[k - 1] / eu[k]);
+      const double order_p = std::log2(ep[k - 1] / ep[k]);
+      INFO("level " << k + 3 << ": velocity error " << eu[k] << " (order "
+                    << order_u << "), pressure error " << ep[k] << " (order "
+                    << order_p << "), iterations " << iterations[k]);
+      CHECK(order_u > 2.8);
+      CHECK(order_u < 3.3);
+      CHECK(order_p > 1.8);
+    }
+  INFO("iterations " << iterations[0] << " " << iterations[1] << " "
+                     << iterations[2]);
+  CHECK(iterations[2] <= iterations[0] + 6);
+}
+
+TEST_CASE("Drag of a cylinder in a concentric cylinder: body-fitted residual "
+          "force and Brinkman disk against the analytic Stokes value",
+          "[flow][stokes][obstacles]")
+{
+  const double a = 0.25, b = 1, mu = 1, U = 1;
+  const double exact = annulus_drag(a, b, mu, U);
+  auto         outer =
+    std::make_shared<Functions::ConstantFunction<2>>(std::vector<double>{U, 0});
+
+  SECTION("body-fitted")
+  {
+    parallel::distributed::Triangulation<2> mesh(
+      MPI_COMM_WORLD,
+      Triangulation<2>::limit_level_difference_at_vertices,
+      parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
+    GridGenerator::hyper_shell(mesh, Point<2>(), a, b, 8, true);
+    mesh.refine_global(3);
+    StokesData data;
+    data.viscosity = mu;
+    StokesSolver<2, 2> solver(mesh, data);
+    solver.set_dirichlet(0, std::make_shared<Functions::ZeroFunction<2>>(2));
+    solver.set_dirichlet(1, outer);
+    solver.setup();
+    const SolverInfo   info = solver.solve();
+    const Tensor<1, 2> f    = solver.boundary_force(0);
+    INFO("iterations " << info.iterations << ", force " << f << ", exact "
+                       << exact);
+    CHECK(std::abs(f[0] - exact) < 1e-3 * exact);
+    CHECK(std::abs(f[1]) < 1e-6 * exact);
+  }
+
+  SECTION("Brinkman penalisation")
+  {
+    parallel::distributed::Triangulation<2> mesh(
+      MPI_COMM_WORLD,
+      Triangulation<2>::limit_level_difference_at_vertices,
+      parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
+    GridGenerator::hyper_ball(mesh, Point<2>(), b);
+    mesh.refine_global(3);
+    for (unsigned int step = 0; step < 3; ++step)
+      {
+        for (const auto &cell : mesh.active_cell_iterators())
+          {
+            const double r = cell->center().norm();
+            if (std::abs(r - a) < 1.5 * cell->diameter())
+              cell->set_refine_flag();
+          }
+        mesh.execute_coarsening_and_refinement();
+      }
+    // the penalty error decays like sqrt(eta mu / rho) / a down to the
+    // mesh error: 2.2% at eta = 1e-6, 0.1% at 1e-8 (h = 0.009 = a / 27)
+    std::vector<double> errors;
+    for (const double eta : {1e-6, 1e-8})
+      {
+        StokesData data;
+        data.viscosity = mu;
+        data.penalty   = eta;
+        StokesSolver<2, 2> solver(mesh, data);
+        solver.set_dirichlet(0, outer);
+        solver.setup();
+        ObstacleState<2> disk;
+        disk.radius = a;
+        solver.set_obstacles({disk});
+        const SolverInfo info  = solver.solve();
+        const auto       loads = solver.obstacle_loads();
+        errors.push_back(std::abs(loads[0].force[0] / exact - 1));
+        INFO("eta " << eta << ": iterations " << info.iterations << ", h "
+                    << solver.cell_size() << ", force " << loads[0].force
+                    << ", exact " << exact << ", torque " << loads[0].torque);
+        CHECK(std::abs(loads[0].force[1]) < 1e-6 * exact);
+        CHECK(std::abs(loads[0].torque[0]) < 1e-6 * exact * a);
+      }
+    CHECK(errors[0] < 0.03);
+    CHECK(errors[1] < 0.005);
+    CHECK(errors[1] < errors[0] / 5);
+  }
+}
