@@ -609,10 +609,9 @@ namespace MeltDEM::DEM
     unsigned int worst_particle = 0;
 
     {
-      // batched, vectorised kernel (contact_batch.h), then accumulation
-      // Entries that touch (or sit closer than 1e-12 of the radii sum)
-      // go to the kernel, chunk by chunk; the others only lose their
-      // spring.
+      // batched, vectorised kernel (contact_batch.h), then accumulation.
+      // Entries that touch, or with cohesion lie within its range 'gap',
+      // go to the kernel chunk by chunk; the others only lose their spring.
       constexpr unsigned int    chunk = PairBatchLoads<dim>::capacity;
       PairBatchLoads<dim>      &loads = *batch_loads;
       unsigned int              active[chunk], active_first[chunk];

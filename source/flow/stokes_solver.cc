@@ -259,7 +259,8 @@ namespace MeltDEM::Flow
       check_input(degree == data.velocity_degree,
                   "parameter 'Flow/velocity degree'",
                   std::to_string(data.velocity_degree),
-                  "2 or 3");
+                  "the degree this solver is built for, " +
+                    std::to_string(degree));
       dof_u.distribute_dofs(fe_u);
       dof_u.distribute_mg_dofs();
       dof_p.distribute_dofs(fe_p);

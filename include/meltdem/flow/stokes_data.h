@@ -12,7 +12,8 @@ namespace MeltDEM::Flow
   /// Parameters of the incompressible flow solver (subsection "Flow").
   struct StokesData
   {
-    /// Velocity degree k of the Taylor-Hood pair Q_k / Q_{k-1}, k = 2 or 3.
+    /// Velocity degree k of the Taylor-Hood pair Q_k / Q_{k-1} (k = 2 is
+    /// instantiated).
     unsigned int velocity_degree = 2;
     double       viscosity       = 1e-3; ///< dynamic viscosity mu [Pa s]
     double       density         = 1;    ///< rho [kg/m^3]
