@@ -41,6 +41,36 @@ namespace MeltDEM::Flow
      * and (active level only) the penalty source rho chi u_s / eta. The
      * obstacles are looked up once per cell.
      */
+    /// Quadrature point @p q of lane @p v of an FEEvaluation.
+    template <int dim, typename FEEval>
+    inline Point<dim>
+    lane_point(const FEEval &phi, const unsigned int q, const unsigned int v)
+    {
+      Point<dim> x;
+      for (int d = 0; d < dim; ++d)
+        x[d] = phi.quadrature_point(q)[d][v];
+      return x;
+    }
+
+    /// Bounding box of the quadrature points of lane @p v (for the obstacle
+    /// lookup).
+    template <int dim, typename FEEval>
+    BoundingBox<dim>
+    lane_box(const FEEval &phi, const unsigned int v)
+    {
+      Point<dim> lo = lane_point<dim>(phi, 0, v), hi = lo;
+      for (unsigned int q = 1; q < phi.n_q_points; ++q)
+        {
+          const Point<dim> x = lane_point<dim>(phi, q, v);
+          for (int d = 0; d < dim; ++d)
+            {
+              lo[d] = std::min(lo[d], x[d]);
+              hi[d] = std::max(hi[d], x[d]);
+            }
+        }
+      return BoundingBox<dim>({lo, hi});
+    }
+
     template <int dim, typename Number>
     struct CellCoefficients
     {
@@ -69,22 +99,12 @@ namespace MeltDEM::Flow
                  v < mf.n_active_entries_per_cell_batch(cell);
                  ++v)
               {
-                Point<dim> lo, hi;
-                for (unsigned int q = 0; q < n_q; ++q)
-                  for (int d = 0; d < dim; ++d)
-                    {
-                      const double x = phi.quadrature_point(q)[d][v];
-                      lo[d]          = q == 0 ? x : std::min(lo[d], x);
-                      hi[d]          = q == 0 ? x : std::max(hi[d], x);
-                    }
-                obstacles.candidates(BoundingBox<dim>({lo, hi}), near);
+                obstacles.candidates(lane_box<dim>(phi, v), near);
                 for (unsigned int q = 0; q < n_q; ++q)
                   {
-                    Point<dim> x;
-                    for (int d = 0; d < dim; ++d)
-                      x[d] = phi.quadrature_point(q)[d][v];
-                    Tensor<1, dim> us;
-                    const double   chi =
+                    const Point<dim> x = lane_point<dim>(phi, q, v);
+                    Tensor<1, dim>   us;
+                    const double     chi =
                       near.empty() ? 0. : obstacles.mask(x, near, us);
                     const double s    = data.density * chi / data.penalty;
                     mu(cell, q)[v]    = data.viscosity;
@@ -564,6 +584,22 @@ namespace MeltDEM::Flow
       mf.cell_loop(kernel, dst, p_src, true);
     }
 
+    /// Body force plus penalty source rho chi u_s / eta at a quadrature point.
+    Tensor<1, dim, VectorizedArray<double>>
+    load(const UEval &u, const unsigned int cell, const unsigned int q) const
+    {
+      Tensor<1, dim, VectorizedArray<double>> f = coefficients.source(cell, q);
+      if (body_force)
+        for (unsigned int v = 0; v < mf.n_active_entries_per_cell_batch(cell);
+             ++v)
+          {
+            const Point<dim> x = lane_point<dim>(u, q, v);
+            for (int d = 0; d < dim; ++d)
+              f[d][v] += body_force->value(x, d);
+          }
+      return f;
+    }
+
     /// Load vector: body force and penalty source, on velocity space u_index.
     void
     assemble_load(Vector<double> &dst, const unsigned int u_index) const
@@ -575,19 +611,7 @@ namespace MeltDEM::Flow
           u.reinit(cell);
           for (unsigned int q = 0; q < u.n_q_points; ++q)
             {
-              Tensor<1, dim, VectorizedArray<double>> f =
-                coefficients.source(cell, q);
-              if (body_force)
-                for (unsigned int v = 0;
-                     v < mf.n_active_entries_per_cell_batch(cell);
-                     ++v)
-                  {
-                    Point<dim> x;
-                    for (int d = 0; d < dim; ++d)
-                      x[d] = u.quadrature_point(q)[d][v];
-                    for (int d = 0; d < dim; ++d)
-                      f[d][v] += body_force->value(x, d);
-                  }
+              const auto f = load(u, cell, q);
               u.submit_value(f, q);
             }
           u.integrate_scatter(EvaluationFlags::values, dst);
@@ -615,19 +639,7 @@ namespace MeltDEM::Flow
           u.evaluate(EvaluationFlags::values | EvaluationFlags::gradients);
           for (unsigned int q = 0; q < u.n_q_points; ++q)
             {
-              Tensor<1, dim, VectorizedArray<double>> f =
-                coefficients.source(cell, q);
-              if (body_force)
-                for (unsigned int v = 0;
-                     v < mf.n_active_entries_per_cell_batch(cell);
-                     ++v)
-                  {
-                    Point<dim> x;
-                    for (int d = 0; d < dim; ++d)
-                      x[d] = u.quadrature_point(q)[d][v];
-                    for (int d = 0; d < dim; ++d)
-                      f[d][v] += body_force->value(x, d);
-                  }
+              const auto f   = load(u, cell, q);
               const auto eps = u.get_symmetric_gradient(q);
               p.submit_value(trace(eps), q);
               u.submit_symmetric_gradient(-2. * coefficients.mu(cell, q) * eps,
@@ -859,22 +871,12 @@ namespace MeltDEM::Flow
           for (unsigned int v = 0; v < mf.n_active_entries_per_cell_batch(cell);
                ++v)
             {
-              Point<dim> lo, hi;
-              for (unsigned int q = 0; q < u.n_q_points; ++q)
-                for (int d = 0; d < dim; ++d)
-                  {
-                    const double x = u.quadrature_point(q)[d][v];
-                    lo[d]          = q == 0 ? x : std::min(lo[d], x);
-                    hi[d]          = q == 0 ? x : std::max(hi[d], x);
-                  }
-              obstacles.candidates(BoundingBox<dim>({lo, hi}), near);
+              obstacles.candidates(lane_box<dim>(u, v), near);
               for (const unsigned int i : near)
                 for (unsigned int q = 0; q < u.n_q_points; ++q)
                   {
-                    Point<dim> x;
-                    for (int d = 0; d < dim; ++d)
-                      x[d] = u.quadrature_point(q)[d][v];
-                    const double chi = obstacles.indicator(i, x);
+                    const Point<dim> x   = lane_point<dim>(u, q, v);
+                    const double     chi = obstacles.indicator(i, x);
                     if (chi == 0)
                       continue;
                     Tensor<1, dim> uq;
