@@ -14,6 +14,11 @@ namespace MeltDEM::Flow
                       Patterns::Integer(2, 2));
     prm.add_parameter("viscosity", viscosity, "Dynamic viscosity mu [Pa s].");
     prm.add_parameter("density", density, "Density rho [kg/m^3].");
+    prm.add_parameter("symmetric gradient",
+                      symmetric_gradient,
+                      "Viscous term 2 mu eps(u) (true: needed for variable "
+                      "viscosity, zero-traction outflow) or mu grad u (false: "
+                      "do-nothing outflow (mu grad u - p I) n = 0).");
     prm.add_parameter("penalty",
                       penalty,
                       "Brinkman penalty time eta [s]: obstacle term "

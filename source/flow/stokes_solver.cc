@@ -83,7 +83,8 @@ namespace MeltDEM::Flow
            const unsigned int             dof_index,
            const StokesData              &data,
            const ObstacleSet<dim>        &obstacles,
-           const bool                     with_source)
+           const bool                     with_source,
+           const double                   reaction)
       {
         FEEvaluation<dim, degree, degree + 1, dim, Number> phi(mf, dof_index);
         const unsigned int n_cells = mf.n_cell_batches(), n_q = phi.n_q_points;
@@ -108,7 +109,7 @@ namespace MeltDEM::Flow
                       near.empty() ? 0. : obstacles.mask(x, near, us);
                     const double s    = data.density * chi / data.penalty;
                     mu(cell, q)[v]    = data.viscosity;
-                    sigma(cell, q)[v] = s;
+                    sigma(cell, q)[v] = s + reaction;
                     if (with_source)
                       for (int d = 0; d < dim; ++d)
                         source(cell, q)[d][v] = s * us[d];
@@ -120,18 +121,52 @@ namespace MeltDEM::Flow
 
 
 
-    /// sigma u - div(2 mu eps(u)) on one cell: the velocity block A.
+    /**
+     * Viscous flux at a quadrature point: 2 mu eps(u) (symmetric form, needed
+     * for variable viscosity; its natural condition is zero traction) or
+     * mu grad u (Laplace form, constant viscosity; the classical do-nothing
+     * outflow (mu grad u - p I) n = 0).
+     */
+    template <typename FEEval, typename Value>
+    inline typename FEEval::gradient_type
+    viscous_flux(const FEEval      &phi,
+                 const unsigned int q,
+                 const Value        mu,
+                 const bool         symmetric)
+    {
+      const auto                     g = phi.get_gradient(q);
+      typename FEEval::gradient_type t;
+      for (unsigned int d = 0; d < g.dimension; ++d)
+        for (unsigned int e = 0; e < g.dimension; ++e)
+          t[d][e] = symmetric ? mu * (g[d][e] + g[e][d]) : mu * g[d][e];
+      return t;
+    }
+
+    /// (a . grad) u at a quadrature point.
+    template <typename FEEval, typename Value>
+    inline Value
+    convective(const FEEval &phi, const unsigned int q, const Value &a)
+    {
+      const auto g = phi.get_gradient(q);
+      Value      c;
+      for (unsigned int d = 0; d < a.dimension; ++d)
+        for (unsigned int e = 0; e < a.dimension; ++e)
+          c[d] += g[d][e] * a[e];
+      return c;
+    }
+
+    /// sigma u - div(viscous flux) on one cell: the velocity block A.
     template <int dim, int degree, typename Number>
     inline void
     velocity_kernel(FEEvaluation<dim, degree, degree + 1, dim, Number> &phi,
                     const CellCoefficients<dim, Number>                &c,
-                    const unsigned int                                  cell)
+                    const unsigned int                                  cell,
+                    const bool symmetric)
     {
       for (unsigned int q = 0; q < phi.n_q_points; ++q)
         {
-          phi.submit_symmetric_gradient(2. * c.mu(cell, q) *
-                                          phi.get_symmetric_gradient(q),
-                                        q);
+          phi.submit_gradient(viscous_flux(phi, q, c.mu(cell, q), symmetric),
+                              q);
           phi.submit_value(c.sigma(cell, q) * phi.get_value(q), q);
         }
     }
@@ -150,9 +185,13 @@ namespace MeltDEM::Flow
       using FEEval = FEEvaluation<dim, degree, degree + 1, dim, Number>;
 
       void
-      set_coefficients(const StokesData &data, const ObstacleSet<dim> &obst)
+      set_coefficients(const StokesData       &data,
+                       const ObstacleSet<dim> &obst,
+                       const double            reaction)
       {
-        coefficients.template fill<degree>(*this->data, 0, data, obst, false);
+        symmetric = data.symmetric_gradient;
+        coefficients
+          .template fill<degree>(*this->data, 0, data, obst, false, reaction);
       }
 
       void
@@ -176,7 +215,10 @@ namespace MeltDEM::Flow
       local_cell(FEEval &phi) const
       {
         phi.evaluate(EvaluationFlags::values | EvaluationFlags::gradients);
-        velocity_kernel(phi, coefficients, phi.get_current_cell_index());
+        velocity_kernel(phi,
+                        coefficients,
+                        phi.get_current_cell_index(),
+                        symmetric);
         phi.integrate(EvaluationFlags::values | EvaluationFlags::gradients);
       }
 
@@ -198,7 +240,7 @@ namespace MeltDEM::Flow
                 phi.gather_evaluate(in,
                                     EvaluationFlags::values |
                                       EvaluationFlags::gradients);
-                velocity_kernel(phi, coefficients, cell);
+                velocity_kernel(phi, coefficients, cell, symmetric);
                 phi.integrate_scatter(EvaluationFlags::values |
                                         EvaluationFlags::gradients,
                                       out);
@@ -208,6 +250,7 @@ namespace MeltDEM::Flow
       }
 
       CellCoefficients<dim, Number> coefficients;
+      bool                          symmetric = false;
     };
   } // namespace
 
@@ -262,6 +305,100 @@ namespace MeltDEM::Flow
     bool                              use_penalty_schur = false;
 
     BlockVector solution, lifting;
+    /// Pseudo-time relaxation rho / dtau of the Picard steps (0: none).
+    double reaction = 0;
+    /// Picard iteration: the advecting velocity at the quadrature points.
+    Table<2, Tensor<1, dim, VectorizedArray<double>>> advection;
+    bool                                              with_advection = false;
+
+    void
+    set_advection_from_solution()
+    {
+      UEval u(mf, u_constrained);
+      advection.reinit(mf.n_cell_batches(), u.n_q_points);
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        {
+          u.reinit(cell);
+          u.gather_evaluate(solution.block(0), EvaluationFlags::values);
+          for (unsigned int q = 0; q < u.n_q_points; ++q)
+            advection(cell, q) = u.get_value(q);
+        }
+      with_advection = true;
+    }
+
+    SolverInfo
+    solve_navier_stokes(const unsigned int max_steps, const double tolerance)
+    {
+      with_advection  = false;
+      reaction        = 0;
+      SolverInfo info = solve();
+      // pseudo-time relaxation rho U / L: keeps the Stokes multigrid a good
+      // preconditioner for the smooth modes, where convection rho U k
+      // outweighs viscosity mu k^2 (Re_L > 1); the steady state is unchanged
+      {
+        const double extent = std::pow(GridTools::volume(mesh), 1. / dim);
+        reaction = data.density * solution.block(0).linfty_norm() / extent;
+        set_obstacles(obstacles.states());
+      }
+      for (unsigned int k = 0; k < max_steps; ++k)
+        {
+          const Vector<double> previous = solution.block(0);
+          set_advection_from_solution();
+          const SolverInfo step = solve();
+          info.iterations += step.iterations;
+          info.residual         = step.residual;
+          Vector<double> change = solution.block(0);
+          change -= previous;
+          ++info.nonlinear_steps;
+          if (change.l2_norm() <= tolerance * solution.block(0).l2_norm())
+            {
+              // the converged state: advection by itself, no relaxation
+              // (residual forces then see the steady Navier-Stokes operator)
+              set_advection_from_solution();
+              reaction = 0;
+              set_obstacles(obstacles.states());
+              return info;
+            }
+        }
+      reaction = 0;
+      set_obstacles(obstacles.states());
+      throw SimulationError(
+        "the Picard iteration for steady Navier-Stokes did not converge in " +
+        std::to_string(max_steps) +
+        " steps: the Reynolds number may be too high for a steady state; "
+        "run the time-dependent solver instead.");
+    }
+
+    double
+    pressure_at(const Point<dim> &x) const
+    {
+      double value = 0, found = 0;
+      try
+        {
+          const auto cell_and_point =
+            GridTools::find_active_cell_around_point(mapping, dof_p, x);
+          if (cell_and_point.first->is_locally_owned())
+            {
+              const Quadrature<dim> q(
+                GeometryInfo<dim>::project_to_unit_cell(cell_and_point.second));
+              FEValues<dim> fe_values(mapping, fe_p, q, update_values);
+              fe_values.reinit(cell_and_point.first);
+              std::vector<double> v(1);
+              fe_values.get_function_values(solution.block(1), v);
+              value = v[0];
+              found = 1;
+            }
+        }
+      catch (...)
+        {
+        }
+      found = Utilities::MPI::sum(found, mesh.get_communicator());
+      check_input(found > 0,
+                  "pressure point",
+                  "(" + to_string(x[0]) + ", ...) is not inside the mesh",
+                  "a point inside the domain");
+      return Utilities::MPI::sum(value, mesh.get_communicator()) / found;
+    }
 
     void
     initialize(BlockVector &v) const
@@ -406,15 +543,16 @@ namespace MeltDEM::Flow
                                          u_constrained,
                                          data,
                                          obstacles,
-                                         true);
+                                         true,
+                                         reaction);
       for (unsigned int level = mg_operators.min_level();
            level <= mg_operators.max_level();
            ++level)
         {
-          mg_operators[level].set_coefficients(data, obstacles);
+          mg_operators[level].set_coefficients(data, obstacles, reaction);
           mg_operators[level].compute_diagonal();
         }
-      use_penalty_schur = !states.empty();
+      use_penalty_schur = !states.empty() || reaction > 0;
       if (use_penalty_schur)
         assemble_pressure_laplace();
     }
@@ -482,7 +620,7 @@ namespace MeltDEM::Flow
                       0. :
                       obstacles.mask(fe_values.quadrature_point(q), near, us);
                 const double coefficient =
-                  1. / (data.density * chi / data.penalty + sigma_0);
+                  1. / (data.density * chi / data.penalty + reaction + sigma_0);
                 for (unsigned int i = 0; i < n; ++i)
                   for (unsigned int j = 0; j < n; ++j)
                     cell_matrix(i, j) +=
@@ -533,14 +671,21 @@ namespace MeltDEM::Flow
               p.gather_evaluate(in.block(1), EvaluationFlags::values);
               for (unsigned int q = 0; q < u.n_q_points; ++q)
                 {
-                  auto       eps = u.get_symmetric_gradient(q);
-                  const auto div = trace(eps);
-                  eps *= 2. * coefficients.mu(cell, q);
+                  // read everything before submitting: submit_* overwrite
+                  // the evaluated data at q
+                  const auto div  = u.get_divergence(q);
+                  auto       flux = viscous_flux(u,
+                                           q,
+                                           coefficients.mu(cell, q),
+                                           data.symmetric_gradient);
                   for (int d = 0; d < dim; ++d)
-                    eps[d][d] -= p.get_value(q);
-                  u.submit_symmetric_gradient(eps, q);
-                  u.submit_value(coefficients.sigma(cell, q) * u.get_value(q),
-                                 q);
+                    flux[d][d] -= p.get_value(q);
+                  auto value = coefficients.sigma(cell, q) * u.get_value(q);
+                  if (with_advection)
+                    value +=
+                      data.density * convective(u, q, advection(cell, q));
+                  u.submit_gradient(flux, q);
+                  u.submit_value(value, q);
                   p.submit_value(-div, q);
                 }
               u.integrate_scatter(EvaluationFlags::values |
@@ -639,13 +784,19 @@ namespace MeltDEM::Flow
           u.evaluate(EvaluationFlags::values | EvaluationFlags::gradients);
           for (unsigned int q = 0; q < u.n_q_points; ++q)
             {
-              const auto f   = load(u, cell, q);
-              const auto eps = u.get_symmetric_gradient(q);
-              p.submit_value(trace(eps), q);
-              u.submit_symmetric_gradient(-2. * coefficients.mu(cell, q) * eps,
-                                          q);
-              u.submit_value(f - coefficients.sigma(cell, q) * u.get_value(q),
-                             q);
+              const auto f = load(u, cell, q);
+              // read everything before submitting (submit_* overwrite)
+              const auto flux = viscous_flux(u,
+                                             q,
+                                             coefficients.mu(cell, q),
+                                             data.symmetric_gradient);
+              auto value = f - coefficients.sigma(cell, q) * u.get_value(q);
+              if (with_advection)
+                value += reaction * advection(cell, q) -
+                         data.density * convective(u, q, advection(cell, q));
+              p.submit_value(u.get_divergence(q), q);
+              u.submit_gradient(-flux, q);
+              u.submit_value(value, q);
             }
           u.integrate_scatter(EvaluationFlags::values |
                                 EvaluationFlags::gradients,
@@ -988,6 +1139,21 @@ namespace MeltDEM::Flow
   StokesSolver<dim, degree>::solve()
   {
     return impl->solve();
+  }
+
+  template <int dim, int degree>
+  SolverInfo
+  StokesSolver<dim, degree>::solve_navier_stokes(const unsigned int max_steps,
+                                                 const double       tolerance)
+  {
+    return impl->solve_navier_stokes(max_steps, tolerance);
+  }
+
+  template <int dim, int degree>
+  double
+  StokesSolver<dim, degree>::pressure_at(const Point<dim> &x) const
+  {
+    return impl->pressure_at(x);
   }
 
   template <int dim, int degree>

@@ -110,7 +110,8 @@ TEST_CASE("Stokes Q2/Q1 converges at orders 3 (velocity) and 2 (pressure) "
       GridGenerator::hyper_cube(mesh, 0, 1);
       mesh.refine_global(refinement);
       StokesData data;
-      data.viscosity = 1;
+      data.viscosity          = 1;
+      data.symmetric_gradient = true; // the Laplace form: the drag tests
       StokesSolver<2, 2> solver(mesh, data);
       solver.set_dirichlet(0, std::make_shared<ExactVelocity>());
       solver.set_body_force(std::make_shared<Forcing>());

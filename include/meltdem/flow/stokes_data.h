@@ -16,7 +16,11 @@ namespace MeltDEM::Flow
     /// instantiated).
     unsigned int velocity_degree = 2;
     double       viscosity       = 1e-3; ///< dynamic viscosity mu [Pa s]
-    double       density         = 1;    ///< rho [kg/m^3]
+    /// Viscous term 2 mu eps(u) (true; variable viscosity, zero-traction
+    /// outflow) or mu grad u (false; constant viscosity, classical
+    /// do-nothing outflow (mu grad u - p I) n = 0).
+    bool   symmetric_gradient = false;
+    double density            = 1; ///< rho [kg/m^3]
     /// Brinkman penalty time eta [s]: the obstacle term is
     /// rho chi (u - u_s) / eta (per volume).
     double penalty = 1e-8;

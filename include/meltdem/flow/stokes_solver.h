@@ -20,12 +20,14 @@ namespace MeltDEM::Flow
   {
     unsigned int iterations = 0;
     double       residual   = 0; ///< final residual relative to the initial
+    unsigned int nonlinear_steps = 0; ///< Picard steps (Navier-Stokes)
   };
 
   /**
    * Steady Stokes flow with immersed rigid obstacles by Brinkman volume
    * penalisation, on a distributed p4est mesh, Taylor-Hood Q_k / Q_{k-1}:
-   *   sigma u - div(2 mu eps(u)) + grad p = f,   div u = 0,
+   *   sigma u - div(2 mu eps(u)) + grad p = f,   div u = 0
+   * (or mu Laplace u for constant viscosity, StokesData::symmetric_gradient),
    * with sigma(x) = rho chi(x) / eta and the obstacle velocity u_s entering
    * the right-hand side as rho chi u_s / eta (both implicit, so a stiff
    * penalty does not limit anything but the conditioning).
@@ -68,9 +70,24 @@ namespace MeltDEM::Flow
     void
     set_obstacles(const std::vector<ObstacleState<dim>> &states);
 
-    /// Solve for the steady state.
+    /// Solve for the steady Stokes state.
     SolverInfo
     solve();
+
+    /**
+     * Steady Navier-Stokes by Picard iteration from the Stokes solution:
+     * each step solves the Oseen problem with rho (u_k . grad) u, until the
+     * velocity changes by less than @p tolerance relative; throws
+     * SimulationError after @p max_steps. The velocity preconditioner stays
+     * the Stokes multigrid (adequate at moderate Reynolds numbers).
+     */
+    SolverInfo
+    solve_navier_stokes(const unsigned int max_steps = 50,
+                        const double       tolerance = 1e-9);
+
+    /// Pressure at @p x (any rank may own it).
+    double
+    pressure_at(const Point<dim> &x) const;
 
     /// Force and torque on each obstacle of set_obstacles().
     std::vector<HydrodynamicLoad<dim>>

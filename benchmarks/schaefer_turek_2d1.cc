@@ -1,0 +1,100 @@
+// Schaefer-Turek 2D-1 (Re = 20, steady): c_D, c_L and the pressure
+// difference of the body-fitted cylinder against the fine-grid reference,
+// with the wall time, for a range of global refinements of deal.II's
+// channel_with_cylinder mesh (Q2/Q1, steady Navier-Stokes by Picard
+// iteration). CSV on standard output:
+//   schaefer_turek_2d1 [FIRST_REFINEMENT=0] [LAST_REFINEMENT=2]
+#include <meltdem/flow/stokes_solver.h>
+
+#include <deal.II/base/function.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/grid/grid_generator.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+using namespace dealii;
+using namespace MeltDEM::Flow;
+
+namespace
+{
+  /// Inflow 4 U_m y (H - y) / H^2, U_m = 0.3, H = 0.41.
+  class Inflow : public Function<2>
+  {
+  public:
+    Inflow()
+      : Function<2>(2)
+    {
+    }
+    double
+    value(const Point<2> &x, const unsigned int c) const override
+    {
+      const double H = 0.41;
+      return c == 0 ? 4 * 0.3 * x[1] * (H - x[1]) / (H * H) : 0.;
+    }
+  };
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const unsigned int               first = argc > 1 ? std::atoi(argv[1]) : 0;
+  const unsigned int               last  = argc > 2 ? std::atoi(argv[2]) : 2;
+  // fine-grid reference values (validation.md)
+  const double c_D_ref = 5.57953523384, c_L_ref = 0.010618948146,
+               dp_ref = 0.11752016697;
+  const bool root     = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+  if (root)
+    std::printf("refinement,cells,c_D,c_L,dp,error_c_D,error_c_L,error_dp,"
+                "largest_error,picard_steps,linear_iterations,seconds\n");
+  for (unsigned int refinement = first; refinement <= last; ++refinement)
+    {
+      const auto start = std::chrono::steady_clock::now();
+      parallel::distributed::Triangulation<2> mesh(
+        MPI_COMM_WORLD,
+        Triangulation<2>::limit_level_difference_at_vertices,
+        parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
+      GridGenerator::channel_with_cylinder(mesh, 0.03, 2, 2.0, true);
+      mesh.refine_global(refinement);
+      StokesData data;
+      data.viscosity      = 1e-3;
+      data.density        = 1;
+      data.max_iterations = 3000;
+      StokesSolver<2, 2> solver(mesh, data);
+      solver.set_dirichlet(0, std::make_shared<Inflow>());
+      solver.set_dirichlet(2, std::make_shared<Functions::ZeroFunction<2>>(2));
+      solver.set_dirichlet(3, std::make_shared<Functions::ZeroFunction<2>>(2));
+      solver.setup();
+      const SolverInfo   info = solver.solve_navier_stokes(100, 1e-10);
+      const Tensor<1, 2> F    = solver.boundary_force(2);
+      const double       U = 0.2, D = 0.1;
+      const double c_D = 2 * F[0] / (U * U * D), c_L = 2 * F[1] / (U * U * D);
+      const double dp = solver.pressure_at(Point<2>(0.15, 0.2)) -
+                        solver.pressure_at(Point<2>(0.25, 0.2));
+      const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
+      const double e_D = std::abs(c_D / c_D_ref - 1),
+                   e_L = std::abs(c_L / c_L_ref - 1),
+                   e_p = std::abs(dp / dp_ref - 1);
+      if (root)
+        std::printf("%u,%u,%.8f,%.8f,%.8f,%.3e,%.3e,%.3e,%.3e,%u,%u,%.2f\n",
+                    refinement,
+                    mesh.n_global_active_cells(),
+                    c_D,
+                    c_L,
+                    dp,
+                    e_D,
+                    e_L,
+                    e_p,
+                    std::max({e_D, e_L, e_p}),
+                    info.nonlinear_steps,
+                    info.iterations,
+                    seconds);
+    }
+  return 0;
+}
