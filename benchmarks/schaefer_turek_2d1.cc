@@ -69,8 +69,21 @@ main(int argc, char **argv)
       solver.set_dirichlet(2, std::make_shared<Functions::ZeroFunction<2>>(2));
       solver.set_dirichlet(3, std::make_shared<Functions::ZeroFunction<2>>(2));
       solver.setup();
-      const SolverInfo   info = solver.solve_navier_stokes(100, 1e-10);
-      const Tensor<1, 2> F    = solver.boundary_force(2);
+      SolverInfo info;
+      try
+        {
+          info = solver.solve_navier_stokes(100, 1e-10);
+        }
+      catch (const std::exception &e)
+        {
+          if (root)
+            std::fprintf(stderr,
+                         "schaefer_turek_2d1: refinement %u: %s\n",
+                         refinement,
+                         e.what());
+          return 3;
+        }
+      const Tensor<1, 2> F = solver.boundary_force(2);
       const double       U = 0.2, D = 0.1;
       const double c_D = 2 * F[0] / (U * U * D), c_L = 2 * F[1] / (U * U * D);
       const double dp = solver.pressure_at(Point<2>(0.15, 0.2)) -
