@@ -222,3 +222,39 @@ TEST_CASE("Drag of a cylinder in a concentric cylinder: body-fitted residual "
     CHECK(errors[1] < errors[0] / 5);
   }
 }
+
+TEST_CASE("Stokes drag of a sphere in a concentric spherical container (3D, "
+          "body-fitted residual force)",
+          "[flow][stokes]")
+{
+  // sphere of radius a at rest, container of radius b moving at U:
+  // F = 6 pi mu a U K, K = (1 - l^5) / (1 - 9/4 l + 5/2 l^3 - 9/4 l^5 + l^6),
+  // l = a / b (Cunningham 1910, Williams 1915; Happel & Brenner 4-22)
+  const double a = 0.25, b = 1, mu = 1, U = 1, l = a / b;
+  const double K =
+    (1 - std::pow(l, 5)) / (1 - 2.25 * l + 2.5 * std::pow(l, 3) -
+                            2.25 * std::pow(l, 5) + std::pow(l, 6));
+  const double exact = 6 * M_PI * mu * a * U * K;
+
+  parallel::distributed::Triangulation<3> mesh(
+    MPI_COMM_WORLD,
+    Triangulation<3>::limit_level_difference_at_vertices,
+    parallel::distributed::Triangulation<3>::construct_multigrid_hierarchy);
+    GridGenerator::hyper_shell(mesh, Point<3>(), a, b, 6, true);
+  mesh.refine_global(3);
+  StokesData data;
+  data.viscosity = mu;
+  StokesSolver<3, 2> solver(mesh, data);
+  solver.set_dirichlet(0, std::make_shared<Functions::ZeroFunction<3>>(3));
+  solver.set_dirichlet(1,
+                       std::make_shared<Functions::ConstantFunction<3>>(
+                         std::vector<double>{U, 0, 0}));
+  solver.setup();
+  const SolverInfo   info = solver.solve();
+  const Tensor<1, 3> f    = solver.boundary_force(0);
+  INFO("iterations " << info.iterations << ", force " << f << ", exact "
+                     << exact << " (K = " << K << ")");
+  CHECK(std::abs(f[0] - exact) < 2e-3 * exact); // measured 8e-4
+  CHECK(std::abs(f[1]) < 1e-6 * exact);
+  CHECK(std::abs(f[2]) < 1e-6 * exact);
+}
