@@ -273,6 +273,32 @@ namespace
     return b;
   }
 
+  /// Command line of the peer on the sc_bed input, on @p ranks ranks.
+  std::vector<std::string>
+  liggghts_sc_bed(const std::string &liggghts,
+                  const std::string &inputs,
+                  const unsigned int n,
+                  const unsigned int steps,
+                  const unsigned int ranks)
+  {
+    std::vector<std::string> command;
+    if (ranks > 1)
+      command = {"mpirun", "--allow-run-as-root", "-np", std::to_string(ranks)};
+    for (const std::string &word : {liggghts,
+                                    std::string("-in"),
+                                    inputs + "/sc_bed.in",
+                                    std::string("-var"),
+                                    std::string("n"),
+                                    std::to_string(n),
+                                    std::string("-var"),
+                                    std::string("steps"),
+                                    std::to_string(steps),
+                                    std::string("-log"),
+                                    std::string("none")})
+      command.push_back(word);
+    return command;
+  }
+
   void
   print_row(const std::string &workload,
             const double       particles,
@@ -398,18 +424,9 @@ main(int argc, char **argv)
             }
           if (peer)
             {
-              const auto p = run_child({liggghts,
-                                        "-in",
-                                        inputs + "/sc_bed.in",
-                                        "-var",
-                                        "n",
-                                        std::to_string(n),
-                                        "-var",
-                                        "steps",
-                                        std::to_string(steps),
-                                        "-log",
-                                        "none"},
-                                       "/tmp");
+              const auto p =
+                run_child(liggghts_sc_bed(liggghts, inputs, n, steps, 1),
+                          "/tmp");
               const auto t = loop_times(p.output);
               if (t.size() >= 2)
                 {
@@ -479,22 +496,9 @@ main(int argc, char **argv)
             }
           if (peer)
             {
-              const auto p = run_child({"mpirun",
-                                        "--allow-run-as-root",
-                                        "-np",
-                                        "2",
-                                        liggghts,
-                                        "-in",
-                                        inputs + "/sc_bed.in",
-                                        "-var",
-                                        "n",
-                                        std::to_string(n),
-                                        "-var",
-                                        "steps",
-                                        std::to_string(steps),
-                                        "-log",
-                                        "none"},
-                                       "/tmp");
+              const auto p =
+                run_child(liggghts_sc_bed(liggghts, inputs, n, steps, 2),
+                          "/tmp");
               const auto t = loop_times(p.output);
               if (t.size() >= 2)
                 peer_seconds.push_back(t.back());

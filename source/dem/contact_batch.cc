@@ -73,13 +73,6 @@ namespace MeltDEM::DEM
     const unsigned int *,                                      \
     const unsigned int,                                        \
     PairBatchLoads<dim> &);
-#define MELTDEM_INSTANTIATE_ALL(dim)                                       \
-  MELTDEM_INSTANTIATE(dim, false, RollingResistanceModel::none)            \
-  MELTDEM_INSTANTIATE(dim, false, RollingResistanceModel::viscous)         \
-  MELTDEM_INSTANTIATE(dim, false, RollingResistanceModel::constant_torque) \
-  MELTDEM_INSTANTIATE(dim, true, RollingResistanceModel::none)             \
-  MELTDEM_INSTANTIATE(dim, true, RollingResistanceModel::viscous)          \
-  MELTDEM_INSTANTIATE(dim, true, RollingResistanceModel::constant_torque)
-  MELTDEM_INSTANTIATE_ALL(2)
-  MELTDEM_INSTANTIATE_ALL(3)
+  MELTDEM_FOR_EACH_PAIR_BATCH(MELTDEM_INSTANTIATE, 2)
+  MELTDEM_FOR_EACH_PAIR_BATCH(MELTDEM_INSTANTIATE, 3)
 } // namespace MeltDEM::DEM

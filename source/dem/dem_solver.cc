@@ -117,9 +117,8 @@ namespace MeltDEM::DEM
 
   template <int dim>
   void
-  DEMSolver<dim>::initialize(const double start_time)
+  DEMSolver<dim>::create_detection()
   {
-    set_time(start_time, steps);
     double r_max = 0;
     for (unsigned int i = 0; i < store.n_owned(); ++i)
       r_max = std::max(r_max, store.radius[i]);
@@ -130,6 +129,16 @@ namespace MeltDEM::DEM
       std::make_unique<ContactDetection<dim>>(skin,
                                               properties.max_interaction_gap(),
                                               tangential);
+  }
+
+
+
+  template <int dim>
+  void
+  DEMSolver<dim>::initialize(const double start_time)
+  {
+    set_time(start_time, steps);
+    create_detection();
     wall_force.assign(wall_list.size(), Tensor<1, dim>());
     // first distribution: every particle to its box, balance, again
     store.clear_ghosts();
@@ -287,16 +296,7 @@ namespace MeltDEM::DEM
                          const std::array<std::vector<double>, dim> *cuts)
   {
     set_time(time, step);
-    double r_max = 0;
-    for (unsigned int i = 0; i < store.n_owned(); ++i)
-      r_max = std::max(r_max, store.radius[i]);
-    r_max             = Utilities::MPI::max(r_max, comm);
-    const double skin = settings.skin > 0 ? settings.skin : 0.2 * r_max;
-    tangential        = properties.has_friction();
-    detection =
-      std::make_unique<ContactDetection<dim>>(skin,
-                                              properties.max_interaction_gap(),
-                                              tangential);
+    create_detection();
     detection->set_n_builds(builds);
     wall_force.assign(wall_list.size(), Tensor<1, dim>());
     if (cuts)

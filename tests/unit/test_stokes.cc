@@ -240,7 +240,7 @@ TEST_CASE("Stokes drag of a sphere in a concentric spherical container (3D, "
     MPI_COMM_WORLD,
     Triangulation<3>::limit_level_difference_at_vertices,
     parallel::distributed::Triangulation<3>::construct_multigrid_hierarchy);
-    GridGenerator::hyper_shell(mesh, Point<3>(), a, b, 6, true);
+  GridGenerator::hyper_shell(mesh, Point<3>(), a, b, 6, true);
   mesh.refine_global(3);
   StokesData data;
   data.viscosity = mu;

@@ -55,4 +55,14 @@ namespace MeltDEM::DEM
   pair_batch_instruction_set();
 } // namespace MeltDEM::DEM
 
+/// Applies M(dim, tangential, rolling) to every variant of
+/// evaluate_pair_batch() that is instantiated (dispatcher and kernels).
+#define MELTDEM_FOR_EACH_PAIR_BATCH(M, dim)              \
+  M(dim, false, RollingResistanceModel::none)            \
+  M(dim, false, RollingResistanceModel::viscous)         \
+  M(dim, false, RollingResistanceModel::constant_torque) \
+  M(dim, true, RollingResistanceModel::none)             \
+  M(dim, true, RollingResistanceModel::viscous)          \
+  M(dim, true, RollingResistanceModel::constant_torque)
+
 #endif

@@ -264,6 +264,11 @@ namespace MeltDEM::DEM
     void
     build_lists();
 
+    /// The contact detection for the present particles: skin from the
+    /// settings or 0.2 R_max (over all ranks), springs if there is friction.
+    void
+    create_detection();
+
     /// Stop all ranks with a SimulationError if one of them found a problem.
     void
     check_forces();
