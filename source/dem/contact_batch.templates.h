@@ -100,33 +100,10 @@ namespace MeltDEM::DEM::MELTDEM_BATCH_NAMESPACE
         }
     }
 
-    /// Slot @p s of the records k[idx[0..3]], transposed: lane vector c[d]
-    /// holds component d of the four records.
-    inline V<4>
-    gather_slot(const PairKinematics *k,
-                const unsigned int   *idx,
-                const unsigned int    s)
+    inline v4d
+    gather1(const double *array, const unsigned int *idx)
     {
-      V<4> v;
-#ifdef __AVX__
-      const __m256d r0 = _mm256_load_pd(k[idx[0]].slot[s]);
-      const __m256d r1 = _mm256_load_pd(k[idx[1]].slot[s]);
-      const __m256d r2 = _mm256_load_pd(k[idx[2]].slot[s]);
-      const __m256d r3 = _mm256_load_pd(k[idx[3]].slot[s]);
-      const __m256d t0 = _mm256_unpacklo_pd(r0, r1);
-      const __m256d t1 = _mm256_unpackhi_pd(r0, r1);
-      const __m256d t2 = _mm256_unpacklo_pd(r2, r3);
-      const __m256d t3 = _mm256_unpackhi_pd(r2, r3);
-      v.c[0]           = (v4d)_mm256_permute2f128_pd(t0, t2, 0x20);
-      v.c[1]           = (v4d)_mm256_permute2f128_pd(t1, t3, 0x20);
-      v.c[2]           = (v4d)_mm256_permute2f128_pd(t0, t2, 0x31);
-      v.c[3]           = (v4d)_mm256_permute2f128_pd(t1, t3, 0x31);
-#else
-      for (unsigned int l = 0; l < 4; ++l)
-        for (int d = 0; d < 4; ++d)
-          v.c[d][l] = k[idx[l]].slot[s][d];
-#endif
-      return v;
+      return v4d{array[idx[0]], array[idx[1]], array[idx[2]], array[idx[3]]};
     }
 
     template <int n>
@@ -214,50 +191,43 @@ namespace MeltDEM::DEM::MELTDEM_BATCH_NAMESPACE
             ii[l] = in.first[base + std::min(l, lanes - 1)];
             jj[l] = in.second[kk[l]];
           }
-        // gather: one packed record per particle (PairKinematics)
-        const PairKinematics *k = p.kinematics.data();
-        const V<4> si0 = gather_slot(k, ii, 0), sj0 = gather_slot(k, jj, 0);
-        const V<4> si1 = gather_slot(k, ii, 1), sj1 = gather_slot(k, jj, 1);
-        const V<4> si2 = gather_slot(k, ii, 2), sj2 = gather_slot(k, jj, 2);
-        V<dim>     xi, xj, vpi, vpj, vi, vj, spring;
-        V<A>       wpi, wpj, wi, wj;
-        for (int d = 0; d < dim; ++d)
-          {
-            xi.c[d]  = si0.c[d];
-            xj.c[d]  = sj0.c[d];
-            vpi.c[d] = si1.c[d];
-            vpj.c[d] = sj1.c[d];
-          }
-        for (int d = 0; d < A; ++d)
-          {
-            wpi.c[d] = si2.c[d];
-            wpj.c[d] = sj2.c[d];
-          }
+        // gather
+        const Tensor<1, dim> *positions =
+          reinterpret_cast<const Tensor<1, dim> *>(p.position.data());
+        const V<dim> xi  = gather<dim, dim>(positions, ii),
+                     xj  = gather<dim, dim>(positions, jj);
+        const V<dim> vpi = gather<dim, dim>(p.predicted_velocity.data(), ii),
+                     vpj = gather<dim, dim>(p.predicted_velocity.data(), jj);
+        const V<A> wpi =
+                     gather<dim, A>(p.predicted_angular_velocity.data(), ii),
+                   wpj =
+                     gather<dim, A>(p.predicted_angular_velocity.data(), jj);
+        V<dim> vi, vj, spring;
+        V<A>   wi, wj;
         if constexpr (tangential)
           {
-            const V<4> si3 = gather_slot(k, ii, 3), sj3 = gather_slot(k, jj, 3);
-            const V<4> si4 = gather_slot(k, ii, 4), sj4 = gather_slot(k, jj, 4);
-            for (int d = 0; d < dim; ++d)
-              {
-                vi.c[d] = si3.c[d];
-                vj.c[d] = sj3.c[d];
-              }
-            for (int d = 0; d < A; ++d)
-              {
-                wi.c[d] = si4.c[d];
-                wj.c[d] = sj4.c[d];
-              }
+            vi     = gather<dim, dim>(p.velocity.data(), ii);
+            vj     = gather<dim, dim>(p.velocity.data(), jj);
+            wi     = gather<dim, A>(p.angular_velocity.data(), ii);
+            wj     = gather<dim, A>(p.angular_velocity.data(), jj);
             spring = gather<dim, dim>(in.springs, kk);
           }
-        const v4d ri = si0.c[3], rj = sj0.c[3];
-        const v4d imi = si1.c[3], imj = sj1.c[3];
-        const v4d iii = si2.c[3], iij = sj2.c[3];
-        v4d       Y = Y1, G = G1, cn = cn1, ct = ct1, mu = mu1, mur = mur1;
-        v4d       po = po1, ham = ham1, g0 = g01, gs = gs1;
+        const v4d ri  = gather1(p.radius.data(), ii),
+                  rj  = gather1(p.radius.data(), jj);
+        const v4d imi = gather1(p.inverse_mass.data(), ii),
+                  imj = gather1(p.inverse_mass.data(), jj);
+        v4d iii, iij;
+        v4d Y = Y1, G = G1, cn = cn1, ct = ct1, mu = mu1, mur = mur1;
+        v4d po = po1, ham = ham1, g0 = g01, gs = gs1;
         for (unsigned int l = 0; l < 4; ++l)
           {
             const unsigned int a = ii[l], b = jj[l];
 
+            if constexpr (rolling == RollingResistanceModel::constant_torque)
+              {
+                iii[l] = p.inverse_inertia[a];
+                iij[l] = p.inverse_inertia[b];
+              }
             if (!one_material)
               {
                 const PairCoefficients &c =

@@ -154,9 +154,8 @@ namespace MeltDEM::DEM
     build_lists();
     for (unsigned int i = 0; i < store.n_owned(); ++i)
       {
-        store.set_predicted_velocities(i,
-                                       store.velocity[i],
-                                       store.angular_velocity[i]);
+        store.predicted_velocity[i]         = store.velocity[i];
+        store.predicted_angular_velocity[i] = store.angular_velocity[i];
       }
     exchange.update_ghosts(store);
     std::fill(store.force.begin(), store.force.end(), Tensor<1, dim>());
@@ -261,21 +260,20 @@ namespace MeltDEM::DEM
     std::vector<Tensor<1, dim>> springs;
     for (std::uint64_t k = 0; k < n; ++k)
       {
-        const auto         id     = read_pod<ParticleId>(in);
-        const auto         x      = read_pod<Point<dim>>(in);
-        const auto         r      = read_pod<double>(in);
-        const auto         im     = read_pod<double>(in);
-        const auto         ii     = read_pod<double>(in);
-        const auto         mat    = read_pod<std::uint32_t>(in);
-        const unsigned int i      = store.add_state(id, x, r, im, ii, mat);
-        store.velocity[i]         = read_pod<Tensor<1, dim>>(in);
-        store.angular_velocity[i] = read_pod<AngularVector<dim>>(in);
-        store.set_predicted_velocities(i,
-                                       store.velocity[i],
-                                       store.angular_velocity[i]);
-        store.force[i]  = read_pod<Tensor<1, dim>>(in);
-        store.torque[i] = read_pod<AngularVector<dim>>(in);
-        const auto m    = read_pod<std::uint32_t>(in);
+        const auto         id       = read_pod<ParticleId>(in);
+        const auto         x        = read_pod<Point<dim>>(in);
+        const auto         r        = read_pod<double>(in);
+        const auto         im       = read_pod<double>(in);
+        const auto         ii       = read_pod<double>(in);
+        const auto         mat      = read_pod<std::uint32_t>(in);
+        const unsigned int i        = store.add_state(id, x, r, im, ii, mat);
+        store.velocity[i]           = read_pod<Tensor<1, dim>>(in);
+        store.angular_velocity[i]   = read_pod<AngularVector<dim>>(in);
+        store.predicted_velocity[i] = store.velocity[i];
+        store.predicted_angular_velocity[i] = store.angular_velocity[i];
+        store.force[i]                      = read_pod<Tensor<1, dim>>(in);
+        store.torque[i]                     = read_pod<AngularVector<dim>>(in);
+        const auto m                        = read_pod<std::uint32_t>(in);
         codes.resize(m);
         springs.resize(m);
         for (unsigned int q = 0; q < m; ++q)
@@ -390,28 +388,19 @@ namespace MeltDEM::DEM
       const auto          &x_ref = detection->reference_positions();
       const double         half  = 0.5 * dt;
       const Tensor<1, dim> g     = settings.gravity;
-      // the predicted velocities, and the rest of the pair kernel's
-      // record (ParticleStore::kinematics) while it is in the cache
       for (unsigned int i = 0; i < n; ++i)
         {
           const Tensor<1, dim> a = store.force[i] * store.inverse_mass[i] + g;
           const Tensor<1, dim> v_half = store.velocity[i] + half * a;
           store.velocity[i]           = v_half;
+          store.predicted_velocity[i] = v_half + half * a;
           store.position[i] += dt * v_half;
           const AngularVector<dim> alpha =
             store.torque[i] * store.inverse_inertia[i];
           const AngularVector<dim> w_half =
             store.angular_velocity[i] + half * alpha;
-          store.angular_velocity[i] = w_half;
-          set_pair_kinematics<dim>(store.kinematics[i],
-                                   store.position[i],
-                                   store.radius[i],
-                                   v_half + half * a,
-                                   store.inverse_mass[i],
-                                   w_half + half * alpha,
-                                   store.inverse_inertia[i],
-                                   v_half,
-                                   w_half);
+          store.angular_velocity[i]           = w_half;
+          store.predicted_angular_velocity[i] = w_half + half * alpha;
           // read for the last time: the next evaluation accumulates anew
           store.force[i]  = Tensor<1, dim>();
           store.torque[i] = AngularVector<dim>();
@@ -436,12 +425,8 @@ namespace MeltDEM::DEM
                    "the automatic choice).";
         throw SimulationError(message.str());
       }
-    owned_kinematics_current = true;
     if (detection->needs_rebuild(std::sqrt(max_displacement2), wall_list))
-      {
-        rebuild();
-        owned_kinematics_current = false;
-      }
+      rebuild();
     else
       {
         OptionalScope scope(timer, "ghost update");
@@ -599,18 +584,20 @@ namespace MeltDEM::DEM
   void
   DEMSolver<dim>::compute_contact_forces(const double dt)
   {
-    const unsigned int        n        = store.n_owned();
-    PairList<dim>            &list     = detection->pairs();
-    const Point<dim>         *x        = store.position.data();
-    const double             *r        = store.radius.data();
-    const double             *im       = store.inverse_mass.data();
-    const double             *ii       = store.inverse_inertia.data();
-    const std::uint32_t      *mat      = store.material.data();
-    const Tensor<1, dim>     *v        = store.velocity.data();
-    const AngularVector<dim> *w        = store.angular_velocity.data();
-    Tensor<1, dim>           *f        = store.force.data();
-    AngularVector<dim>       *t        = store.torque.data();
-    const unsigned int       *offsets  = list.offsets.data();
+    const unsigned int        n       = store.n_owned();
+    PairList<dim>            &list    = detection->pairs();
+    const Point<dim>         *x       = store.position.data();
+    const double             *r       = store.radius.data();
+    const double             *im      = store.inverse_mass.data();
+    const double             *ii      = store.inverse_inertia.data();
+    const std::uint32_t      *mat     = store.material.data();
+    const Tensor<1, dim>     *v       = store.velocity.data();
+    const Tensor<1, dim>     *vp      = store.predicted_velocity.data();
+    const AngularVector<dim> *w       = store.angular_velocity.data();
+    const AngularVector<dim> *wp      = store.predicted_angular_velocity.data();
+    Tensor<1, dim>           *f       = store.force.data();
+    AngularVector<dim>       *t       = store.torque.data();
+    const unsigned int       *offsets = list.offsets.data();
     const unsigned int       *partners = list.partners.data();
     Tensor<1, dim> *springs = with_tangential ? list.springs.data() : nullptr;
     const double    gap = with_cohesion ? properties.max_interaction_gap() : 0.;
@@ -625,13 +612,9 @@ namespace MeltDEM::DEM
       // batched, vectorised kernel (contact_batch.h), then accumulation.
       // Entries that touch, or with cohesion lie within its range 'gap',
       // go to the kernel chunk by chunk; the others only lose their spring.
-      constexpr unsigned int chunk = PairBatchLoads<dim>::capacity;
-      PairBatchLoads<dim>   &loads = *batch_loads;
-      unsigned int           active[chunk], active_first[chunk];
-      // the first half step wrote the owned records unless the store
-      // changed since the last packing (sorting, migration, insertion)
-      store.refresh_kinematics(owned_kinematics_current ? n : 0, store.size());
-      owned_kinematics_current = false;
+      constexpr unsigned int    chunk = PairBatchLoads<dim>::capacity;
+      PairBatchLoads<dim>      &loads = *batch_loads;
+      unsigned int              active[chunk], active_first[chunk];
       const PairBatchInput<dim> input{store,
                                       properties,
                                       active_first,
@@ -728,17 +711,14 @@ namespace MeltDEM::DEM
             const Tensor<1, dim> wall_velocity =
               wall.velocity_at(x[i] + c.lever_i * c.normal);
             c.relative_velocity =
-              store.predicted_velocity(i) - wall_velocity +
-              cross<dim>(c.lever_i * store.predicted_angular_velocity(i),
-                         c.normal);
+              vp[i] - wall_velocity + cross<dim>(c.lever_i * wp[i], c.normal);
             if constexpr (with_tangential)
               c.relative_velocity_midstep =
                 v[i] - wall_velocity + cross<dim>(c.lever_i * w[i], c.normal);
             if constexpr (rolling != RollingResistanceModel::none)
               {
-                c.relative_angular_velocity =
-                  store.predicted_angular_velocity(i) - ww;
-                c.inverse_inertia_sum = ii[i];
+                c.relative_angular_velocity = wp[i] - ww;
+                c.inverse_inertia_sum       = ii[i];
               }
             const ContactLoad<dim> load =
               contact_load<dim, with_tangential, rolling, with_cohesion>(

@@ -95,9 +95,9 @@ namespace MeltDEM::DEM
     {
       return {p.position[i] + shift,
               p.velocity[i],
-              p.predicted_velocity(i),
+              p.predicted_velocity[i],
               p.angular_velocity[i],
-              p.predicted_angular_velocity(i)};
+              p.predicted_angular_velocity[i]};
     }
 
     template <int dim>
@@ -106,12 +106,11 @@ namespace MeltDEM::DEM
                     const unsigned int     g,
                     const GhostState<dim> &s)
     {
-      p.position[g]         = s.position;
-      p.velocity[g]         = s.velocity;
-      p.angular_velocity[g] = s.angular_velocity;
-      p.set_predicted_velocities(g,
-                                 s.predicted_velocity,
-                                 s.predicted_angular_velocity);
+      p.position[g]                   = s.position;
+      p.velocity[g]                   = s.velocity;
+      p.predicted_velocity[g]         = s.predicted_velocity;
+      p.angular_velocity[g]           = s.angular_velocity;
+      p.predicted_angular_velocity[g] = s.predicted_angular_velocity;
     }
   } // namespace
 
@@ -151,10 +150,10 @@ namespace MeltDEM::DEM
         put(b, p.inverse_inertia[i]);
         put(b, p.material[i]);
         put(b, p.velocity[i]);
-        put(b, p.predicted_velocity(i));
+        put(b, p.predicted_velocity[i]);
         put(b, p.force[i]);
         put(b, p.angular_velocity[i]);
-        put(b, p.predicted_angular_velocity(i));
+        put(b, p.predicted_angular_velocity[i]);
         put(b, p.torque[i]);
         const unsigned int n_records = records.start[i + 1] - records.start[i];
         put(b, n_records);
@@ -186,13 +185,13 @@ namespace MeltDEM::DEM
                 const auto         im     = get<double>(cursor);
                 const auto         ii     = get<double>(cursor);
                 const auto         mat    = get<std::uint32_t>(cursor);
-                const unsigned int i  = p.add_state(id, x, radius, im, ii, mat);
-                p.velocity[i]         = get<Tensor<1, dim>>(cursor);
-                const auto vp         = get<Tensor<1, dim>>(cursor);
-                p.force[i]            = get<Tensor<1, dim>>(cursor);
-                p.angular_velocity[i] = get<AngularVector<dim>>(cursor);
-                const auto wp         = get<AngularVector<dim>>(cursor);
-                p.set_predicted_velocities(i, vp, wp);
+                const unsigned int i = p.add_state(id, x, radius, im, ii, mat);
+                p.velocity[i]        = get<Tensor<1, dim>>(cursor);
+                p.predicted_velocity[i] = get<Tensor<1, dim>>(cursor);
+                p.force[i]              = get<Tensor<1, dim>>(cursor);
+                p.angular_velocity[i]   = get<AngularVector<dim>>(cursor);
+                p.predicted_angular_velocity[i] =
+                  get<AngularVector<dim>>(cursor);
                 p.torque[i]          = get<AngularVector<dim>>(cursor);
                 const auto n_records = get<unsigned int>(cursor);
                 codes.resize(n_records);
@@ -255,19 +254,6 @@ namespace MeltDEM::DEM
             put(b, ghost_state(p, e.index, e.shift));
           }
     const auto received = exchange_buffers(comm, send);
-    // room for all ghosts at once: growing the arrays one by one would hold
-    // the old and the new copy of each (the kinematics records are 160 bytes
-    // per particle) at the same time
-    {
-      constexpr std::size_t bytes_per_ghost =
-        sizeof(ParticleId) + 3 * sizeof(double) + sizeof(std::uint32_t) +
-        sizeof(GhostState<dim>);
-      std::size_t total = p.size();
-      for (unsigned int source = 0; source < size; ++source)
-        total += source == my_rank ? send_lists[source].size() :
-                                     received[source].size() / bytes_per_ghost;
-      p.reserve(total + total / 64);
-    }
     for (unsigned int source = 0; source < size; ++source)
       {
         receive_start[source] = p.size();

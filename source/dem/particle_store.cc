@@ -35,10 +35,11 @@ namespace MeltDEM::DEM
         m              = M_PI * r * r * h * rho;
         inertia        = 0.5 * m * r * r;
       }
-    const unsigned int i = add_state(new_id, x, r, 1. / m, 1. / inertia, mat);
-    velocity[i]          = v;
-    angular_velocity[i]  = w;
-    set_predicted_velocities(i, v, w);
+    const unsigned int i  = add_state(new_id, x, r, 1. / m, 1. / inertia, mat);
+    velocity[i]           = v;
+    angular_velocity[i]   = w;
+    predicted_velocity[i] = v;
+    predicted_angular_velocity[i] = w;
     return i;
   }
 
@@ -78,7 +79,8 @@ namespace MeltDEM::DEM
     material.push_back(mat);
     velocity.emplace_back();
     angular_velocity.emplace_back();
-    kinematics.emplace_back();
+    predicted_velocity.emplace_back();
+    predicted_angular_velocity.emplace_back();
     force.emplace_back();
     torque.emplace_back();
     ghost_source.push_back(-1);
@@ -100,7 +102,8 @@ namespace MeltDEM::DEM
     material.push_back(material[source]);
     velocity.push_back(velocity[source]);
     angular_velocity.push_back(angular_velocity[source]);
-    kinematics.push_back(kinematics[source]);
+    predicted_velocity.push_back(predicted_velocity[source]);
+    predicted_angular_velocity.push_back(predicted_angular_velocity[source]);
     force.emplace_back();
     torque.emplace_back();
     ghost_source.push_back(source);
@@ -121,49 +124,11 @@ namespace MeltDEM::DEM
     material.resize(n);
     velocity.resize(n);
     angular_velocity.resize(n);
-    kinematics.resize(n);
+    predicted_velocity.resize(n);
+    predicted_angular_velocity.resize(n);
     force.resize(n);
     torque.resize(n);
     ghost_source.resize(n);
-  }
-
-
-
-  template <int dim>
-  void
-  ParticleStore<dim>::refresh_kinematics(const unsigned int begin,
-                                         const unsigned int end)
-  {
-    for (unsigned int i = begin; i < end; ++i)
-      set_pair_kinematics<dim>(kinematics[i],
-                               position[i],
-                               radius[i],
-                               predicted_velocity(i),
-                               inverse_mass[i],
-                               predicted_angular_velocity(i),
-                               inverse_inertia[i],
-                               velocity[i],
-                               angular_velocity[i]);
-  }
-
-
-
-  template <int dim>
-  void
-  ParticleStore<dim>::reserve(const std::size_t n)
-  {
-    id.reserve(n);
-    position.reserve(n);
-    radius.reserve(n);
-    inverse_mass.reserve(n);
-    inverse_inertia.reserve(n);
-    material.reserve(n);
-    velocity.reserve(n);
-    angular_velocity.reserve(n);
-    kinematics.reserve(n);
-    force.reserve(n);
-    torque.reserve(n);
-    ghost_source.reserve(n);
   }
 
 
@@ -206,7 +171,8 @@ namespace MeltDEM::DEM
     apply_permutation(material, new_to_old);
     apply_permutation(velocity, new_to_old);
     apply_permutation(angular_velocity, new_to_old);
-    apply_permutation(kinematics, new_to_old);
+    apply_permutation(predicted_velocity, new_to_old);
+    apply_permutation(predicted_angular_velocity, new_to_old);
     apply_permutation(force, new_to_old);
     apply_permutation(torque, new_to_old);
     apply_permutation(ghost_source, new_to_old);

@@ -88,12 +88,8 @@ namespace
         const unsigned int i = store.add(2 * k, x, r0, 2500, k % 2, v, w);
         const unsigned int j =
           store.add(2 * k + 1, y, r1, 4000, (k / 2) % 2, -v, -0.5 * w);
-        store.set_predicted_velocities(i,
-                                       1.01 * v,
-                                       store.predicted_angular_velocity(i));
-        store.set_predicted_velocities(j,
-                                       store.predicted_velocity(j),
-                                       -0.55 * w);
+        store.predicted_velocity[i] += 0.01 * v;
+        store.predicted_angular_velocity[j] *= 1.1;
         first.push_back(i);
         second.push_back(j);
       }
@@ -107,8 +103,7 @@ namespace
     const std::vector<Tensor<1, dim>> initial_springs = springs;
 
 
-    const double dt = 1e-6;
-    store.refresh_kinematics(0, store.size());
+    const double              dt = 1e-6;
     const PairBatchInput<dim> input{store,
                                     properties,
                                     first.data(),
@@ -145,17 +140,17 @@ namespace
         c.lever_i        = store.radius[i] - 0.5 * c.overlap;
         c.lever_j        = store.radius[j] - 0.5 * c.overlap;
         c.relative_velocity =
-          store.predicted_velocity(i) - store.predicted_velocity(j) +
-          cross<dim>(c.lever_i * store.predicted_angular_velocity(i) +
-                       c.lever_j * store.predicted_angular_velocity(j),
+          store.predicted_velocity[i] - store.predicted_velocity[j] +
+          cross<dim>(c.lever_i * store.predicted_angular_velocity[i] +
+                       c.lever_j * store.predicted_angular_velocity[j],
                      c.normal);
         c.relative_velocity_midstep =
           store.velocity[i] - store.velocity[j] +
           cross<dim>(c.lever_i * store.angular_velocity[i] +
                        c.lever_j * store.angular_velocity[j],
                      c.normal);
-        c.relative_angular_velocity = store.predicted_angular_velocity(i) -
-                                      store.predicted_angular_velocity(j);
+        c.relative_angular_velocity = store.predicted_angular_velocity[i] -
+                                      store.predicted_angular_velocity[j];
         c.inverse_inertia_sum =
           store.inverse_inertia[i] + store.inverse_inertia[j];
         CHECK(std::abs(loads.overlap[k] - c.overlap) <= 1e-15);

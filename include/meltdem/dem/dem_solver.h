@@ -284,9 +284,6 @@ namespace MeltDEM::DEM
     bool                                      keep_records = false;
     std::unique_ptr<ContactDetection<dim>>    detection;
     /// scratch space of the batched contact kernel
-    /// The first half step wrote the owned particles' kinematics records
-    /// and nothing reordered them since (ParticleStore::refresh_kinematics).
-    bool                                 owned_kinematics_current = false;
     std::unique_ptr<PairBatchLoads<dim>> batch_loads =
       std::make_unique<PairBatchLoads<dim>>();
     std::vector<ParticleLoadSource<dim> *> load_sources;

@@ -2,7 +2,6 @@
 #define meltdem_dem_particle_store_h
 
 #include <meltdem/core/tensor_utilities.h>
-#include <meltdem/dem/pair_kinematics.h>
 
 #include <cstdint>
 #include <vector>
@@ -14,9 +13,7 @@ namespace MeltDEM::DEM
 
   /**
    * The particles of one rank, laid out for the contact loops: one array per
-   * quantity (structure of arrays), plus one packed record per particle that
-   * the pair kernel gathers (PairKinematics, which also holds the predicted
-   * velocities). Indices [0, n_owned()) are the particles
+   * quantity (structure of arrays). Indices [0, n_owned()) are the particles
    * this rank integrates, [n_owned(), size()) ghosts (copies of particles
    * owned elsewhere, or periodic images) that only act as contact partners.
    * Indices change when the store is sorted; ids do not.
@@ -67,10 +64,6 @@ namespace MeltDEM::DEM
     unsigned int
     add_ghost_copy(const unsigned int source, const Vector &shift);
 
-    /// Reserve room for @p n particles in every array.
-    void
-    reserve(const std::size_t n);
-
     /// Drop all ghosts.
     void
     clear_ghosts();
@@ -117,44 +110,6 @@ namespace MeltDEM::DEM
       return thickness;
     }
 
-    /// v(t + dt) predicted from the half step, v(t + dt/2) + dt/2 a(t): the
-    /// velocity the dashpots see while the forces at t + dt are computed.
-    Vector
-    predicted_velocity(const unsigned int i) const
-    {
-      Vector v;
-      for (int d = 0; d < dim; ++d)
-        v[d] = kinematics[i].slot[1][d];
-      return v;
-    }
-
-    /// The angular velocity predicted as predicted_velocity().
-    Axial
-    predicted_angular_velocity(const unsigned int i) const
-    {
-      Axial w;
-      for (int d = 0; d < axial_dim<dim>; ++d)
-        w[d] = kinematics[i].slot[2][d];
-      return w;
-    }
-
-    void
-    set_predicted_velocities(const unsigned int i,
-                             const Vector      &velocity,
-                             const Axial       &angular_velocity)
-    {
-      for (int d = 0; d < dim; ++d)
-        kinematics[i].slot[1][d] = velocity[d];
-      for (int d = 0; d < axial_dim<dim>; ++d)
-        kinematics[i].slot[2][d] = angular_velocity[d];
-    }
-
-    /// Copy position, radius, inverse mass and inertia, velocity and angular
-    /// velocity of the particles [begin, end) into their kinematics records
-    /// (the predicted velocities there are kept).
-    void
-    refresh_kinematics(const unsigned int begin, const unsigned int end);
-
     /// Index of the owned particle with @p id, or -1 (linear search).
     int
     find(const ParticleId id) const;
@@ -169,8 +124,10 @@ namespace MeltDEM::DEM
     /// v(t); between the two half steps of velocity Verlet v(t + dt/2).
     std::vector<Vector> velocity;
     std::vector<Axial>  angular_velocity;
-    /// The pair kernel's packed state (pair_kinematics.h), one per particle.
-    std::vector<PairKinematics> kinematics;
+    /// v(t + dt) predicted from the half step, v(t + dt/2) + dt/2 a(t): the
+    /// velocity the dashpots see while the forces at t + dt are computed.
+    std::vector<Vector> predicted_velocity;
+    std::vector<Axial>  predicted_angular_velocity;
     /// Contact and external loads of the last force evaluation (no gravity).
     std::vector<Vector> force;
     std::vector<Axial>  torque;
