@@ -3,6 +3,7 @@
 #include <meltdem/core/exceptions.h>
 #include <meltdem/core/parameter_file.h>
 #include <meltdem/dem/dem_scene.h>
+#include <meltdem/flow/flow_scene.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -22,8 +23,10 @@ namespace MeltDEM::Core
     prm.add_parameter("scene",
                       scene,
                       "Which components the scene builds: dem (particles, "
-                      "walls, contacts; no mesh).",
-                      Patterns::Selection("dem"));
+                      "walls, contacts; no mesh) or flow (mesh and "
+                      "Navier-Stokes solver with fixed or prescribed "
+                      "obstacles; subsections 'Flow scene' and 'Flow').",
+                      Patterns::Selection("dem|flow"));
     prm.leave_subsection();
   }
 
@@ -61,14 +64,16 @@ namespace MeltDEM::Core
 
     struct AllParameters
     {
-      ProblemData       problem;
-      DEM::DEMSceneData dem;
+      ProblemData         problem;
+      DEM::DEMSceneData   dem;
+      Flow::FlowSceneData flow;
 
       void
       declare(ParameterHandler &prm, const ListSizes &sizes)
       {
         problem.add_parameters(prm);
         dem.add_parameters(prm, sizes.n_materials, sizes.n_walls);
+        flow.add_parameters(prm);
       }
     };
 
@@ -95,17 +100,33 @@ namespace MeltDEM::Core
         resolve_input_path(parameters.dem.insertion.file, filename);
 
       // the parameters used, beside the results (rank 0)
+      const bool        flow = parameters.problem.scene == "flow";
+      const std::string directory =
+        flow ? parameters.flow.directory : parameters.dem.output.directory;
       const auto save_parameters = [&]() {
         if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
           return;
-        create_directories(parameters.dem.output.directory);
+        create_directories(directory);
         write_file_atomically(
-          parameters.dem.output.directory + "/parameters.prm",
+          directory + "/parameters.prm",
           [&](std::ostream &o) {
             prm.print_parameters(o, ParameterHandler::OutputStyle::ShortPRM);
           });
       };
-      if (parameters.problem.dimension == 2)
+      if (flow)
+        {
+          if (parameters.problem.dimension == 2)
+            Flow::run_flow_scene<2>(parameters.flow,
+                                    out,
+                                    MPI_COMM_WORLD,
+                                    save_parameters);
+          else
+            Flow::run_flow_scene<3>(parameters.flow,
+                                    out,
+                                    MPI_COMM_WORLD,
+                                    save_parameters);
+        }
+      else if (parameters.problem.dimension == 2)
         {
           DEM::DEMScene<2> scene(parameters.dem, out, MPI_COMM_WORLD);
           save_parameters();

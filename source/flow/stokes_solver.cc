@@ -278,15 +278,14 @@ namespace MeltDEM::Flow
     {
     }
 
-    const parallel::distributed::Triangulation<dim> &mesh;
-    StokesData                                       data;
-    MappingQ<dim>                                    mapping;
-    FESystem<dim>                                    fe_u;
-    FE_Q<dim>                                        fe_p;
-    DoFHandler<dim>                                  dof_u, dof_p;
-    std::map<types::boundary_id, std::shared_ptr<const Function<dim>>>
-                                         dirichlet;
-    std::shared_ptr<const Function<dim>> body_force;
+    const parallel::distributed::Triangulation<dim>             &mesh;
+    StokesData                                                   data;
+    MappingQ<dim>                                                mapping;
+    FESystem<dim>                                                fe_u;
+    FE_Q<dim>                                                    fe_p;
+    DoFHandler<dim>                                              dof_u, dof_p;
+    std::map<types::boundary_id, std::shared_ptr<Function<dim>>> dirichlet;
+    std::shared_ptr<Function<dim>>                               body_force;
     AffineConstraints<double>     constraints_u, hanging_u, constraints_p;
     MatrixFree<dim, double>       mf;
     CellCoefficients<dim, double> coefficients;
@@ -307,29 +306,196 @@ namespace MeltDEM::Flow
     BlockVector solution, lifting;
     /// Pseudo-time relaxation rho / dtau of the Picard steps (0: none).
     double reaction = 0;
-    /// Picard iteration: the advecting velocity at the quadrature points.
-    Table<2, Tensor<1, dim, VectorizedArray<double>>> advection;
-    bool                                              with_advection = false;
+    using QField    = Table<2, Tensor<1, dim, VectorizedArray<double>>>;
+    /// The advecting velocity at the quadrature points (Picard iterate or
+    /// time extrapolation).
+    QField advection;
+    bool   with_advection = false;
+    /// Momentum source of the earlier states [N/m^3]: rho/dtau u_k (Picard)
+    /// or rho/dt (c1 u^n - c2 u^{n-1}) (BDF).
+    QField history;
+    bool   with_history = false;
+
+    /// Time stepping: t, the state before the last step and its step size.
+    double      current_time = 0, last_dt = 0;
+    BlockVector old_solution;
+    bool        have_old = false;
+
+    /// field = a u + b w at the quadrature points (ghosted vectors).
+    void
+    evaluate_velocity(QField               &field,
+                      const double          a,
+                      const Vector<double> &u,
+                      const double          b = 0,
+                      const Vector<double> *w = nullptr) const
+    {
+      // u_plain: the constrained index would read the Dirichlet values as 0
+      UEval eu(mf, u_plain), ew(mf, u_plain);
+      field.reinit(mf.n_cell_batches(), eu.n_q_points);
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        {
+          eu.reinit(cell);
+          eu.gather_evaluate(u, EvaluationFlags::values);
+          if (w)
+            {
+              ew.reinit(cell);
+              ew.gather_evaluate(*w, EvaluationFlags::values);
+            }
+          for (unsigned int q = 0; q < eu.n_q_points; ++q)
+            {
+              field(cell, q) = a * eu.get_value(q);
+              if (w)
+                field(cell, q) += b * ew.get_value(q);
+            }
+        }
+    }
 
     void
     set_advection_from_solution()
     {
-      UEval u(mf, u_constrained);
-      advection.reinit(mf.n_cell_batches(), u.n_q_points);
+      evaluate_velocity(advection, 1., solution.block(0));
+      with_advection = true;
+    }
+
+    /// Set the relaxation or time-derivative coefficient rho c0 / dt.
+    void
+    set_reaction(const double value)
+    {
+      if (value != reaction)
+        {
+          reaction = value;
+          set_obstacles(obstacles.states());
+        }
+    }
+
+    SolverInfo
+    advance(const double dt)
+    {
+      check_input(dt > 0 && std::isfinite(dt),
+                  "time step",
+                  to_string(dt),
+                  "a finite time step > 0");
+      // BDF2 with variable step (w = dt / dt_old), BDF1 for the first step
+      const double w     = have_old ? dt / last_dt : 0.;
+      const double c0    = have_old ? (1. + 2. * w) / (1. + w) : 1.;
+      const double c1    = have_old ? 1. + w : 1.;
+      const double c2    = have_old ? w * w / (1. + w) : 0.;
+      const double t_new = current_time + dt;
+      for (auto &bc : dirichlet)
+        bc.second->set_time(t_new);
+      if (body_force)
+        body_force->set_time(t_new);
+
+      solution.update_ghost_values();
+      if (have_old)
+        {
+          old_solution.update_ghost_values();
+          // u* = (1 + w) u^n - w u^{n-1}
+          evaluate_velocity(advection,
+                            1. + w,
+                            solution.block(0),
+                            -w,
+                            &old_solution.block(0));
+          evaluate_velocity(history,
+                            data.density * c1 / dt,
+                            solution.block(0),
+                            -data.density * c2 / dt,
+                            &old_solution.block(0));
+        }
+      else
+        {
+          evaluate_velocity(advection, 1., solution.block(0));
+          evaluate_velocity(history, data.density / dt, solution.block(0));
+        }
+      with_advection = true;
+      with_history   = true;
+      set_reaction(data.density * c0 / dt);
+
+      BlockVector      previous(solution);
+      const SolverInfo info = solve(&previous);
+      old_solution.reinit(previous);
+      old_solution = previous;
+      have_old     = true;
+      last_dt      = dt;
+      current_time = t_new;
+      return info;
+    }
+
+    /// max |u| over the quadrature points.
+    double
+    max_velocity() const
+    {
+      UEval  u(mf, u_plain);
+      double m = 0;
+      solution.update_ghost_values();
       for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
         {
           u.reinit(cell);
           u.gather_evaluate(solution.block(0), EvaluationFlags::values);
           for (unsigned int q = 0; q < u.n_q_points; ++q)
-            advection(cell, q) = u.get_value(q);
+            {
+              const auto v = u.get_value(q).norm();
+              for (unsigned int l = 0;
+                   l < mf.n_active_entries_per_cell_batch(cell);
+                   ++l)
+                m = std::max(m, v[l]);
+            }
         }
-      with_advection = true;
+      return Utilities::MPI::max(m, mesh.get_communicator());
+    }
+
+    FlowStatistics
+    statistics() const
+    {
+      UEval  u(mf, u_plain);
+      double energy = 0, divergence = 0;
+      solution.update_ghost_values();
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        {
+          u.reinit(cell);
+          u.gather_evaluate(solution.block(0),
+                            EvaluationFlags::values |
+                              EvaluationFlags::gradients);
+          for (unsigned int q = 0; q < u.n_q_points; ++q)
+            {
+              const auto e = u.get_value(q).norm_square() * u.JxW(q);
+              const auto d = u.get_divergence(q);
+              const auto g = d * d * u.JxW(q);
+              for (unsigned int l = 0;
+                   l < mf.n_active_entries_per_cell_batch(cell);
+                   ++l)
+                {
+                  energy += e[l];
+                  divergence += g[l];
+                }
+            }
+        }
+      const MPI_Comm comm = mesh.get_communicator();
+      FlowStatistics s;
+      s.time           = current_time;
+      s.kinetic_energy = 0.5 * data.density * Utilities::MPI::sum(energy, comm);
+      s.divergence_l2  = std::sqrt(Utilities::MPI::sum(divergence, comm));
+      s.max_velocity   = max_velocity();
+      return s;
+    }
+
+    void
+    set_initial_velocity(const Function<dim> &u0, const double t0)
+    {
+      solution.block(0) = 0;
+      VectorTools::interpolate(mapping, dof_u, u0, solution.block(0));
+      hanging_u.distribute(solution.block(0));
+      solution.block(1) = 0;
+      solution.update_ghost_values();
+      current_time = t0;
+      have_old     = false;
     }
 
     SolverInfo
     solve_navier_stokes(const unsigned int max_steps, const double tolerance)
     {
       with_advection  = false;
+      with_history    = false;
       reaction        = 0;
       SolverInfo info = solve();
       // pseudo-time relaxation rho U / L: keeps the Stokes multigrid a good
@@ -340,10 +506,12 @@ namespace MeltDEM::Flow
         reaction = data.density * solution.block(0).linfty_norm() / extent;
         set_obstacles(obstacles.states());
       }
+      with_history = true;
       for (unsigned int k = 0; k < max_steps; ++k)
         {
           const Vector<double> previous = solution.block(0);
           set_advection_from_solution();
+          evaluate_velocity(history, reaction, solution.block(0));
           const SolverInfo step = solve();
           info.iterations += step.iterations;
           info.residual         = step.residual;
@@ -355,12 +523,14 @@ namespace MeltDEM::Flow
               // the converged state: advection by itself, no relaxation
               // (residual forces then see the steady Navier-Stokes operator)
               set_advection_from_solution();
-              reaction = 0;
+              with_history = false;
+              reaction     = 0;
               set_obstacles(obstacles.states());
               return info;
             }
         }
-      reaction = 0;
+      reaction     = 0;
+      with_history = false;
       set_obstacles(obstacles.states());
       throw SimulationError(
         "the Picard iteration for steady Navier-Stokes did not converge in " +
@@ -745,7 +915,8 @@ namespace MeltDEM::Flow
       return f;
     }
 
-    /// Load vector: body force and penalty source, on velocity space u_index.
+    /// Load vector: body force, penalty source and the earlier states'
+    /// momentum (time stepping, relaxation), on velocity space u_index.
     void
     assemble_load(Vector<double> &dst, const unsigned int u_index) const
     {
@@ -756,7 +927,9 @@ namespace MeltDEM::Flow
           u.reinit(cell);
           for (unsigned int q = 0; q < u.n_q_points; ++q)
             {
-              const auto f = load(u, cell, q);
+              auto f = load(u, cell, q);
+              if (with_history)
+                f += history(cell, q);
               u.submit_value(f, q);
             }
           u.integrate_scatter(EvaluationFlags::values, dst);
@@ -792,8 +965,9 @@ namespace MeltDEM::Flow
                                              data.symmetric_gradient);
               auto value = f - coefficients.sigma(cell, q) * u.get_value(q);
               if (with_advection)
-                value += reaction * advection(cell, q) -
-                         data.density * convective(u, q, advection(cell, q));
+                value -= data.density * convective(u, q, advection(cell, q));
+              if (with_history)
+                value += history(cell, q);
               p.submit_value(u.get_divergence(q), q);
               u.submit_gradient(-flux, q);
               u.submit_value(value, q);
@@ -808,8 +982,9 @@ namespace MeltDEM::Flow
     }
 
     // ---------------------------------------------------------- solve
+    /// One linear solve; @p guess (the previous state) starts FGMRES.
     SolverInfo
-    solve()
+    solve(const BlockVector *guess = nullptr)
     {
       // lifting of the Dirichlet values (with hanging nodes)
       AffineConstraints<double> values;
@@ -934,6 +1109,14 @@ namespace MeltDEM::Flow
 
       BlockVector x;
       initialize(x);
+      if (guess)
+        {
+          // u_0 = u - u_D, zero on the constrained rows
+          x.block(0) = guess->block(0);
+          x.block(0) -= lift.block(0);
+          constraints_u.set_zero(x.block(0));
+          x.block(1) = guess->block(1);
+        }
       SolverControl control(data.max_iterations,
                             data.tolerance * rhs.l2_norm(),
                             false,
@@ -946,6 +1129,8 @@ namespace MeltDEM::Flow
         {
           if (rhs.l2_norm() > 0)
             gmres.solve(system, x, rhs, preconditioner);
+          else
+            x = 0;
         }
       catch (const SolverControl::NoConvergence &e)
         {
@@ -1013,7 +1198,7 @@ namespace MeltDEM::Flow
       std::vector<HydrodynamicLoad<dim>> loads(states.size());
       if (states.empty())
         return loads;
-      UEval                     u(mf, u_constrained);
+      UEval                     u(mf, u_plain);
       std::vector<unsigned int> near;
       for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
         {
@@ -1105,8 +1290,8 @@ namespace MeltDEM::Flow
   template <int dim, int degree>
   void
   StokesSolver<dim, degree>::set_dirichlet(
-    const types::boundary_id                    id,
-    const std::shared_ptr<const Function<dim>> &velocity)
+    const types::boundary_id              id,
+    const std::shared_ptr<Function<dim>> &velocity)
   {
     impl->dirichlet[id] = velocity;
   }
@@ -1114,7 +1299,7 @@ namespace MeltDEM::Flow
   template <int dim, int degree>
   void
   StokesSolver<dim, degree>::set_body_force(
-    const std::shared_ptr<const Function<dim>> &force)
+    const std::shared_ptr<Function<dim>> &force)
   {
     impl->body_force = force;
   }
@@ -1147,6 +1332,51 @@ namespace MeltDEM::Flow
                                                  const double       tolerance)
   {
     return impl->solve_navier_stokes(max_steps, tolerance);
+  }
+
+  template <int dim, int degree>
+  SolverInfo
+  StokesSolver<dim, degree>::advance(const double dt)
+  {
+    return impl->advance(dt);
+  }
+
+  template <int dim, int degree>
+  void
+  StokesSolver<dim, degree>::set_initial_velocity(const Function<dim> &u0,
+                                                  const double         t0)
+  {
+    impl->set_initial_velocity(u0, t0);
+  }
+
+  template <int dim, int degree>
+  double
+  StokesSolver<dim, degree>::time() const
+  {
+    return impl->current_time;
+  }
+
+  template <int dim, int degree>
+  double
+  StokesSolver<dim, degree>::courant_time_step(const double courant) const
+  {
+    const double u = impl->max_velocity();
+    return u > 0 ? courant * impl->h_min / (degree * u) :
+                   std::numeric_limits<double>::infinity();
+  }
+
+  template <int dim, int degree>
+  FlowStatistics
+  StokesSolver<dim, degree>::statistics() const
+  {
+    return impl->statistics();
+  }
+
+  template <int dim, int degree>
+  const ObstacleSet<dim> &
+  StokesSolver<dim, degree>::obstacle_set() const
+  {
+    return impl->obstacles;
   }
 
   template <int dim, int degree>

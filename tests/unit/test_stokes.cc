@@ -258,3 +258,96 @@ TEST_CASE("Stokes drag of a sphere in a concentric spherical container (3D, "
   CHECK(std::abs(f[1]) < 1e-6 * exact);
   CHECK(std::abs(f[2]) < 1e-6 * exact);
 }
+
+
+
+namespace
+{
+  /// Taylor-Green vortex, an exact solution of the Navier-Stokes equations
+  /// without forcing: u = (sin(pi x) cos(pi y), -cos(pi x) sin(pi y)) F(t),
+  /// F = exp(-2 pi^2 nu t), p = rho/4 (cos(2 pi x) + cos(2 pi y)) F^2.
+  class TaylorGreen : public Function<2>
+  {
+  public:
+    explicit TaylorGreen(const double nu)
+      : Function<2>(2)
+      , nu(nu)
+    {
+    }
+    double
+    value(const Point<2> &x, const unsigned int c) const override
+    {
+      const double F = std::exp(-2 * M_PI * M_PI * nu * this->get_time());
+      return F * (c == 0 ? std::sin(M_PI * x[0]) * std::cos(M_PI * x[1]) :
+                           -std::cos(M_PI * x[0]) * std::sin(M_PI * x[1]));
+    }
+
+  private:
+    const double nu;
+  };
+} // namespace
+
+TEST_CASE("BDF2 Navier-Stokes: the Taylor-Green vortex converges at order 2 "
+          "in time",
+          "[flow][navier-stokes]")
+{
+  const double                            rho = 1, nu = 0.1, T = 0.5;
+  parallel::distributed::Triangulation<2> mesh(
+    MPI_COMM_WORLD,
+    Triangulation<2>::limit_level_difference_at_vertices,
+    parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
+  GridGenerator::hyper_cube(mesh, 0, 1);
+  mesh.refine_global(4);
+  StokesData data;
+  data.density   = rho;
+  data.viscosity = rho * nu;
+  std::vector<LinearAlgebra::distributed::Vector<double>> finals;
+  std::vector<double>                                     errors;
+  double                                                  energy = 0;
+  for (const double dt : {0.05, 0.025, 0.0125, 0.00625})
+    {
+      StokesSolver<2, 2> solver(mesh, data);
+      solver.set_dirichlet(0, std::make_shared<TaylorGreen>(nu));
+      solver.setup();
+      solver.set_initial_velocity(TaylorGreen(nu), 0);
+      const unsigned int steps = std::lround(T / dt);
+      for (unsigned int s = 0; s < steps; ++s)
+        solver.advance(dt);
+      REQUIRE(std::abs(solver.time() - T) < 1e-12);
+      TaylorGreen exact(nu);
+      exact.set_time(T);
+      errors.push_back(l2_error(solver,
+                                solver.velocity_dof_handler(),
+                                solver.solution().block(0),
+                                exact,
+                                mesh));
+      finals.push_back(solver.solution().block(0));
+      const FlowStatistics stats = solver.statistics();
+      energy                     = stats.kinetic_energy;
+      INFO("dt " << dt << ": divergence " << stats.divergence_l2);
+      CHECK(stats.divergence_l2 < 1e-2 * std::sqrt(2 * energy / rho));
+    }
+  // ||u(T)||_L2 = F(T) / sqrt(2); E(T) = rho F^2 / 4
+  const double        F    = std::exp(-2 * M_PI * M_PI * nu * T);
+  const double        norm = F / std::sqrt(2.);
+  std::vector<double> changes;
+  for (unsigned int k = 0; k + 1 < finals.size(); ++k)
+    {
+      auto d = finals[k];
+      d -= finals[k + 1];
+      changes.push_back(d.l2_norm());
+    }
+  for (unsigned int k = 0; k + 1 < changes.size(); ++k)
+    {
+      // self-convergence: free of the (fixed) spatial error
+      const double order = std::log2(changes[k] / changes[k + 1]);
+      INFO("changes " << changes[k] << " " << changes[k + 1] << ", errors "
+                      << errors[k] / norm << " " << errors[k + 1] / norm);
+      CHECK(order > 1.8);
+      CHECK(order < 2.3);
+    }
+  INFO("relative L2 errors " << errors[0] / norm << " ... "
+                             << errors.back() / norm);
+  CHECK(errors.back() < 1e-3 * norm);
+  CHECK(std::abs(energy - 0.25 * rho * F * F) < 1e-3 * 0.25 * rho * F * F);
+}

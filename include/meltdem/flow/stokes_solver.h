@@ -23,6 +23,15 @@ namespace MeltDEM::Flow
     unsigned int nonlinear_steps = 0; ///< Picard steps (Navier-Stokes)
   };
 
+  /// Integral quantities of the flow state.
+  struct FlowStatistics
+  {
+    double time           = 0; ///< t [s]
+    double kinetic_energy = 0; ///< 1/2 int rho |u|^2 [J] (3D; J/m in 2D)
+    double divergence_l2  = 0; ///< ||div u||_L2
+    double max_velocity   = 0; ///< max |u| at the quadrature points [m/s]
+  };
+
   /**
    * Steady Stokes flow with immersed rigid obstacles by Brinkman volume
    * penalisation, on a distributed p4est mesh, Taylor-Hood Q_k / Q_{k-1}:
@@ -55,12 +64,12 @@ namespace MeltDEM::Flow
 
     /// A prescribed velocity on boundary @p id (before setup()).
     void
-    set_dirichlet(const types::boundary_id                    id,
-                  const std::shared_ptr<const Function<dim>> &velocity);
+    set_dirichlet(const types::boundary_id              id,
+                  const std::shared_ptr<Function<dim>> &velocity);
 
     /// Force per volume f [N/m^3] (dim components); default none.
     void
-    set_body_force(const std::shared_ptr<const Function<dim>> &force);
+    set_body_force(const std::shared_ptr<Function<dim>> &force);
 
     /// Degrees of freedom, constraints, matrix-free data, multigrid.
     void
@@ -84,6 +93,51 @@ namespace MeltDEM::Flow
     SolverInfo
     solve_navier_stokes(const unsigned int max_steps = 50,
                         const double       tolerance = 1e-9);
+
+    /**
+     * Time-dependent Navier-Stokes: the state at t0 (after setup(); the
+     * pressure starts at zero). Without it the flow starts at rest at t = 0.
+     */
+    void
+    set_initial_velocity(const Function<dim> &velocity, const double t0 = 0);
+
+    /**
+     * One step t -> t + dt of the incompressible Navier-Stokes equations,
+     * BDF2 in time (BDF1 for the first step; variable-step coefficients
+     * when dt changes):
+     *   rho (c0 u^{n+1} - c1 u^n + c2 u^{n-1}) / dt + rho (u* . grad) u^{n+1}
+     *   + sigma u^{n+1} - div(mu grad u^{n+1}) + grad p^{n+1} = f(t^{n+1})
+     * with c0 = (1 + 2w)/(1 + w), c1 = 1 + w, c2 = w^2/(1 + w), w = dt/dt_old
+     * (3/2, 2, 1/2 for a constant step) and u* = (1 + w) u^n - w u^{n-1}:
+     * the linearly extrapolated (semi-implicit) convection, second order,
+     * one linear solve per step. The term rho c0/dt joins the penalty in the
+     * velocity block (and its multigrid) and the Cahouet-Chabard-like Schur
+     * preconditioner. Dirichlet values and the body force are evaluated at
+     * t^{n+1} (Function::set_time). Only the convecting velocity is
+     * extrapolated, the convected one is implicit: there is no explicit
+     * convective stability limit, but accuracy and the preconditioner (which
+     * ignores convection) favour Courant numbers near 1
+     * (courant_time_step()).
+     */
+    SolverInfo
+    advance(const double dt);
+
+    /// Time of the current state [s].
+    double
+    time() const;
+
+    /// dt = C h_min / (k max |u|) for the Courant number C (k: degree);
+    /// infinite for a fluid at rest.
+    double
+    courant_time_step(const double courant) const;
+
+    /// Kinetic energy, divergence norm and max |u| of the current state.
+    FlowStatistics
+    statistics() const;
+
+    /// The obstacles of set_obstacles() (their smoothed indicators).
+    const ObstacleSet<dim> &
+    obstacle_set() const;
 
     /// Pressure at @p x (any rank may own it).
     double

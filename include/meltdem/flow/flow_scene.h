@@ -1,0 +1,88 @@
+#ifndef meltdem_flow_flow_scene_h
+#define meltdem_flow_flow_scene_h
+
+#include <meltdem/flow/stokes_data.h>
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <functional>
+#include <ostream>
+#include <string>
+
+namespace MeltDEM::Flow
+{
+  /**
+   * Geometry, boundary conditions and obstacles of a flow-only scene
+   * (subsection "Flow scene").
+   *
+   * Geometries (boundary ids in brackets):
+   * - "channel with cylinder": the Schaefer-Turek channel 2.2 x 0.41 m with
+   *   a body-fitted cylinder of diameter 0.1 m at (0.2, 0.2) (deal.II's
+   *   channel_with_cylinder; inflow [0], outflow [1], cylinder [2], walls
+   *   [3]); 2D only.
+   * - "channel": the same channel without the hole (a cylinder enters as an
+   *   obstacle), 2D only.
+   * - "box": an axis-parallel box with the given subdivisions.
+   * Inflow: "parabolic" 4 U y (H - y) / H^2 (channels; U the maximum), or
+   * for the box "uniform" (velocity U in x on every face but the outflow
+   * face x = upper, which is do-nothing) or "shear" (u = (G (y - y_c), 0, 0)
+   * on every face, G the shear rate), "none" (walls at rest).
+   */
+  struct FlowSceneData
+  {
+    std::string  geometry     = "channel with cylinder";
+    unsigned int refinements  = 1;
+    std::string  lower        = "0, 0, 0";
+    std::string  upper        = "1, 1, 1";
+    std::string  subdivisions = "1, 1, 1";
+    std::string  inflow       = "parabolic";
+    double       velocity     = 0.3;
+    double       shear_rate   = 1;
+    /// Obstacles: centres and optional velocities separated by ';'.
+    std::string centres            = "";
+    std::string radii              = "";
+    std::string velocities         = "";
+    std::string angular_velocities = "";
+    bool        move_obstacles     = false; ///< centres follow the velocity
+    /// Reference length and velocity of the force coefficients
+    /// c = 2 F / (rho U^2 L) (0: no coefficient columns).
+    double reference_length   = 0;
+    double reference_velocity = 0;
+    /// Points whose pressure difference is written (empty: none).
+    std::string pressure_points = "";
+
+    std::string  mode           = "transient";
+    double       end_time       = 1;
+    double       time_step      = 0;
+    double       courant_number = 0.5;
+    unsigned int picard_steps   = 100;
+
+    StokesData flow;
+
+    std::string  directory         = "output";
+    unsigned int vtu_interval      = 0; ///< VTU every this many steps; 0: none
+    double       progress_interval = 5;
+    bool         timer_summary     = true;
+
+    void
+    add_parameters(ParameterHandler &prm);
+  };
+
+  /**
+   * A flow-only scene: the mesh and solver from FlowSceneData, run to a
+   * steady state or to the end time by BDF2, with statistics.csv (time,
+   * kinetic energy, divergence, iterations), forces.csv (per body: force,
+   * torque, coefficients), optional VTU/PVTU frames with a PVD series, a
+   * progress line and a timer summary. Every input check happens before
+   * anything is written; @p before_output (if set) runs after the checks.
+   */
+  template <int dim>
+  void
+  run_flow_scene(const FlowSceneData         &data,
+                 std::ostream                &log,
+                 const MPI_Comm               comm,
+                 const std::function<void()> &before_output = {});
+} // namespace MeltDEM::Flow
+
+#endif
