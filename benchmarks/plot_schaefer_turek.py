@@ -9,12 +9,18 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(sys.argv[1]))]
-t = [r["seconds"] for r in rows]
+rows = [{k: (v if k == "method" else float(v)) for k, v in r.items()}
+        for r in csv.DictReader(open(sys.argv[1]))]
 fig, ax = plt.subplots(figsize=(6.5, 4.5))
-for key, label in [("error_c_D", "c_D"), ("error_c_L", "c_L"), ("error_dp", "dp"),
-                   ("largest_error", "largest of the three")]:
-    ax.loglog(t, [r[key] for r in rows], "o-" if key == "largest_error" else ".--", label=f"MeltDEM {label}")
+for method, colour in [("picard", "tab:blue"), ("bdf2", "tab:red")]:
+    sel = [r for r in rows if r["method"] == method]
+    if not sel:
+        continue
+    t = [r["seconds"] for r in sel]
+    ax.loglog(t, [r["largest_error"] for r in sel], "o-", color=colour,
+              label=f"MeltDEM {method}, largest error")
+    ax.loglog(t, [r["error_c_D"] for r in sel], ".--", color=colour, alpha=0.6,
+              label=f"MeltDEM {method}, c_D")
 ax.loglog([3.9, 21, 176], [8e-3, 2e-3, 5e-4], "ks-", label="adaflo, largest error (peer)")
 ax.set_xlabel("wall time, one core [s]")
 ax.set_ylabel("relative error against the fine-grid reference")

@@ -1,8 +1,10 @@
 // Schaefer-Turek 2D-1 (Re = 20, steady): c_D, c_L and the pressure
 // difference of the body-fitted cylinder against the fine-grid reference,
 // with the wall time, for a range of global refinements of deal.II's
-// channel_with_cylinder mesh (Q2/Q1, steady Navier-Stokes by Picard
-// iteration). CSV on standard output:
+// channel_with_cylinder mesh (Q2/Q1), by two methods: steady Navier-Stokes
+// by Picard iteration ("picard"), and BDF2 time stepping from rest at
+// Courant number 1 to t = 8 s, about one flow-through time ("bdf2"). CSV on
+// standard output:
 //   schaefer_turek_2d1 [FIRST_REFINEMENT=0] [LAST_REFINEMENT=2]
 #include <meltdem/flow/stokes_solver.h>
 
@@ -15,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 using namespace dealii;
 using namespace MeltDEM::Flow;
@@ -49,9 +52,11 @@ main(int argc, char **argv)
                dp_ref = 0.11752016697;
   const bool root     = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
   if (root)
-    std::printf("refinement,cells,c_D,c_L,dp,error_c_D,error_c_L,error_dp,"
-                "largest_error,picard_steps,linear_iterations,seconds\n");
+    std::printf("method,refinement,cells,c_D,c_L,dp,error_c_D,error_c_L,"
+                "error_dp,largest_error,nonlinear_or_time_steps,linear_"
+                "iterations,seconds\n");
   for (unsigned int refinement = first; refinement <= last; ++refinement)
+    for (const std::string method : {"picard", "bdf2"})
     {
       const auto start = std::chrono::steady_clock::now();
       parallel::distributed::Triangulation<2> mesh(
@@ -72,7 +77,22 @@ main(int argc, char **argv)
       SolverInfo info;
       try
         {
-          info = solver.solve_navier_stokes(100, 1e-10);
+          if (method == "picard")
+            info = solver.solve_navier_stokes(100, 1e-10);
+          else
+            {
+              const double h = solver.cell_size(), end = 8;
+              while (solver.time() < end * (1 - 1e-12))
+                {
+                  double dt = solver.courant_time_step(1.);
+                  if (!std::isfinite(dt))
+                    dt = h / (2 * 0.3);
+                  const SolverInfo step =
+                    solver.advance(std::min(dt, end - solver.time()));
+                  info.iterations += step.iterations;
+                  ++info.nonlinear_steps;
+                }
+            }
         }
       catch (const std::exception &e)
         {
@@ -95,7 +115,8 @@ main(int argc, char **argv)
                    e_L = std::abs(c_L / c_L_ref - 1),
                    e_p = std::abs(dp / dp_ref - 1);
       if (root)
-        std::printf("%u,%u,%.8f,%.8f,%.8f,%.3e,%.3e,%.3e,%.3e,%u,%u,%.2f\n",
+        std::printf("%s,%u,%u,%.8f,%.8f,%.8f,%.3e,%.3e,%.3e,%.3e,%u,%u,%.2f\n",
+                    method.c_str(),
                     refinement,
                     mesh.n_global_active_cells(),
                     c_D,

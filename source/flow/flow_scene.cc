@@ -29,8 +29,13 @@ namespace MeltDEM::Flow
         "geometry",
         geometry,
         "channel with cylinder (Schaefer-Turek, body-fitted; 2D), channel "
-        "(the same without the hole; 2D) or box.",
-        Patterns::Selection("channel with cylinder|channel|box"));
+        "(the same without the hole; 2D), box, or ball (a spherical "
+        "container; inflow uniform: its wall moves at (U, 0, 0)).",
+        Patterns::Selection("channel with cylinder|channel|box|ball"));
+      prm.add_parameter("ball radius",
+                        ball_radius,
+                        "Ball: radius [m] of the spherical container (centre "
+                        "at the origin).");
       prm.add_parameter("refinements",
                         refinements,
                         "Global refinements of the coarse mesh.",
@@ -45,8 +50,19 @@ namespace MeltDEM::Flow
         inflow,
         "parabolic (channels: 4 U y (H - y)/H^2 at x = 0), uniform (box: u = "
         "(U, 0, 0) on every face but the do-nothing outflow x = upper), shear "
-        "(box: u = (G (y - y_centre), 0, 0) on every face) or none.",
-        Patterns::Selection("parabolic|uniform|shear|none"));
+        "(box: u = (G (y - y_centre), 0, 0) on every face), jet (box: "
+        "u = (U exp(-((y - y_lower - y_j)/w)^2), 0, 0) at x = lower, no slip "
+        "on the substrate y = lower (and the z faces), do-nothing on x = "
+        "upper and y = upper) or none.",
+        Patterns::Selection("parabolic|uniform|shear|jet|none"));
+      prm.add_parameter("jet height",
+                        jet_height,
+                        "Jet: height y_j [m] of the jet axis above the lower "
+                        "face.");
+      prm.add_parameter("jet width",
+                        jet_width,
+                        "Jet: half width w [m] of the profile "
+                        "U exp(-((y - y_j)/w)^2).");
       prm.add_parameter("velocity",
                         velocity,
                         "U [m/s] of the inflow (maximum of the parabola).");
@@ -73,6 +89,12 @@ namespace MeltDEM::Flow
       prm.add_parameter("velocities",
                         velocities,
                         "Velocities 'vx, vy, vz; ...' [m/s] (empty: at rest).");
+      prm.add_parameter("refinements",
+                        obstacle_refinements,
+                        "Extra refinements of the cells within two cell "
+                        "sizes of an obstacle's surface (at its initial "
+                        "position).",
+                        Patterns::Integer(0, 8));
       prm.add_parameter("angular velocities",
                         angular_velocities,
                         "Angular velocities '...; ...' [1/s] (empty: none).");
@@ -142,6 +164,28 @@ namespace MeltDEM::Flow
 
     private:
       const double U, H;
+    };
+
+    template <int dim>
+    class JetInflow : public Function<dim>
+    {
+    public:
+      JetInflow(const double U, const double y_axis, const double width)
+        : Function<dim>(dim)
+        , U(U)
+        , y_axis(y_axis)
+        , width(width)
+      {
+      }
+      double
+      value(const Point<dim> &x, const unsigned int c) const override
+      {
+        const double s = (x[1] - y_axis) / width;
+        return c == 0 ? U * std::exp(-s * s) : 0.;
+      }
+
+    private:
+      const double U, y_axis, width;
     };
 
     template <int dim>
@@ -267,7 +311,8 @@ namespace MeltDEM::Flow
     // ------------------------------------------------ checks, before output
     const std::string S = "Flow scene/";
     data.flow.check("Flow");
-    const bool channel = data.geometry != "box";
+    const bool channel = data.geometry == "channel with cylinder" ||
+                         data.geometry == "channel";
     check_input(!channel || dim == 2,
                 "parameter '" + S + "Geometry/geometry'",
                 data.geometry + " in " + std::to_string(dim) + "D",
@@ -278,6 +323,10 @@ namespace MeltDEM::Flow
                 "parameter '" + S + "Geometry/inflow'",
                 data.inflow + " for geometry " + data.geometry,
                 channel ? "parabolic or none" : "uniform, shear or none");
+    check_input(data.inflow != "jet" || data.jet_width > 0,
+                "parameter '" + S + "Geometry/jet width'",
+                to_string(data.jet_width),
+                "a width > 0");
     check_input(std::isfinite(data.velocity) && std::isfinite(data.shear_rate),
                 "parameter '" + S + "Geometry/velocity'",
                 "not finite",
@@ -299,6 +348,22 @@ namespace MeltDEM::Flow
     std::vector<unsigned int> cells(dim, 1);
     if (channel)
       upper = dim == 2 ? Point<dim>(2.2, 0.41) : Point<dim>();
+    else if (data.geometry == "ball")
+      {
+        check_input(data.ball_radius > 0 && std::isfinite(data.ball_radius),
+                    "parameter '" + S + "Geometry/ball radius'",
+                    to_string(data.ball_radius),
+                    "a finite radius > 0");
+        check_input(data.inflow == "uniform" || data.inflow == "none",
+                    "parameter '" + S + "Geometry/inflow'",
+                    data.inflow + " for the ball",
+                    "uniform or none");
+        for (int d = 0; d < dim; ++d)
+          {
+            lower[d] = -data.ball_radius;
+            upper[d] = data.ball_radius;
+          }
+      }
     else
       {
         lower = Point<dim>(
@@ -370,6 +435,12 @@ namespace MeltDEM::Flow
           obstacles[i].velocity = velocities[i];
         if (!spins.empty())
           obstacles[i].angular_velocity = spins[i];
+        if (data.geometry == "ball")
+          check_input(centres[i].norm() < data.ball_radius,
+                      "parameter '" + S + "Obstacles/centres'",
+                      "obstacle " + std::to_string(i) +
+                        " has its centre outside the domain",
+                      "centres inside the ball");
         for (int d = 0; d < dim; ++d)
           check_input(centres[i][d] > lower[d] && centres[i][d] < upper[d],
                       "parameter '" + S + "Obstacles/centres'",
@@ -421,12 +492,38 @@ namespace MeltDEM::Flow
                                                   upper,
                                                   true);
         for (unsigned int f = 0; f < 2 * dim; ++f)
-          if (data.inflow == "none")
+          if (data.inflow == "jet")
+            {
+              if (f == 0)
+                inflow_ids.push_back(f);
+              else if (f == 2 || f >= 4)
+                walls.push_back(f);
+            }
+          else if (data.inflow == "none")
             walls.push_back(f);
           else if (data.inflow == "shear" || f != 1)
             inflow_ids.push_back(f);
       }
+    else if (data.geometry == "ball")
+      {
+        GridGenerator::hyper_ball(mesh, Point<dim>(), data.ball_radius);
+        (data.inflow == "none" ? walls : inflow_ids).push_back(0);
+      }
     mesh.refine_global(data.refinements);
+    // static refinement around the obstacles
+    for (unsigned int level = 0; level < data.obstacle_refinements; ++level)
+      {
+        for (const auto &cell : mesh.active_cell_iterators())
+          if (cell->is_locally_owned())
+            for (const auto &o : obstacles)
+              if (std::abs(cell->center().distance(o.centre) - o.radius) <
+                  2. * cell->diameter())
+                {
+                  cell->set_refine_flag();
+                  break;
+                }
+        mesh.execute_coarsening_and_refinement();
+      }
 
     StokesSolver<dim, 2>           solver(mesh, data.flow);
     std::shared_ptr<Function<dim>> inflow;
@@ -438,6 +535,10 @@ namespace MeltDEM::Flow
         u[0]   = data.velocity;
         inflow = std::make_shared<Functions::ConstantFunction<dim>>(u);
       }
+    else if (data.inflow == "jet")
+      inflow = std::make_shared<JetInflow<dim>>(data.velocity,
+                                                lower[1] + data.jet_height,
+                                                data.jet_width);
     else if (data.inflow == "shear")
       inflow = std::make_shared<ShearFlow<dim>>(data.shear_rate,
                                                 0.5 * (lower[1] + upper[1]));

@@ -23,7 +23,9 @@ namespace MeltDEM::Flow
    *   [3]); 2D only.
    * - "channel": the same channel without the hole (a cylinder enters as an
    *   obstacle), 2D only.
-   * - "box": an axis-parallel box with the given subdivisions.
+   * - "box": an axis-parallel box with the given subdivisions [faces
+   *   colorized 0 ... 2 dim - 1].
+   * - "ball": a spherical container of the given radius at the origin [0].
    * Inflow: "parabolic" 4 U y (H - y) / H^2 (channels; U the maximum), or
    * for the box "uniform" (velocity U in x on every face but the outflow
    * face x = upper, which is do-nothing) or "shear" (u = (G (y - y_c), 0, 0)
@@ -39,12 +41,16 @@ namespace MeltDEM::Flow
     std::string  inflow       = "parabolic";
     double       velocity     = 0.3;
     double       shear_rate   = 1;
+    double       ball_radius  = 1;
+    double       jet_height   = 0.5; ///< jet axis above the lower face [m]
+    double       jet_width    = 0.1; ///< half width of the jet profile [m]
     /// Obstacles: centres and optional velocities separated by ';'.
     std::string centres            = "";
     std::string radii              = "";
     std::string velocities         = "";
     std::string angular_velocities = "";
-    bool        move_obstacles     = false; ///< centres follow the velocity
+    bool         move_obstacles     = false; ///< centres follow the velocity
+    unsigned int obstacle_refinements = 0;  ///< extra levels near obstacles
     /// Reference length and velocity of the force coefficients
     /// c = 2 F / (rho U^2 L) (0: no coefficient columns).
     double reference_length   = 0;
