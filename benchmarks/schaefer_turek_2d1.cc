@@ -57,78 +57,82 @@ main(int argc, char **argv)
                 "iterations,seconds\n");
   for (unsigned int refinement = first; refinement <= last; ++refinement)
     for (const std::string method : {"picard", "bdf2"})
-    {
-      const auto start = std::chrono::steady_clock::now();
-      parallel::distributed::Triangulation<2> mesh(
-        MPI_COMM_WORLD,
-        Triangulation<2>::limit_level_difference_at_vertices,
-        parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
-      GridGenerator::channel_with_cylinder(mesh, 0.03, 2, 2.0, true);
-      mesh.refine_global(refinement);
-      StokesData data;
-      data.viscosity      = 1e-3;
-      data.density        = 1;
-      data.max_iterations = 3000;
-      StokesSolver<2, 2> solver(mesh, data);
-      solver.set_dirichlet(0, std::make_shared<Inflow>());
-      solver.set_dirichlet(2, std::make_shared<Functions::ZeroFunction<2>>(2));
-      solver.set_dirichlet(3, std::make_shared<Functions::ZeroFunction<2>>(2));
-      solver.setup();
-      SolverInfo info;
-      try
-        {
-          if (method == "picard")
-            info = solver.solve_navier_stokes(100, 1e-10);
-          else
-            {
-              const double h = solver.cell_size(), end = 8;
-              while (solver.time() < end * (1 - 1e-12))
-                {
-                  double dt = solver.courant_time_step(1.);
-                  if (!std::isfinite(dt))
-                    dt = h / (2 * 0.3);
-                  const SolverInfo step =
-                    solver.advance(std::min(dt, end - solver.time()));
-                  info.iterations += step.iterations;
-                  ++info.nonlinear_steps;
-                }
-            }
-        }
-      catch (const std::exception &e)
-        {
-          if (root)
-            std::fprintf(stderr,
-                         "schaefer_turek_2d1: refinement %u: %s\n",
-                         refinement,
-                         e.what());
-          return 3;
-        }
-      const Tensor<1, 2> F = solver.boundary_force(2);
-      const double       U = 0.2, D = 0.1;
-      const double c_D = 2 * F[0] / (U * U * D), c_L = 2 * F[1] / (U * U * D);
-      const double dp = solver.pressure_at(Point<2>(0.15, 0.2)) -
-                        solver.pressure_at(Point<2>(0.25, 0.2));
-      const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-          .count();
-      const double e_D = std::abs(c_D / c_D_ref - 1),
-                   e_L = std::abs(c_L / c_L_ref - 1),
-                   e_p = std::abs(dp / dp_ref - 1);
-      if (root)
-        std::printf("%s,%u,%u,%.8f,%.8f,%.8f,%.3e,%.3e,%.3e,%.3e,%u,%u,%.2f\n",
-                    method.c_str(),
-                    refinement,
-                    mesh.n_global_active_cells(),
-                    c_D,
-                    c_L,
-                    dp,
-                    e_D,
-                    e_L,
-                    e_p,
-                    std::max({e_D, e_L, e_p}),
-                    info.nonlinear_steps,
-                    info.iterations,
-                    seconds);
-    }
+      {
+        const auto start = std::chrono::steady_clock::now();
+        parallel::distributed::Triangulation<2> mesh(
+          MPI_COMM_WORLD,
+          Triangulation<2>::limit_level_difference_at_vertices,
+          parallel::distributed::Triangulation<
+            2>::construct_multigrid_hierarchy);
+        GridGenerator::channel_with_cylinder(mesh, 0.03, 2, 2.0, true);
+        mesh.refine_global(refinement);
+        StokesData data;
+        data.viscosity      = 1e-3;
+        data.density        = 1;
+        data.max_iterations = 3000;
+        StokesSolver<2, 2> solver(mesh, data);
+        solver.set_dirichlet(0, std::make_shared<Inflow>());
+        solver.set_dirichlet(2,
+                             std::make_shared<Functions::ZeroFunction<2>>(2));
+        solver.set_dirichlet(3,
+                             std::make_shared<Functions::ZeroFunction<2>>(2));
+        solver.setup();
+        SolverInfo info;
+        try
+          {
+            if (method == "picard")
+              info = solver.solve_navier_stokes(100, 1e-10);
+            else
+              {
+                const double h = solver.cell_size(), end = 8;
+                while (solver.time() < end * (1 - 1e-12))
+                  {
+                    double dt = solver.courant_time_step(1.);
+                    if (!std::isfinite(dt))
+                      dt = h / (2 * 0.3);
+                    const SolverInfo step =
+                      solver.advance(std::min(dt, end - solver.time()));
+                    info.iterations += step.iterations;
+                    ++info.nonlinear_steps;
+                  }
+              }
+          }
+        catch (const std::exception &e)
+          {
+            if (root)
+              std::fprintf(stderr,
+                           "schaefer_turek_2d1: refinement %u: %s\n",
+                           refinement,
+                           e.what());
+            return 3;
+          }
+        const Tensor<1, 2> F = solver.boundary_force(2);
+        const double       U = 0.2, D = 0.1;
+        const double c_D = 2 * F[0] / (U * U * D), c_L = 2 * F[1] / (U * U * D);
+        const double dp = solver.pressure_at(Point<2>(0.15, 0.2)) -
+                          solver.pressure_at(Point<2>(0.25, 0.2));
+        const double seconds = std::chrono::duration<double>(
+                                 std::chrono::steady_clock::now() - start)
+                                 .count();
+        const double e_D = std::abs(c_D / c_D_ref - 1),
+                     e_L = std::abs(c_L / c_L_ref - 1),
+                     e_p = std::abs(dp / dp_ref - 1);
+        if (root)
+          std::printf(
+            "%s,%u,%u,%.8f,%.8f,%.8f,%.3e,%.3e,%.3e,%.3e,%u,%u,%.2f\n",
+            method.c_str(),
+            refinement,
+            mesh.n_global_active_cells(),
+            c_D,
+            c_L,
+            dp,
+            e_D,
+            e_L,
+            e_p,
+            std::max({e_D, e_L, e_p}),
+            info.nonlinear_steps,
+            info.iterations,
+            seconds);
+      }
   return 0;
 }

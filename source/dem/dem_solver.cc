@@ -46,6 +46,10 @@ namespace MeltDEM::DEM
   void
   DEMSolver<dim>::add_wall(std::unique_ptr<Wall<dim>> wall)
   {
+    // the contacts in progress keep their springs through the
+    // re-initialization (the records of the last rebuild are stale)
+    if (initialized)
+      detection->collect_records(store, records);
     wall_list.push_back(std::move(wall));
     initialized = false;
   }

@@ -311,8 +311,8 @@ namespace MeltDEM::Flow
     // ------------------------------------------------ checks, before output
     const std::string S = "Flow scene/";
     data.flow.check("Flow");
-    const bool channel = data.geometry == "channel with cylinder" ||
-                         data.geometry == "channel";
+    const bool channel =
+      data.geometry == "channel with cylinder" || data.geometry == "channel";
     check_input(!channel || dim == 2,
                 "parameter '" + S + "Geometry/geometry'",
                 data.geometry + " in " + std::to_string(dim) + "D",

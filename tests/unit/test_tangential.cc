@@ -272,3 +272,67 @@ TEST_CASE("A sphere on an incline rolls or slides as friction decides",
         CHECK(slip > 0.3 * downslope_speed());
     }
 }
+
+
+
+TEST_CASE("A wall added during a run keeps the tangential histories of the "
+          "contacts in progress",
+          "[dem][tangential]")
+{
+  // two spheres in an oblique collision; a plane far from both (it never
+  // touches them) is present from the start in one run and added in the
+  // middle of the contact in the other: the runs must not differ
+  const auto properties = single_material(E_stiff,
+                                          nu,
+                                          rho,
+                                          pair_data(0.5, 0.5),
+                                          model_data(NormalForceModel::hertz));
+  const auto far_wall   = [] {
+    return std::make_unique<PlaneWall<3>>(Point<3>(0, 0, -1),
+                                          Tensor<1, 3>({0, 0, 1}),
+                                          0);
+  };
+  const Tensor<1, 3> v({0.3, 0, -1}); // 17 degrees off the line of centres
+  std::vector<Tensor<1, 3>> final_state[2];
+  unsigned int              contact_steps = 0;
+  for (const bool added_later : {false, true})
+    {
+      DEMSolver<3> solver(properties, DEMSolverSettings<3>());
+      solver.particles().add(0, Point<3>(0, 0, 0), R, rho, 0);
+      solver.particles().add(1, Point<3>(0, 0, 2.0001 * R), R, rho, 0, v);
+      if (!added_later)
+        solver.add_wall(far_wall());
+      solver.initialize();
+      const double dt = 1e-8;
+      for (unsigned int step = 0; step < 3000; ++step)
+        {
+          if (added_later && step == 1000)
+            {
+              REQUIRE(solver.statistics().n_pair_contacts == 1);
+              solver.add_wall(far_wall());
+            }
+          solver.step(dt);
+          contact_steps += solver.statistics().n_pair_contacts > 0;
+        }
+      const auto &p = solver.particles();
+      for (unsigned int i = 0; i < 2; ++i)
+        {
+          const int k = p.find(i);
+          final_state[added_later].push_back(p.velocity[k]);
+          final_state[added_later].push_back(p.angular_velocity[k]);
+        }
+    }
+  REQUIRE(contact_steps > 2000); // the contact spans the addition
+  for (unsigned int k = 0; k < final_state[0].size(); ++k)
+    {
+      INFO("state " << k << ": " << final_state[0][k] << " vs "
+                    << final_state[1][k] << ", relative difference "
+                    << (final_state[0][k] - final_state[1][k]).norm() /
+                         final_state[0][k].norm());
+      // not bitwise: the re-initialization evaluates the forces at t once
+      // more with v(t) in the dashpots instead of the predicted velocity
+      // (measured 2e-9 relative; without the histories kept: 10%)
+      CHECK((final_state[0][k] - final_state[1][k]).norm() <=
+            1e-7 * (final_state[0][k].norm() + 1e-30));
+    }
+}

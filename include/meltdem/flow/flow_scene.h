@@ -45,12 +45,12 @@ namespace MeltDEM::Flow
     double       jet_height   = 0.5; ///< jet axis above the lower face [m]
     double       jet_width    = 0.1; ///< half width of the jet profile [m]
     /// Obstacles: centres and optional velocities separated by ';'.
-    std::string centres            = "";
-    std::string radii              = "";
-    std::string velocities         = "";
-    std::string angular_velocities = "";
-    bool         move_obstacles     = false; ///< centres follow the velocity
-    unsigned int obstacle_refinements = 0;  ///< extra levels near obstacles
+    std::string  centres              = "";
+    std::string  radii                = "";
+    std::string  velocities           = "";
+    std::string  angular_velocities   = "";
+    bool         move_obstacles       = false; ///< centres follow the velocity
+    unsigned int obstacle_refinements = 0;     ///< extra levels near obstacles
     /// Reference length and velocity of the force coefficients
     /// c = 2 F / (rho U^2 L) (0: no coefficient columns).
     double reference_length   = 0;
