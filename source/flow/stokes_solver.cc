@@ -867,6 +867,46 @@ namespace MeltDEM::Flow
       mf.cell_loop(kernel, dst, src, true);
     }
 
+    /// dst = A u: the momentum (velocity) block alone, constrained space.
+    void
+    apply_momentum(Vector<double> &dst, const Vector<double> &src) const
+    {
+      const std::function<void(const MatrixFree<dim, double> &,
+                               Vector<double> &,
+                               const Vector<double> &,
+                               const std::pair<unsigned int, unsigned int> &)>
+        kernel = [&](const MatrixFree<dim, double>               &m,
+                     Vector<double>                              &out,
+                     const Vector<double>                        &in,
+                     const std::pair<unsigned int, unsigned int> &range) {
+          UEval u(m, u_constrained);
+          for (unsigned int cell = range.first; cell < range.second; ++cell)
+            {
+              u.reinit(cell);
+              u.gather_evaluate(in,
+                                EvaluationFlags::values |
+                                  EvaluationFlags::gradients);
+              for (unsigned int q = 0; q < u.n_q_points; ++q)
+                {
+                  const auto flux = viscous_flux(u,
+                                                 q,
+                                                 coefficients.mu(cell, q),
+                                                 data.symmetric_gradient);
+                  auto value = coefficients.sigma(cell, q) * u.get_value(q);
+                  if (with_advection)
+                    value +=
+                      data.density * convective(u, q, advection(cell, q));
+                  u.submit_gradient(flux, q);
+                  u.submit_value(value, q);
+                }
+              u.integrate_scatter(EvaluationFlags::values |
+                                    EvaluationFlags::gradients,
+                                  out);
+            }
+        };
+      mf.cell_loop(kernel, dst, src, true);
+    }
+
     /// dst = B^T p (velocity space, constrained).
     void
     apply_gradient(Vector<double> &dst, const Vector<double> &p_src) const
@@ -1347,6 +1387,32 @@ namespace MeltDEM::Flow
                                                   const double         t0)
   {
     impl->set_initial_velocity(u0, t0);
+  }
+
+  template <int dim, int degree>
+  void
+  StokesSolver<dim, degree>::initialize_vector(
+    LinearAlgebra::distributed::BlockVector<double> &v) const
+  {
+    impl->initialize(v);
+  }
+
+  template <int dim, int degree>
+  void
+  StokesSolver<dim, degree>::vmult(
+    LinearAlgebra::distributed::BlockVector<double>       &dst,
+    const LinearAlgebra::distributed::BlockVector<double> &src) const
+  {
+    impl->apply_system(dst, src, Implementation::u_constrained);
+  }
+
+  template <int dim, int degree>
+  void
+  StokesSolver<dim, degree>::vmult_momentum(
+    LinearAlgebra::distributed::Vector<double>       &dst,
+    const LinearAlgebra::distributed::Vector<double> &src) const
+  {
+    impl->apply_momentum(dst, src);
   }
 
   template <int dim, int degree>

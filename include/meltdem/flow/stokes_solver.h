@@ -122,6 +122,22 @@ namespace MeltDEM::Flow
     SolverInfo
     advance(const double dt);
 
+    /// Size @p v like solution() (block 0 velocity, block 1 pressure).
+    void
+    initialize_vector(LinearAlgebra::distributed::BlockVector<double> &v) const;
+
+    /// dst = [A B^T; B 0] src, the saddle-point operator of the last solve
+    /// (homogeneous Dirichlet rows; for benchmarks and checks).
+    void
+    vmult(LinearAlgebra::distributed::BlockVector<double>       &dst,
+          const LinearAlgebra::distributed::BlockVector<double> &src) const;
+
+    /// dst = A src, the momentum block alone (reaction, viscosity and,
+    /// after a Navier-Stokes step, convection).
+    void
+    vmult_momentum(LinearAlgebra::distributed::Vector<double>       &dst,
+                   const LinearAlgebra::distributed::Vector<double> &src) const;
+
     /// Time of the current state [s].
     double
     time() const;
