@@ -91,8 +91,8 @@ namespace MeltDEM::Flow
                         "Velocities 'vx, vy, vz; ...' [m/s] (empty: at rest).");
       prm.add_parameter("refinements",
                         obstacle_refinements,
-                        "Extra refinements of the cells within two cell "
-                        "sizes of an obstacle's surface (at its initial "
+                        "Extra refinements of the cells within one cell "
+                        "size (diameter) of an obstacle's surface (at its initial "
                         "position).",
                         Patterns::Integer(0, 8));
       prm.add_parameter("angular velocities",
@@ -517,7 +517,7 @@ namespace MeltDEM::Flow
           if (cell->is_locally_owned())
             for (const auto &o : obstacles)
               if (std::abs(cell->center().distance(o.centre) - o.radius) <
-                  2. * cell->diameter())
+                  cell->diameter())
                 {
                   cell->set_refine_flag();
                   break;
