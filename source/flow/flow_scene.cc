@@ -89,12 +89,13 @@ namespace MeltDEM::Flow
       prm.add_parameter("velocities",
                         velocities,
                         "Velocities 'vx, vy, vz; ...' [m/s] (empty: at rest).");
-      prm.add_parameter("refinements",
-                        obstacle_refinements,
-                        "Extra refinements of the cells within one cell "
-                        "size (diameter) of an obstacle's surface (at its initial "
-                        "position).",
-                        Patterns::Integer(0, 8));
+      prm.add_parameter(
+        "refinements",
+        obstacle_refinements,
+        "Extra refinements of the cells within one cell "
+        "size (diameter) of an obstacle's surface (at its initial "
+        "position).",
+        Patterns::Integer(0, 8));
       prm.add_parameter("angular velocities",
                         angular_velocities,
                         "Angular velocities '...; ...' [1/s] (empty: none).");
@@ -146,66 +147,24 @@ namespace MeltDEM::Flow
 
   namespace
   {
+    /// A boundary velocity (u_x(y), 0, 0): the inflow profiles.
     template <int dim>
-    class ParabolicInflow : public Function<dim>
+    class XVelocity : public Function<dim>
     {
     public:
-      ParabolicInflow(const double U, const double H)
+      explicit XVelocity(const std::function<double(double)> &u_x)
         : Function<dim>(dim)
-        , U(U)
-        , H(H)
+        , u_x(u_x)
       {
       }
       double
       value(const Point<dim> &x, const unsigned int c) const override
       {
-        return c == 0 ? 4 * U * x[1] * (H - x[1]) / (H * H) : 0.;
+        return c == 0 ? u_x(x[1]) : 0.;
       }
 
     private:
-      const double U, H;
-    };
-
-    template <int dim>
-    class JetInflow : public Function<dim>
-    {
-    public:
-      JetInflow(const double U, const double y_axis, const double width)
-        : Function<dim>(dim)
-        , U(U)
-        , y_axis(y_axis)
-        , width(width)
-      {
-      }
-      double
-      value(const Point<dim> &x, const unsigned int c) const override
-      {
-        const double s = (x[1] - y_axis) / width;
-        return c == 0 ? U * std::exp(-s * s) : 0.;
-      }
-
-    private:
-      const double U, y_axis, width;
-    };
-
-    template <int dim>
-    class ShearFlow : public Function<dim>
-    {
-    public:
-      ShearFlow(const double G, const double y_centre)
-        : Function<dim>(dim)
-        , G(G)
-        , y_centre(y_centre)
-      {
-      }
-      double
-      value(const Point<dim> &x, const unsigned int c) const override
-      {
-        return c == 0 ? G * (x[1] - y_centre) : 0.;
-      }
-
-    private:
-      const double G, y_centre;
+      const std::function<double(double)> u_x;
     };
 
     /// 'a; b; c' -> parsed vectors (empty entries not allowed).
@@ -528,7 +487,10 @@ namespace MeltDEM::Flow
     StokesSolver<dim, 2>           solver(mesh, data.flow);
     std::shared_ptr<Function<dim>> inflow;
     if (data.inflow == "parabolic")
-      inflow = std::make_shared<ParabolicInflow<dim>>(data.velocity, 0.41);
+      inflow = std::make_shared<XVelocity<dim>>(
+        [U = data.velocity, H = 0.41](const double y) {
+          return 4 * U * y * (H - y) / (H * H);
+        });
     else if (data.inflow == "uniform")
       {
         std::vector<double> u(dim, 0.);
@@ -536,12 +498,16 @@ namespace MeltDEM::Flow
         inflow = std::make_shared<Functions::ConstantFunction<dim>>(u);
       }
     else if (data.inflow == "jet")
-      inflow = std::make_shared<JetInflow<dim>>(data.velocity,
-                                                lower[1] + data.jet_height,
-                                                data.jet_width);
+      inflow =
+        std::make_shared<XVelocity<dim>>([U   = data.velocity,
+                                          y_j = lower[1] + data.jet_height,
+                                          w = data.jet_width](const double y) {
+          return U * std::exp(-(y - y_j) * (y - y_j) / (w * w));
+        });
     else if (data.inflow == "shear")
-      inflow = std::make_shared<ShearFlow<dim>>(data.shear_rate,
-                                                0.5 * (lower[1] + upper[1]));
+      inflow = std::make_shared<XVelocity<dim>>(
+        [G = data.shear_rate, y_c = 0.5 * (lower[1] + upper[1])](
+          const double y) { return G * (y - y_c); });
     else
       inflow = std::make_shared<Functions::ZeroFunction<dim>>(dim);
     for (const auto id : inflow_ids)

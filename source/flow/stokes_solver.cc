@@ -843,17 +843,10 @@ namespace MeltDEM::Flow
                 {
                   // read everything before submitting: submit_* overwrite
                   // the evaluated data at q
-                  const auto div  = u.get_divergence(q);
-                  auto       flux = viscous_flux(u,
-                                           q,
-                                           coefficients.mu(cell, q),
-                                           data.symmetric_gradient);
+                  const auto div     = u.get_divergence(q);
+                  auto [flux, value] = momentum_terms(u, cell, q);
                   for (int d = 0; d < dim; ++d)
                     flux[d][d] -= p.get_value(q);
-                  auto value = coefficients.sigma(cell, q) * u.get_value(q);
-                  if (with_advection)
-                    value +=
-                      data.density * convective(u, q, advection(cell, q));
                   u.submit_gradient(flux, q);
                   u.submit_value(value, q);
                   p.submit_value(-div, q);
@@ -865,6 +858,22 @@ namespace MeltDEM::Flow
             }
         };
       mf.cell_loop(kernel, dst, src, true);
+    }
+
+    /// The momentum terms at quadrature point q: the viscous flux and
+    /// sigma u + rho (a . grad) u. Reads the evaluated data: call before
+    /// submit_*.
+    auto
+    momentum_terms(const UEval       &u,
+                   const unsigned int cell,
+                   const unsigned int q) const
+    {
+      const auto flux =
+        viscous_flux(u, q, coefficients.mu(cell, q), data.symmetric_gradient);
+      auto value = coefficients.sigma(cell, q) * u.get_value(q);
+      if (with_advection)
+        value += data.density * convective(u, q, advection(cell, q));
+      return std::make_pair(flux, value);
     }
 
     /// dst = A u: the momentum (velocity) block alone, constrained space.
@@ -888,14 +897,7 @@ namespace MeltDEM::Flow
                                   EvaluationFlags::gradients);
               for (unsigned int q = 0; q < u.n_q_points; ++q)
                 {
-                  const auto flux = viscous_flux(u,
-                                                 q,
-                                                 coefficients.mu(cell, q),
-                                                 data.symmetric_gradient);
-                  auto value = coefficients.sigma(cell, q) * u.get_value(q);
-                  if (with_advection)
-                    value +=
-                      data.density * convective(u, q, advection(cell, q));
+                  const auto [flux, value] = momentum_terms(u, cell, q);
                   u.submit_gradient(flux, q);
                   u.submit_value(value, q);
                 }
