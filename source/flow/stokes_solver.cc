@@ -265,6 +265,13 @@ namespace MeltDEM::Flow
     using UEval         = FEEvaluation<dim, degree, degree + 1, dim, double>;
     using PEval         = FEEvaluation<dim, degree - 1, degree + 1, 1, double>;
     static constexpr unsigned int u_constrained = 0, u_plain = 1, p_index = 2;
+    /// A cell loop kernel from one vector to another (deal.II 9.4's
+    /// cell_loop() needs the std::function).
+    using VectorCellKernel =
+      std::function<void(const MatrixFree<dim, double> &,
+                         Vector<double> &,
+                         const Vector<double> &,
+                         const std::pair<unsigned int, unsigned int> &)>;
 
     Implementation(const parallel::distributed::Triangulation<dim> &mesh,
                    const StokesData                                &data)
@@ -880,14 +887,11 @@ namespace MeltDEM::Flow
     void
     apply_momentum(Vector<double> &dst, const Vector<double> &src) const
     {
-      const std::function<void(const MatrixFree<dim, double> &,
-                               Vector<double> &,
-                               const Vector<double> &,
-                               const std::pair<unsigned int, unsigned int> &)>
-        kernel = [&](const MatrixFree<dim, double>               &m,
-                     Vector<double>                              &out,
-                     const Vector<double>                        &in,
-                     const std::pair<unsigned int, unsigned int> &range) {
+      const VectorCellKernel kernel =
+        [&](const MatrixFree<dim, double>               &m,
+            Vector<double>                              &out,
+            const Vector<double>                        &in,
+            const std::pair<unsigned int, unsigned int> &range) {
           UEval u(m, u_constrained);
           for (unsigned int cell = range.first; cell < range.second; ++cell)
             {
@@ -913,14 +917,11 @@ namespace MeltDEM::Flow
     void
     apply_gradient(Vector<double> &dst, const Vector<double> &p_src) const
     {
-      const std::function<void(const MatrixFree<dim, double> &,
-                               Vector<double> &,
-                               const Vector<double> &,
-                               const std::pair<unsigned int, unsigned int> &)>
-        kernel = [&](const MatrixFree<dim, double>               &m,
-                     Vector<double>                              &out,
-                     const Vector<double>                        &in,
-                     const std::pair<unsigned int, unsigned int> &range) {
+      const VectorCellKernel kernel =
+        [&](const MatrixFree<dim, double>               &m,
+            Vector<double>                              &out,
+            const Vector<double>                        &in,
+            const std::pair<unsigned int, unsigned int> &range) {
           UEval u(m, u_constrained);
           PEval p(m, p_index);
           for (unsigned int cell = range.first; cell < range.second; ++cell)
