@@ -535,6 +535,15 @@ namespace MeltDEM::Flow
         << data.flow.viscosity << " Pa s, penalty eta " << data.flow.penalty
         << " s\n";
 
+    for (unsigned int i = 0; i < obstacles.size(); ++i)
+      if (obstacles[i].radius < 2 * data.flow.mask_width * solver.cell_size())
+        log << "  note: obstacle " << i << " (radius " << obstacles[i].radius
+            << " m) is less than two mask widths ("
+            << 2 * data.flow.mask_width * solver.cell_size()
+            << " m): its smoothed indicator stays below 1 over much of it, "
+               "so it acts smaller and more permeable; raise 'Flow scene/"
+               "Obstacles/refinements' to resolve it\n";
+
     std::vector<std::string> force_columns = {"time"};
     const auto add_body_columns = [&](const std::string &name, bool torque) {
       const char *axes[] = {"x", "y", "z"};
