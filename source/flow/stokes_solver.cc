@@ -455,7 +455,7 @@ namespace MeltDEM::Flow
     statistics() const
     {
       UEval  u(mf, u_plain);
-      double energy = 0, divergence = 0;
+      double energy = 0, divergence = 0, max_u = 0;
       solution.update_ghost_values();
       for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
         {
@@ -465,15 +465,17 @@ namespace MeltDEM::Flow
                               EvaluationFlags::gradients);
           for (unsigned int q = 0; q < u.n_q_points; ++q)
             {
-              const auto e = u.get_value(q).norm_square() * u.JxW(q);
-              const auto d = u.get_divergence(q);
-              const auto g = d * d * u.JxW(q);
+              const auto u2 = u.get_value(q).norm_square();
+              const auto e  = u2 * u.JxW(q);
+              const auto d  = u.get_divergence(q);
+              const auto g  = d * d * u.JxW(q);
               for (unsigned int l = 0;
                    l < mf.n_active_entries_per_cell_batch(cell);
                    ++l)
                 {
                   energy += e[l];
                   divergence += g[l];
+                  max_u = std::max(max_u, u2[l]);
                 }
             }
         }
@@ -482,7 +484,7 @@ namespace MeltDEM::Flow
       s.time           = current_time;
       s.kinetic_energy = 0.5 * data.density * Utilities::MPI::sum(energy, comm);
       s.divergence_l2  = std::sqrt(Utilities::MPI::sum(divergence, comm));
-      s.max_velocity   = max_velocity();
+      s.max_velocity   = std::sqrt(Utilities::MPI::max(max_u, comm));
       return s;
     }
 
