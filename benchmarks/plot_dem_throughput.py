@@ -20,27 +20,23 @@ sc = [r for r in rows if r["workload"] == "sc_bed"]
 n = [num(r["particles"]) for r in sc]
 
 fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
-ax = axes[0]
-ax.plot(n, [num(r["particle_steps_per_second"]) for r in sc], "o-", label="MeltDEM")
-peer = [(x, num(r["peer_particle_steps_per_second"])) for x, r in zip(n, sc) if num(r["peer_particle_steps_per_second"])]
-if peer:
-    ax.plot(*zip(*peer), "s--", label="LIGGGHTS 3.8")
-ax.set_xscale("log")
-ax.set_xlabel("particles (static simple-cubic bed)")
-ax.set_ylabel("particle-steps per second (one core)")
-ax.set_ylim(bottom=0)
-ax.legend()
+def panel(ax, key, peer_key, ylabel):
+    """MeltDEM's and (if measured) LIGGGHTS's value of one column against the bed size."""
+    ax.plot(n, [num(r[key]) for r in sc], "o-", label="MeltDEM")
+    peer = [(x, num(r[peer_key])) for x, r in zip(n, sc) if num(r[peer_key])]
+    if peer:
+        ax.plot(*zip(*peer), "s--", label="LIGGGHTS 3.8")
+    ax.set_xscale("log")
+    ax.set_xlabel("particles (static simple-cubic bed)")
+    ax.set_ylabel(ylabel)
+    ax.set_ylim(bottom=0)
+    ax.legend()
 
-ax = axes[1]
-ax.plot(n, [num(r["bytes_per_particle"]) for r in sc], "o-", label="MeltDEM")
-peer = [(x, num(r["peer_bytes_per_particle"])) for x, r in zip(n, sc) if num(r["peer_bytes_per_particle"])]
-if peer:
-    ax.plot(*zip(*peer), "s--", label="LIGGGHTS 3.8")
-ax.set_xscale("log")
-ax.set_xlabel("particles (static simple-cubic bed)")
-ax.set_ylabel("peak memory per particle [bytes]")
-ax.set_ylim(bottom=0)
-ax.legend()
+
+panel(axes[0], "particle_steps_per_second", "peer_particle_steps_per_second",
+      "particle-steps per second (one core)")
+panel(axes[1], "bytes_per_particle", "peer_bytes_per_particle",
+      "peak memory per particle [bytes]")
 
 ax = axes[2]
 rated = [r for r in rows if num(r["ratio"])]
