@@ -13,9 +13,11 @@
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/numerics/data_out.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <set>
 
 namespace MeltDEM::Flow
 {
@@ -67,6 +69,21 @@ namespace MeltDEM::Flow
                         velocity,
                         "U [m/s] of the inflow (maximum of the parabola).");
       prm.add_parameter("shear rate", shear_rate, "G [1/s] of the shear.");
+      prm.add_parameter(
+        "free slip boundaries",
+        free_slip,
+        "Boundary ids 'i, j, ...' that get free slip (u . n = 0, no "
+        "tangential traction) instead of the geometry's condition; plane "
+        "boundaries only (channels and box).");
+      prm.add_parameter(
+        "periodic directions",
+        periodic,
+        "Box: directions 'x, y, z' (any of them) whose two faces are "
+        "periodic, replacing their conditions.");
+      prm.add_parameter("gravity",
+                        gravity,
+                        "Gravitational acceleration g [m/s^2] (body force "
+                        "rho g).");
       prm.add_parameter("pressure points",
                         pressure_points,
                         "Two points 'x, y(, z); x, y(, z)' whose pressure "
@@ -329,8 +346,13 @@ namespace MeltDEM::Flow
           parse_vector<dim>(data.lower, S + "Geometry/lower corner"));
         upper = Point<dim>(
           parse_vector<dim>(data.upper, S + "Geometry/upper corner"));
+        // a 2D scene may keep the 3D default "1, 1, 1": a single layer
+        std::string subdivisions = data.subdivisions;
+        if (const auto parts = split_list(subdivisions);
+            dim == 2 && parts.size() == 3 && parts[2] == "1")
+          subdivisions = parts[0] + ", " + parts[1];
         const auto n =
-          parse_vector<dim>(data.subdivisions, S + "Geometry/subdivisions");
+          parse_vector<dim>(subdivisions, S + "Geometry/subdivisions");
         for (int d = 0; d < dim; ++d)
           {
             check_input(upper[d] > lower[d],
@@ -407,6 +429,59 @@ namespace MeltDEM::Flow
                         " has its centre outside the domain",
                       "centres inside the mesh's bounding box");
       }
+    // boundary conditions replacing the geometry's
+    std::set<types::boundary_id> geometry_ids;
+    if (data.geometry == "ball")
+      geometry_ids = {0};
+    else
+      for (unsigned int i = 0; i < 2 * dim; ++i)
+        geometry_ids.insert(i);
+    std::string known_ids;
+    for (const auto id : geometry_ids)
+      known_ids += (known_ids.empty() ? "" : ", ") + std::to_string(id);
+    std::set<types::boundary_id> free_slip, periodic_ids;
+    for (const auto &text : split_list(data.free_slip))
+      {
+        char      *end = nullptr;
+        const long id  = std::strtol(text.c_str(), &end, 10);
+        check_input(end != text.c_str() && *end == '\0' && id >= 0 &&
+                      geometry_ids.count(id) == 1,
+                    "parameter '" + S + "Geometry/free slip boundaries'",
+                    "'" + text + "'",
+                    "boundary ids of the " + data.geometry + " (" + known_ids +
+                      ")");
+        check_input(data.geometry != "ball" &&
+                      !(data.geometry == "channel with cylinder" && id == 2),
+                    "parameter '" + S + "Geometry/free slip boundaries'",
+                    "'" + text + "' is a curved boundary",
+                    "plane boundaries");
+        free_slip.insert(id);
+      }
+    std::vector<unsigned int> periodic_directions;
+    for (const auto &text : split_list(data.periodic))
+      {
+        const std::string axes = dim == 2 ? "xy" : "xyz";
+        check_input(data.geometry == "box" && text.size() == 1 &&
+                      axes.find(text[0]) != std::string::npos,
+                    "parameter '" + S + "Geometry/periodic directions'",
+                    "'" + text + "' for the " + data.geometry,
+                    "box: some of " +
+                      std::string(dim == 2 ? "x, y" : "x, y, z"));
+        const unsigned int d = axes.find(text[0]);
+        periodic_directions.push_back(d);
+        for (const unsigned int id : {2 * d, 2 * d + 1})
+          {
+            check_input(free_slip.count(id) == 0 && periodic_ids.count(id) == 0,
+                        "parameter '" + S + "Geometry/periodic directions'",
+                        "boundary " + std::to_string(id) +
+                          " is also free slip or named twice",
+                        "one condition per boundary");
+            periodic_ids.insert(id);
+          }
+      }
+    const Tensor<1, dim> gravity =
+      parse_vector<dim>(data.gravity, S + "Geometry/gravity");
+
     std::vector<Point<dim>> pressure_points;
     for (const auto &p :
          parse_list_of<dim, Tensor<1, dim>>(data.pressure_points,
@@ -468,6 +543,24 @@ namespace MeltDEM::Flow
         GridGenerator::hyper_ball(mesh, Point<dim>(), data.ball_radius);
         (data.inflow == "none" ? walls : inflow_ids).push_back(0);
       }
+    // the scene's own conditions replace the geometry's on those faces
+    for (auto *list : {&walls, &inflow_ids})
+      list->erase(std::remove_if(list->begin(),
+                                 list->end(),
+                                 [&](const types::boundary_id id) {
+                                   return free_slip.count(id) ||
+                                          periodic_ids.count(id);
+                                 }),
+                  list->end());
+    if (!periodic_directions.empty())
+      {
+        std::vector<GridTools::PeriodicFacePair<
+          typename parallel::distributed::Triangulation<dim>::cell_iterator>>
+          pairs;
+        for (const auto d : periodic_directions)
+          GridTools::collect_periodic_faces(mesh, 2 * d, 2 * d + 1, d, pairs);
+        mesh.add_periodicity(pairs);
+      }
     mesh.refine_global(data.refinements);
     // static refinement around the obstacles
     for (unsigned int level = 0; level < data.obstacle_refinements; ++level)
@@ -515,6 +608,18 @@ namespace MeltDEM::Flow
     for (const auto id : walls)
       solver.set_dirichlet(id,
                            std::make_shared<Functions::ZeroFunction<dim>>(dim));
+    for (const auto id : free_slip)
+      solver.set_free_slip(id);
+    for (const auto d : periodic_directions)
+      solver.set_periodic(2 * d, 2 * d + 1, d);
+    if (gravity.norm() > 0)
+      {
+        std::vector<double> f(dim);
+        for (int d = 0; d < dim; ++d)
+          f[d] = data.flow.density * gravity[d];
+        solver.set_body_force(
+          std::make_shared<Functions::ConstantFunction<dim>>(f));
+      }
     solver.setup();
     solver.set_obstacles(obstacles);
 

@@ -26,6 +26,9 @@
 #include <deal.II/multigrid/multigrid.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <set>
+#include <tuple>
+
 
 namespace MeltDEM::Flow
 {
@@ -292,13 +295,17 @@ namespace MeltDEM::Flow
     FE_Q<dim>                                                    fe_p;
     DoFHandler<dim>                                              dof_u, dof_p;
     std::map<types::boundary_id, std::shared_ptr<Function<dim>>> dirichlet;
-    std::shared_ptr<Function<dim>>                               body_force;
-    AffineConstraints<double>     constraints_u, hanging_u, constraints_p;
-    MatrixFree<dim, double>       mf;
-    CellCoefficients<dim, double> coefficients;
-    ObstacleSet<dim>              obstacles;
-    double                        h_min              = 0;
-    bool                          pressure_nullspace = false;
+    std::set<types::boundary_id>                                 free_slip;
+    /// Periodic pairs (lower id, upper id, direction).
+    std::vector<std::tuple<types::boundary_id, types::boundary_id, int>>
+                                   periodic;
+    std::shared_ptr<Function<dim>> body_force;
+    AffineConstraints<double>      constraints_u, plain_u, constraints_p;
+    MatrixFree<dim, double>        mf;
+    CellCoefficients<dim, double>  coefficients;
+    ObstacleSet<dim>               obstacles;
+    double                         h_min              = 0;
+    bool                           pressure_nullspace = false;
 
     MGConstrainedDoFs                                      mg_constrained;
     MGLevelObject<std::shared_ptr<MatrixFree<dim, float>>> mg_data;
@@ -328,7 +335,23 @@ namespace MeltDEM::Flow
     BlockVector old_solution;
     bool        have_old = false;
 
-    /// field = a u + b w at the quadrature points (ghosted vectors).
+    /**
+     * @p v (laid out for u_constrained) copied into the layout of u_plain,
+     * ghosted. FEEvaluation indexes a vector's ghosts by the layout of its
+     * own DoF index; the two differ when periodic partners on other ranks
+     * are needed by one view only (a periodic DoF on a Dirichlet face).
+     */
+    Vector<double>
+    plain_copy(const Vector<double> &v) const
+    {
+      Vector<double> w;
+      mf.initialize_dof_vector(w, u_plain);
+      w.copy_locally_owned_data_from(v);
+      w.update_ghost_values();
+      return w;
+    }
+
+    /// field = a u + b w at the quadrature points.
     void
     evaluate_velocity(QField               &field,
                       const double          a,
@@ -337,16 +360,18 @@ namespace MeltDEM::Flow
                       const Vector<double> *w = nullptr) const
     {
       // u_plain: the constrained index would read the Dirichlet values as 0
-      UEval eu(mf, u_plain), ew(mf, u_plain);
+      UEval                eu(mf, u_plain), ew(mf, u_plain);
+      const Vector<double> up = plain_copy(u);
+      const Vector<double> wp = w ? plain_copy(*w) : Vector<double>();
       field.reinit(mf.n_cell_batches(), eu.n_q_points);
       for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
         {
           eu.reinit(cell);
-          eu.gather_evaluate(u, EvaluationFlags::values);
+          eu.gather_evaluate(up, EvaluationFlags::values);
           if (w)
             {
               ew.reinit(cell);
-              ew.gather_evaluate(*w, EvaluationFlags::values);
+              ew.gather_evaluate(wp, EvaluationFlags::values);
             }
           for (unsigned int q = 0; q < eu.n_q_points; ++q)
             {
@@ -432,13 +457,13 @@ namespace MeltDEM::Flow
     double
     max_velocity() const
     {
-      UEval  u(mf, u_plain);
-      double m = 0;
-      solution.update_ghost_values();
+      UEval                u(mf, u_plain);
+      double               m        = 0;
+      const Vector<double> velocity = plain_copy(solution.block(0));
       for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
         {
           u.reinit(cell);
-          u.gather_evaluate(solution.block(0), EvaluationFlags::values);
+          u.gather_evaluate(velocity, EvaluationFlags::values);
           for (unsigned int q = 0; q < u.n_q_points; ++q)
             {
               const auto v = u.get_value(q).norm();
@@ -454,13 +479,13 @@ namespace MeltDEM::Flow
     FlowStatistics
     statistics() const
     {
-      UEval  u(mf, u_plain);
-      double energy = 0, divergence = 0, max_u = 0;
-      solution.update_ghost_values();
+      UEval                u(mf, u_plain);
+      double               energy = 0, divergence = 0, max_u = 0;
+      const Vector<double> velocity = plain_copy(solution.block(0));
       for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
         {
           u.reinit(cell);
-          u.gather_evaluate(solution.block(0),
+          u.gather_evaluate(velocity,
                             EvaluationFlags::values |
                               EvaluationFlags::gradients);
           for (unsigned int q = 0; q < u.n_q_points; ++q)
@@ -493,7 +518,7 @@ namespace MeltDEM::Flow
     {
       solution.block(0) = 0;
       VectorTools::interpolate(mapping, dof_u, u0, solution.block(0));
-      hanging_u.distribute(solution.block(0));
+      plain_u.distribute(solution.block(0));
       solution.block(1) = 0;
       solution.update_ghost_values();
       current_time = t0;
@@ -589,6 +614,194 @@ namespace MeltDEM::Flow
     }
 
     // ---------------------------------------------------------- setup
+    /// Boundary ids of the mesh (all ranks).
+    std::set<types::boundary_id>
+    mesh_boundary_ids() const
+    {
+      std::set<types::boundary_id> ids;
+      for (const auto &cell : mesh.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const auto f : cell->face_indices())
+            if (cell->at_boundary(f))
+              ids.insert(cell->face(f)->boundary_id());
+      const auto all = Utilities::MPI::compute_set_union(
+        std::vector<types::boundary_id>(ids.begin(), ids.end()),
+        mesh.get_communicator());
+      return {all.begin(), all.end()};
+    }
+
+    /// The do-nothing (outflow) boundaries: those without a condition.
+    std::set<types::boundary_id>
+    outflow_ids() const
+    {
+      std::set<types::boundary_id> outflow;
+      for (const auto id : mesh_boundary_ids())
+        {
+          bool has_condition = dirichlet.count(id) || free_slip.count(id);
+          for (const auto &[a, b, d] : periodic)
+            has_condition |= id == a || id == b;
+          if (!has_condition)
+            outflow.insert(id);
+        }
+      return outflow;
+    }
+
+    void
+    make_periodicity_constraints(const DoFHandler<dim>     &dof,
+                                 AffineConstraints<double> &c) const
+    {
+      for (const auto &[a, b, d] : periodic)
+        DoFTools::make_periodicity_constraints(dof, a, b, d, c);
+    }
+
+    /**
+     * Periodicity on multigrid level @p level: the DoFs of every face with
+     * the upper id of a pair equal those of its periodic neighbour of the
+     * same level. Built here rather than taken from MGConstrainedDoFs
+     * (deal.II 9.4), which orients each pair by the order in which a rank
+     * meets its cells: ranks then disagree, and with hanging nodes at a
+     * periodic face the multigrid V-cycle stops converging on two ranks.
+     * Rows already constrained (boundary values) are left alone; chains
+     * over two directions are resolved by close().
+     */
+    void
+    add_level_periodicity_constraints(const unsigned int         level,
+                                      AffineConstraints<double> &c) const
+    {
+      if (periodic.empty())
+        return;
+      const unsigned int                   n = fe_u.n_dofs_per_face();
+      std::vector<types::global_dof_index> slave(n), master(n);
+      for (const auto &cell : dof_u.cell_iterators_on_level(level))
+        if (cell->level_subdomain_id() != numbers::artificial_subdomain_id)
+          for (const auto f : cell->face_indices())
+            if (cell->has_periodic_neighbor(f) &&
+                cell->periodic_neighbor(f)->level() == cell->level() &&
+                cell->periodic_neighbor(f)->level_subdomain_id() !=
+                  numbers::artificial_subdomain_id)
+              {
+                const auto id       = cell->face(f)->boundary_id();
+                bool       is_upper = false;
+                for (const auto &[a, b, d] : periodic)
+                  is_upper |= id == b;
+                if (!is_upper)
+                  continue;
+                cell->face(f)->get_mg_dof_indices(level, slave, 0);
+                cell->periodic_neighbor(f)
+                  ->face(cell->periodic_neighbor_face_no(f))
+                  ->get_mg_dof_indices(level, master, 0);
+                for (unsigned int i = 0; i < n; ++i)
+                  if (c.can_store_line(slave[i]) &&
+                      !c.is_constrained(slave[i]) && slave[i] != master[i])
+                    {
+                      c.add_line(slave[i]);
+                      c.add_entry(slave[i], master[i], 1.);
+                    }
+              }
+    }
+
+    /**
+     * Every condition names a boundary of the mesh, none names one twice,
+     * free-slip boundaries are plane and normal to a coordinate axis (what
+     * the multigrid levels can constrain), periodic pairs are periodic
+     * faces of the mesh. Throws InputError.
+     */
+    void
+    check_boundary_conditions() const
+    {
+      const auto  ids = mesh_boundary_ids();
+      std::string known;
+      for (const auto id : ids)
+        known += (known.empty() ? "" : ", ") + std::to_string(id);
+      std::map<types::boundary_id, unsigned int> uses;
+      for (const auto &bc : dirichlet)
+        ++uses[bc.first];
+      for (const auto id : free_slip)
+        ++uses[id];
+      for (const auto &[a, b, d] : periodic)
+        {
+          ++uses[a];
+          ++uses[b];
+          check_input(d >= 0 && d < dim,
+                      "periodic direction",
+                      std::to_string(d),
+                      "0 ... " + std::to_string(dim - 1));
+        }
+      for (const auto &[id, n] : uses)
+        {
+          check_input(ids.count(id) == 1,
+                      "boundary id",
+                      std::to_string(id),
+                      "a boundary id of the mesh (" + known + ")");
+          check_input(n == 1,
+                      "boundary id",
+                      std::to_string(id) + " has " + std::to_string(n) +
+                        " conditions",
+                      "one condition (velocity, free slip or periodic) "
+                      "per boundary");
+        }
+      // plane, axis-normal free-slip faces; periodic faces matched
+      std::map<types::boundary_id, int> normal_axis;
+      bool curved = false, unmatched = false, hanging = false;
+      for (const auto &cell : mesh.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const auto f : cell->face_indices())
+            if (cell->at_boundary(f))
+              {
+                const auto id = cell->face(f)->boundary_id();
+                for (const auto &[a, b, d] : periodic)
+                  if (id == a || id == b)
+                    {
+                      if (!cell->has_periodic_neighbor(f))
+                        unmatched = true;
+                      else if (cell->periodic_neighbor_is_coarser(f) ||
+                               cell->periodic_neighbor(f)->has_children())
+                        hanging = true;
+                    }
+                if (free_slip.count(id) == 0)
+                  continue;
+                // the face's vertices share one coordinate
+                int axis = -1;
+                for (int d = 0; d < dim && axis < 0; ++d)
+                  {
+                    bool same = true;
+                    for (const auto v : cell->face(f)->vertex_indices())
+                      same &= std::abs(cell->face(f)->vertex(v)[d] -
+                                       cell->face(f)->vertex(0)[d]) <
+                              1e-10 * cell->diameter();
+                    if (same)
+                      axis = d;
+                  }
+                const auto known_axis = normal_axis.find(id);
+                if (axis < 0 ||
+                    cell->face(f)->manifold_id() != numbers::flat_manifold_id ||
+                    (known_axis != normal_axis.end() &&
+                     known_axis->second != axis))
+                  curved = true;
+                normal_axis[id] = axis;
+              }
+      const MPI_Comm comm = mesh.get_communicator();
+      check_input(Utilities::MPI::max(int(curved), comm) == 0,
+                  "free-slip boundary",
+                  "a boundary that is curved or not normal to one coordinate "
+                  "axis",
+                  "plane boundaries normal to x, y or z (one id per plane)");
+      check_input(Utilities::MPI::max(int(unmatched), comm) == 0,
+                  "periodic boundary pair",
+                  "faces without a periodic neighbour",
+                  "a pair the mesh was made periodic for "
+                  "(Triangulation::add_periodicity) before refinement");
+      // deal.II 9.4's multigrid mishandles refinement edges on periodic
+      // faces (measured: iterations double on one rank, no convergence on
+      // two); keep the refinement alike on both sides
+      check_input(Utilities::MPI::max(int(hanging), comm) == 0,
+                  "periodic boundary pair",
+                  "cells of different refinement levels meet across it",
+                  "the same refinement on both sides of a periodic boundary "
+                  "(move local refinement, e.g. around obstacles, away from "
+                  "periodic faces)");
+    }
+
     void
     setup()
     {
@@ -605,11 +818,16 @@ namespace MeltDEM::Flow
       IndexSet relevant_u, relevant_p;
       DoFTools::extract_locally_relevant_dofs(dof_u, relevant_u);
       DoFTools::extract_locally_relevant_dofs(dof_p, relevant_p);
-      hanging_u.reinit(relevant_u);
-      DoFTools::make_hanging_node_constraints(dof_u, hanging_u);
-      hanging_u.close();
+      check_boundary_conditions();
+      // reading without boundary values: hanging nodes and periodicity
+      plain_u.reinit(relevant_u);
+      DoFTools::make_hanging_node_constraints(dof_u, plain_u);
+      make_periodicity_constraints(dof_u, plain_u);
+      // order matters where conditions meet (corners, edges): each call
+      // leaves DoFs constrained by an earlier one alone
       constraints_u.reinit(relevant_u);
       DoFTools::make_hanging_node_constraints(dof_u, constraints_u);
+      make_periodicity_constraints(dof_u, constraints_u);
       for (const auto &bc : dirichlet)
         VectorTools::interpolate_boundary_values(mapping,
                                                  dof_u,
@@ -617,23 +835,36 @@ namespace MeltDEM::Flow
                                                  Functions::ZeroFunction<dim>(
                                                    dim),
                                                  constraints_u);
-      constraints_u.close();
+      if (!free_slip.empty())
+        VectorTools::compute_no_normal_flux_constraints(dof_u,
+                                                        0,
+                                                        free_slip,
+                                                        constraints_u,
+                                                        mapping);
       constraints_p.reinit(relevant_p);
       DoFTools::make_hanging_node_constraints(dof_p, constraints_p);
+      make_periodicity_constraints(dof_p, constraints_p);
+      if (!periodic.empty())
+        {
+          // a periodic partner may lie on another rank: every rank must see
+          // the same lines for the DoFs it shares
+          const MPI_Comm comm = mesh.get_communicator();
+          constraints_u.make_consistent_in_parallel(dof_u.locally_owned_dofs(),
+                                                    relevant_u,
+                                                    comm);
+          constraints_p.make_consistent_in_parallel(dof_p.locally_owned_dofs(),
+                                                    relevant_p,
+                                                    comm);
+          plain_u.make_consistent_in_parallel(dof_u.locally_owned_dofs(),
+                                              relevant_u,
+                                              comm);
+        }
+      plain_u.close();
+      constraints_u.close();
       constraints_p.close();
 
       // a pressure constant is free unless some boundary is an outflow
-      std::set<types::boundary_id> ids;
-      for (const auto &cell : mesh.active_cell_iterators())
-        for (const auto f : cell->face_indices())
-          if (cell->at_boundary(f))
-            ids.insert(cell->face(f)->boundary_id());
-      pressure_nullspace = true;
-      for (const auto id : Utilities::MPI::compute_set_union(
-             std::vector<types::boundary_id>(ids.begin(), ids.end()),
-             mesh.get_communicator()))
-        if (dirichlet.count(id) == 0)
-          pressure_nullspace = false;
+      pressure_nullspace = outflow_ids().empty();
 
       typename MatrixFree<dim, double>::AdditionalData ad;
       ad.tasks_parallel_scheme = MatrixFree<dim, double>::AdditionalData::none;
@@ -642,7 +873,7 @@ namespace MeltDEM::Flow
       mf.reinit(mapping,
                 std::vector<const DoFHandler<dim> *>{&dof_u, &dof_u, &dof_p},
                 std::vector<const AffineConstraints<double> *>{&constraints_u,
-                                                               &hanging_u,
+                                                               &plain_u,
                                                                &constraints_p},
                 std::vector<QGauss<1>>{QGauss<1>(degree + 1)},
                 ad);
@@ -672,6 +903,8 @@ namespace MeltDEM::Flow
       for (const auto &bc : dirichlet)
         dirichlet_ids.insert(bc.first);
       mg_constrained.make_zero_boundary_constraints(dof_u, dirichlet_ids);
+      for (const auto id : free_slip)
+        mg_constrained.make_no_normal_flux_constraints(dof_u, id, 0);
       mg_data.resize(0, n_levels - 1);
       mg_operators.resize(0, n_levels - 1);
       for (unsigned int level = 0; level < n_levels; ++level)
@@ -682,6 +915,7 @@ namespace MeltDEM::Flow
           level_constraints.reinit(relevant);
           level_constraints.add_lines(
             mg_constrained.get_boundary_indices(level));
+          add_level_periodicity_constraints(level, level_constraints);
           level_constraints.close();
           typename MatrixFree<dim, float>::AdditionalData lad;
           lad.tasks_parallel_scheme =
@@ -755,13 +989,8 @@ namespace MeltDEM::Flow
         DoFTools::extract_locally_relevant_dofs(dof_p, relevant);
         c.reinit(relevant);
         DoFTools::make_hanging_node_constraints(dof_p, c);
-        std::set<types::boundary_id> outflow;
-        for (const auto &cell : mesh.active_cell_iterators())
-          for (const auto f : cell->face_indices())
-            if (cell->at_boundary(f) &&
-                dirichlet.count(cell->face(f)->boundary_id()) == 0)
-              outflow.insert(cell->face(f)->boundary_id());
-        for (const auto id : outflow)
+        make_periodicity_constraints(dof_p, c);
+        for (const auto id : outflow_ids())
           VectorTools::interpolate_boundary_values(
             mapping,
             dof_p,
@@ -1197,6 +1426,7 @@ namespace MeltDEM::Flow
       solution = x;
       constraints_u.distribute(solution.block(0));
       solution.block(0) += lift.block(0);
+      constraints_p.distribute(solution.block(1));
       if (pressure_nullspace)
         remove_mean_pressure(solution.block(1));
       solution.update_ghost_values();
@@ -1245,10 +1475,11 @@ namespace MeltDEM::Flow
         return loads;
       UEval                     u(mf, u_plain);
       std::vector<unsigned int> near;
+      const Vector<double>      velocity = plain_copy(solution.block(0));
       for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
         {
           u.reinit(cell);
-          u.gather_evaluate(solution.block(0), EvaluationFlags::values);
+          u.gather_evaluate(velocity, EvaluationFlags::values);
           for (unsigned int v = 0; v < mf.n_active_entries_per_cell_batch(cell);
                ++v)
             {
@@ -1339,6 +1570,22 @@ namespace MeltDEM::Flow
     const std::shared_ptr<Function<dim>> &velocity)
   {
     impl->dirichlet[id] = velocity;
+  }
+
+  template <int dim, int degree>
+  void
+  StokesSolver<dim, degree>::set_free_slip(const types::boundary_id id)
+  {
+    impl->free_slip.insert(id);
+  }
+
+  template <int dim, int degree>
+  void
+  StokesSolver<dim, degree>::set_periodic(const types::boundary_id lower,
+                                          const types::boundary_id upper,
+                                          const unsigned int       direction)
+  {
+    impl->periodic.emplace_back(lower, upper, int(direction));
   }
 
   template <int dim, int degree>

@@ -30,6 +30,8 @@ namespace MeltDEM::Flow
    * for the box "uniform" (velocity U in x on every face but the outflow
    * face x = upper, which is do-nothing) or "shear" (u = (G (y - y_c), 0, 0)
    * on every face, G the shear rate), "none" (walls at rest).
+   * "free slip boundaries" and "periodic directions" (box) replace the
+   * geometry's condition on the faces they name.
    */
   struct FlowSceneData
   {
@@ -53,8 +55,11 @@ namespace MeltDEM::Flow
     unsigned int obstacle_refinements = 0;     ///< extra levels near obstacles
     /// Reference length and velocity of the force coefficients
     /// c = 2 F / (rho U^2 L) (0: no coefficient columns).
-    double reference_length   = 0;
-    double reference_velocity = 0;
+    double      reference_length   = 0;
+    double      reference_velocity = 0;
+    std::string free_slip          = ""; ///< boundary ids with free slip
+    std::string periodic           = ""; ///< box: periodic directions x, y, z
+    std::string gravity            = "0, 0, 0"; ///< g [m/s^2]
     /// Points whose pressure difference is written (empty: none).
     std::string pressure_points = "";
 

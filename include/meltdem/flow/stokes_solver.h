@@ -44,8 +44,10 @@ namespace MeltDEM::Flow
    * solved by FGMRES with a block upper-triangular preconditioner: one
    * geometric multigrid V-cycle (Chebyshev-Jacobi smoothing, float levels)
    * for the velocity block, and mu M_p^{-1} (lumped pressure mass) for the
-   * Schur complement (Silvester-Wathen). Boundaries without a Dirichlet
-   * condition are do-nothing (traction-free) outflows.
+   * Schur complement (Silvester-Wathen). Boundaries are prescribed velocity
+   * (set_dirichlet()), free slip (set_free_slip()) or periodic
+   * (set_periodic()); the others are do-nothing (traction-free) outflows.
+   * Without an outflow the pressure is fixed by a zero mean.
    *
    * Loads: the force and torque on obstacle i are the momentum its penalty
    * removes, F_i = int rho chi_i (u - u_i) / eta dx (the fluid pushes the
@@ -66,6 +68,22 @@ namespace MeltDEM::Flow
     void
     set_dirichlet(const types::boundary_id              id,
                   const std::shared_ptr<Function<dim>> &velocity);
+
+    /// Free slip u . n = 0, zero tangential traction, on boundary @p id
+    /// (before setup()): plane boundaries normal to a coordinate axis.
+    void
+    set_free_slip(const types::boundary_id id);
+
+    /**
+     * Periodic boundaries @p lower and @p upper, opposite in @p direction
+     * (before setup()). The mesh must have been made periodic for the same
+     * pair (GridTools::collect_periodic_faces, Triangulation::add_periodicity)
+     * before it was refined.
+     */
+    void
+    set_periodic(const types::boundary_id lower,
+                 const types::boundary_id upper,
+                 const unsigned int       direction);
 
     /// Force per volume f [N/m^3] (dim components); default none.
     void

@@ -1,0 +1,282 @@
+// Boundary conditions of the flow solver beyond prescribed velocities:
+// periodic faces (also with hanging nodes on them and in two directions)
+// and free slip, against exact channel flows that Q2 represents exactly,
+// and a periodic Taylor-Green vortex (no Dirichlet boundary at all).
+#include <meltdem/flow/stokes_solver.h>
+
+#include <deal.II/base/function.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <cmath>
+
+#include <catch2/catch.hpp>
+
+using namespace dealii;
+using namespace MeltDEM::Flow;
+
+namespace
+{
+  /// u_x(y) of a channel 0 < y < H driven by the force per volume G:
+  /// no slip at both walls: G / (2 mu) y (H - y); free slip at y = H:
+  /// G / mu (H y - y^2 / 2).
+  template <int dim>
+  class ChannelProfile : public Function<dim>
+  {
+  public:
+    ChannelProfile(const double G,
+                   const double mu,
+                   const double H,
+                   const bool   free_top)
+      : Function<dim>(dim)
+      , G(G)
+      , mu(mu)
+      , H(H)
+      , free_top(free_top)
+    {
+    }
+    double
+    value(const Point<dim> &x, const unsigned int c) const override
+    {
+      if (c != 0)
+        return 0;
+      const double y = x[1];
+      return free_top ? G / mu * (H * y - 0.5 * y * y) :
+                        G / (2 * mu) * y * (H - y);
+    }
+
+  private:
+    const double G, mu, H;
+    const bool   free_top;
+  };
+
+  template <int dim>
+  double
+  l2_norm_of(const StokesSolver<dim, 2>                       &solver,
+             const DoFHandler<dim>                            &dofs,
+             const LinearAlgebra::distributed::Vector<double> &v,
+             const Function<dim>                              &reference,
+             const parallel::distributed::Triangulation<dim>  &mesh)
+  {
+    Vector<float> cellwise(mesh.n_active_cells());
+    VectorTools::integrate_difference(solver.mapping(),
+                                      dofs,
+                                      v,
+                                      reference,
+                                      cellwise,
+                                      QGauss<dim>(4),
+                                      VectorTools::L2_norm);
+    return VectorTools::compute_global_error(mesh,
+                                             cellwise,
+                                             VectorTools::L2_norm);
+  }
+
+  /// Box [0, 2] x [0, 1] (x [0, 1]) with faces colorized 0 ... 2 dim - 1,
+  /// periodic in x (and z), refined uniformly and once more where
+  /// |x - 1| < @p refined_half_width (hanging nodes inside; at the periodic
+  /// faces too if the half width exceeds 1 - h).
+  template <int dim>
+  void
+  make_periodic_box(parallel::distributed::Triangulation<dim> &mesh,
+                    const double refined_half_width = 0.3)
+  {
+    std::vector<unsigned int> cells(dim, 2);
+    cells[0] = 4;
+    Point<dim> upper;
+    for (int d = 0; d < dim; ++d)
+      upper[d] = d == 0 ? 2 : 1;
+    GridGenerator::subdivided_hyper_rectangle(mesh,
+                                              cells,
+                                              Point<dim>(),
+                                              upper,
+                                              true);
+    std::vector<GridTools::PeriodicFacePair<
+      typename parallel::distributed::Triangulation<dim>::cell_iterator>>
+      pairs;
+    GridTools::collect_periodic_faces(mesh, 0, 1, 0, pairs);
+    if (dim == 3)
+      GridTools::collect_periodic_faces(mesh, 4, 5, 2, pairs);
+    mesh.add_periodicity(pairs);
+    mesh.refine_global(dim == 2 ? 2 : 1);
+    for (const auto &cell : mesh.active_cell_iterators())
+      if (cell->is_locally_owned() &&
+          std::abs(cell->center()[0] - 1) < refined_half_width)
+        cell->set_refine_flag();
+    mesh.execute_coarsening_and_refinement();
+  }
+
+  template <int dim>
+  void
+  check_channel(const bool free_top)
+  {
+    const double                              G = 3, mu = 0.5, H = 1;
+    parallel::distributed::Triangulation<dim> mesh(
+      MPI_COMM_WORLD,
+      Triangulation<dim>::limit_level_difference_at_vertices,
+      parallel::distributed::Triangulation<dim>::construct_multigrid_hierarchy);
+    make_periodic_box(mesh);
+    StokesData data;
+    data.viscosity = mu;
+    StokesSolver<dim, 2> solver(mesh, data);
+    solver.set_periodic(0, 1, 0);
+    if (dim == 3)
+      solver.set_periodic(4, 5, 2);
+    solver.set_dirichlet(2,
+                         std::make_shared<Functions::ZeroFunction<dim>>(dim));
+    if (free_top)
+      solver.set_free_slip(3);
+    else
+      solver.set_dirichlet(3,
+                           std::make_shared<Functions::ZeroFunction<dim>>(dim));
+    std::vector<double> force(dim, 0.);
+    force[0] = G;
+    solver.set_body_force(
+      std::make_shared<Functions::ConstantFunction<dim>>(force));
+    solver.setup();
+    const SolverInfo info = solver.solve();
+
+    const ChannelProfile<dim> exact(G, mu, H, free_top);
+    const double              error = l2_norm_of(solver,
+                                    solver.velocity_dof_handler(),
+                                    solver.solution().block(0),
+                                    exact,
+                                    mesh);
+    const double              norm  = l2_norm_of(solver,
+                                   solver.velocity_dof_handler(),
+                                   solver.solution().block(0),
+                                   Functions::ZeroFunction<dim>(dim),
+                                   mesh);
+    // the pressure balances nothing: zero (zero mean, no outflow)
+    const double pressure = l2_norm_of(solver,
+                                       solver.pressure_dof_handler(),
+                                       solver.solution().block(1),
+                                       Functions::ZeroFunction<dim>(),
+                                       mesh);
+    INFO(dim << "D, " << (free_top ? "free slip" : "no slip")
+             << " top: relative velocity error " << error / norm
+             << ", pressure " << pressure << ", iterations "
+             << info.iterations);
+    // Q2 holds the parabola: only the solver tolerance (1e-10) remains
+    CHECK(error < 1e-8 * norm);
+    CHECK(pressure < 1e-8 * G * H);
+  }
+} // namespace
+
+TEST_CASE("Periodic channel driven by a body force: exact Poiseuille profile "
+          "with no slip, half profile with a free-slip top (2D and 3D)",
+          "[flow][boundaries]")
+{
+  check_channel<2>(false);
+  check_channel<2>(true);
+  check_channel<3>(false);
+  check_channel<3>(true);
+}
+
+TEST_CASE("Hanging nodes on a periodic face stop the setup with a message",
+          "[flow][boundaries]")
+{
+  parallel::distributed::Triangulation<2> mesh(
+    MPI_COMM_WORLD,
+    Triangulation<2>::limit_level_difference_at_vertices,
+    parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
+  make_periodic_box(mesh, 0.8); // refines up to x = 0.25 and 1.75 only
+  StokesSolver<2, 2> solver(mesh, StokesData());
+  solver.set_periodic(0, 1, 0);
+  REQUIRE_NOTHROW(solver.setup());
+
+  parallel::distributed::Triangulation<2> lopsided(
+    MPI_COMM_WORLD,
+    Triangulation<2>::limit_level_difference_at_vertices,
+    parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
+  make_periodic_box(lopsided, 0.8);
+  for (const auto &cell : lopsided.active_cell_iterators())
+    if (cell->is_locally_owned() && cell->center()[0] < 0.2)
+      cell->set_refine_flag();
+  lopsided.execute_coarsening_and_refinement();
+  StokesSolver<2, 2> broken(lopsided, StokesData());
+  broken.set_periodic(0, 1, 0);
+  REQUIRE_THROWS_WITH(broken.setup(),
+                      Catch::Contains("different refinement levels") &&
+                        Catch::Contains("periodic"));
+
+  StokesSolver<2, 2> unknown(mesh, StokesData());
+  unknown.set_free_slip(7);
+  REQUIRE_THROWS_WITH(unknown.setup(),
+                      Catch::Contains("boundary id") &&
+                        Catch::Contains("0, 1, 2, 3"));
+}
+
+namespace
+{
+  /// Taylor-Green vortex (period 2 in x and y), exact for Navier-Stokes:
+  /// u = (sin(pi x) cos(pi y), -cos(pi x) sin(pi y)) exp(-2 pi^2 nu t).
+  class PeriodicTaylorGreen : public Function<2>
+  {
+  public:
+    explicit PeriodicTaylorGreen(const double nu)
+      : Function<2>(2)
+      , nu(nu)
+    {
+    }
+    double
+    value(const Point<2> &x, const unsigned int c) const override
+    {
+      const double F = std::exp(-2 * M_PI * M_PI * nu * this->get_time());
+      return F * (c == 0 ? std::sin(M_PI * x[0]) * std::cos(M_PI * x[1]) :
+                           -std::cos(M_PI * x[0]) * std::sin(M_PI * x[1]));
+    }
+
+  private:
+    const double nu;
+  };
+} // namespace
+
+TEST_CASE("BDF2 Navier-Stokes in a fully periodic box: the Taylor-Green "
+          "vortex decays at the exact rate",
+          "[flow][boundaries]")
+{
+  const double rho = 1, nu = 0.05, T = 0.4, dt = 0.0125;
+  parallel::distributed::Triangulation<2> mesh(
+    MPI_COMM_WORLD,
+    Triangulation<2>::limit_level_difference_at_vertices,
+    parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
+  GridGenerator::hyper_cube(mesh, 0, 2, true);
+  std::vector<GridTools::PeriodicFacePair<
+    typename parallel::distributed::Triangulation<2>::cell_iterator>>
+    pairs;
+  GridTools::collect_periodic_faces(mesh, 0, 1, 0, pairs);
+  GridTools::collect_periodic_faces(mesh, 2, 3, 1, pairs);
+  mesh.add_periodicity(pairs);
+  mesh.refine_global(4);
+  StokesData data;
+  data.density   = rho;
+  data.viscosity = rho * nu;
+  StokesSolver<2, 2> solver(mesh, data);
+  solver.set_periodic(0, 1, 0);
+  solver.set_periodic(2, 3, 1);
+  solver.setup();
+  solver.set_initial_velocity(PeriodicTaylorGreen(nu), 0);
+  const unsigned int steps = std::lround(T / dt);
+  for (unsigned int s = 0; s < steps; ++s)
+    solver.advance(dt);
+  PeriodicTaylorGreen exact(nu);
+  exact.set_time(T);
+  const double error = l2_norm_of(solver,
+                                  solver.velocity_dof_handler(),
+                                  solver.solution().block(0),
+                                  exact,
+                                  mesh);
+  // ||u(T)||_L2 over [0, 2]^2: int |u|^2 = 2 F^2
+  const double         F     = std::exp(-2 * M_PI * M_PI * nu * T);
+  const double         norm  = std::sqrt(2.) * F;
+  const FlowStatistics stats = solver.statistics();
+  INFO("relative L2 error " << error / norm << ", kinetic energy "
+                            << stats.kinetic_energy << " vs " << rho * F * F
+                            << ", divergence " << stats.divergence_l2);
+  // measured 9.7e-4 (1 and 2 ranks): BDF2 at dt = T/32 on 16^2 cells
+  CHECK(error < 2e-3 * norm);
+  // E = 1/2 rho int |u|^2 = 1/2 rho 2 F^2 = rho F^2 over [0, 2]^2
+  CHECK(std::abs(stats.kinetic_energy - rho * F * F) < 2e-3 * rho * F * F);
+}
