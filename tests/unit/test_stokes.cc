@@ -223,6 +223,102 @@ TEST_CASE("Drag of a cylinder in a concentric cylinder: body-fitted residual "
   }
 }
 
+namespace
+{
+  /// Divergence-free u = (s c c, c s c, -2 c c s) (s = sin(pi x_i),
+  /// c = cos(pi x_i)), p = cos(pi x) cos(pi y) cos(pi z); with mu = 1,
+  /// f = 3 pi^2 u + grad p.
+  class ExactVelocity3D : public Function<3>
+  {
+  public:
+    ExactVelocity3D()
+      : Function<3>(3)
+    {
+    }
+    double
+    value(const Point<3> &x, const unsigned int c) const override
+    {
+      const double sx = std::sin(M_PI * x[0]), cx = std::cos(M_PI * x[0]);
+      const double sy = std::sin(M_PI * x[1]), cy = std::cos(M_PI * x[1]);
+      const double sz = std::sin(M_PI * x[2]), cz = std::cos(M_PI * x[2]);
+      return c == 0 ? sx * cy * cz : c == 1 ? cx * sy * cz : -2 * cx * cy * sz;
+    }
+  };
+
+  class ExactPressure3D : public Function<3>
+  {
+  public:
+    double
+    value(const Point<3> &x, const unsigned int) const override
+    {
+      return std::cos(M_PI * x[0]) * std::cos(M_PI * x[1]) *
+             std::cos(M_PI * x[2]);
+    }
+  };
+
+  class Forcing3D : public Function<3>
+  {
+  public:
+    Forcing3D()
+      : Function<3>(3)
+    {
+    }
+    double
+    value(const Point<3> &x, const unsigned int c) const override
+    {
+      double grad_p = -M_PI;
+      for (unsigned int d = 0; d < 3; ++d)
+        grad_p *= d == c ? std::sin(M_PI * x[d]) : std::cos(M_PI * x[d]);
+      return 3 * M_PI * M_PI * ExactVelocity3D().value(x, c) + grad_p;
+    }
+  };
+} // namespace
+
+TEST_CASE("Stokes Q2/Q1 in 3D converges at orders 3 (velocity) and 2 "
+          "(pressure)",
+          "[flow][stokes]")
+{
+  std::vector<double> eu, ep;
+  for (unsigned int refinement = 1; refinement <= 3; ++refinement)
+    {
+      parallel::distributed::Triangulation<3> mesh(
+        MPI_COMM_WORLD,
+        Triangulation<3>::limit_level_difference_at_vertices,
+        parallel::distributed::Triangulation<3>::construct_multigrid_hierarchy);
+      GridGenerator::hyper_cube(mesh, 0, 1);
+      mesh.refine_global(refinement);
+      StokesData data;
+      data.viscosity = 1;
+      StokesSolver<3, 2> solver(mesh, data);
+      solver.set_dirichlet(0, std::make_shared<ExactVelocity3D>());
+      solver.set_body_force(std::make_shared<Forcing3D>());
+      solver.setup();
+      solver.solve();
+      eu.push_back(l2_error(solver,
+                            solver.velocity_dof_handler(),
+                            solver.solution().block(0),
+                            ExactVelocity3D(),
+                            mesh));
+      ep.push_back(l2_error(solver,
+                            solver.pressure_dof_handler(),
+                            solver.solution().block(1),
+                            ExactPressure3D(),
+                            mesh));
+    }
+  for (unsigned int k = 1; k < eu.size(); ++k)
+    {
+      const double order_u = std::log2(eu[k - 1] / eu[k]);
+      const double order_p = std::log2(ep[k - 1] / ep[k]);
+      INFO("level " << k + 1 << ": velocity error " << eu[k] << " (order "
+                    << order_u << "), pressure error " << ep[k] << " (order "
+                    << order_p << ")");
+      // on 2^3 ... 8^3 cells the orders approach 3 and 2 from above/below
+      CHECK(order_u > 2.7);
+      CHECK(order_u < 3.5);
+      CHECK(order_p > 1.7);
+    }
+}
+
 TEST_CASE("Stokes drag of a sphere in a concentric spherical container (3D, "
           "body-fitted residual force)",
           "[flow][stokes]")
