@@ -111,8 +111,14 @@ namespace MeltDEM::Flow
         obstacle_refinements,
         "Extra refinements of the cells within one cell "
         "size (diameter) of an obstacle's surface (at its initial "
-        "position).",
+        "position; see 'refinement interval').",
         Patterns::Integer(0, 8));
+      prm.add_parameter(
+        "refinement interval",
+        refinement_interval,
+        "Moving obstacles: adapt the mesh to their current positions every "
+        "this many steps (refine ahead, coarsen behind, flow state "
+        "interpolated); 0: the initial refinement stays.");
       prm.add_parameter("angular velocities",
                         angular_velocities,
                         "Angular velocities '...; ...' [1/s] (empty: none).");
@@ -562,20 +568,31 @@ namespace MeltDEM::Flow
         mesh.add_periodicity(pairs);
       }
     mesh.refine_global(data.refinements);
-    // static refinement around the obstacles
-    for (unsigned int level = 0; level < data.obstacle_refinements; ++level)
-      {
-        for (const auto &cell : mesh.active_cell_iterators())
-          if (cell->is_locally_owned())
+    // refinement around the obstacles: the target level of a cell is the
+    // global one plus the extra levels within one cell diameter of a
+    // surface; flags move every cell one level towards its target
+    const auto flag_for_obstacles = [&]() {
+      bool changes = false;
+      for (const auto &cell : mesh.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            bool near = false;
             for (const auto &o : obstacles)
-              if (std::abs(cell->center().distance(o.centre) - o.radius) <
-                  cell->diameter())
-                {
-                  cell->set_refine_flag();
-                  break;
-                }
+              near |= std::abs(cell->center().distance(o.centre) - o.radius) <
+                      cell->diameter();
+            const unsigned int target =
+              data.refinements + (near ? data.obstacle_refinements : 0);
+            if (cell->level() < int(target))
+              cell->set_refine_flag();
+            else if (cell->level() > int(target))
+              cell->set_coarsen_flag();
+            changes |= cell->level() != int(target);
+          }
+      return Utilities::MPI::logical_or(changes, comm);
+    };
+    for (unsigned int level = 0; level < data.obstacle_refinements; ++level)
+      if (flag_for_obstacles())
         mesh.execute_coarsening_and_refinement();
-      }
 
     StokesSolver<dim, 2>           solver(mesh, data.flow);
     std::shared_ptr<Function<dim>> inflow;
@@ -780,8 +797,8 @@ namespace MeltDEM::Flow
                                   0,
                                   data.end_time,
                                   data.progress_interval);
-        unsigned long    step = 0;
-        double           t    = 0;
+        unsigned long    step = 0, mesh_changes = 0;
+        double           t = 0;
         while (t < data.end_time * (1 - 1e-12))
           {
             double dt = data.time_step;
@@ -837,6 +854,22 @@ namespace MeltDEM::Flow
                   }
                 solver.set_obstacles(obstacles);
               }
+            if (data.move_obstacles && data.refinement_interval > 0 &&
+                data.obstacle_refinements > 0 &&
+                step % data.refinement_interval == 0)
+              {
+                SectionTimer::Scope scope(&timer, "mesh adaptation");
+                // a cell moves one level per pass: as many passes as levels
+                for (unsigned int pass = 0;
+                     pass < data.obstacle_refinements && flag_for_obstacles();
+                     ++pass)
+                  {
+                    solver.prepare_mesh_change();
+                    mesh.execute_coarsening_and_refinement();
+                    solver.finish_mesh_change();
+                    ++mesh_changes;
+                  }
+              }
           }
         if (data.vtu_interval == 0 || step % data.vtu_interval != 0)
           {
@@ -844,6 +877,9 @@ namespace MeltDEM::Flow
             frames.write(solver, t);
           }
         progress.finish(step, t);
+        if (mesh_changes > 0)
+          log << mesh_changes << " mesh changes following the obstacles, "
+              << mesh.n_global_active_cells() << " cells at the end\n";
       }
     log << "wrote " << data.directory
         << "/statistics.csv, forces.csv, flow.pvd (VTU frames)\n";

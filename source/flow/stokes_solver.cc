@@ -3,6 +3,7 @@
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/table.h>
+#include <deal.II/distributed/solution_transfer.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_system.h>
@@ -336,6 +337,86 @@ namespace MeltDEM::Flow
     bool        have_old = false;
 
     /**
+     * The state kept over a mesh change (ghosted, all relevant DoFs): the
+     * velocity, the previous step's velocity (BDF2) and the pressure, one
+     * SolutionTransfer each (measured with deal.II 9.4: one transfer of two
+     * vectors at once returned wrong values on two ranks after refinement).
+     */
+    using Transfer =
+      parallel::distributed::SolutionTransfer<dim, Vector<double>>;
+    struct KeptField
+    {
+      Vector<double>            values;
+      std::unique_ptr<Transfer> transfer;
+    };
+    std::vector<KeptField> kept; // u, p (, u_old)
+
+    /// @p v in a layout with every locally relevant DoF of @p dof ghosted.
+    static Vector<double>
+    relevant_copy(const Vector<double> &v, const DoFHandler<dim> &dof)
+    {
+      IndexSet relevant;
+      DoFTools::extract_locally_relevant_dofs(dof, relevant);
+      Vector<double> w(dof.locally_owned_dofs(),
+                       relevant,
+                       dof.get_triangulation().get_communicator());
+      w.copy_locally_owned_data_from(v);
+      w.update_ghost_values();
+      return w;
+    }
+
+    void
+    prepare_mesh_change()
+    {
+      kept.clear();
+      kept.resize(have_old ? 3 : 2);
+      kept[0].values = relevant_copy(solution.block(0), dof_u);
+      kept[1].values = relevant_copy(solution.block(1), dof_p);
+      if (have_old)
+        kept[2].values = relevant_copy(old_solution.block(0), dof_u);
+      for (unsigned int i = 0; i < kept.size(); ++i)
+        {
+          kept[i].transfer = std::make_unique<Transfer>(i == 1 ? dof_p : dof_u);
+          kept[i].transfer->prepare_for_coarsening_and_refinement(
+            kept[i].values);
+        }
+    }
+
+    void
+    finish_mesh_change()
+    {
+      AssertThrow(!kept.empty(),
+                  ExcMessage("finish_mesh_change() without "
+                             "prepare_mesh_change()"));
+      setup(); // DoFs, constraints, multigrid, obstacle coefficients
+      const MPI_Comm comm = mesh.get_communicator();
+      // interpolate() writes the ghost DoFs of owned cells too: the targets
+      // need every locally relevant DoF; hanging nodes (and periodic
+      // partners) then follow from the transferred values
+      const auto restore = [&](KeptField                       &field,
+                               const DoFHandler<dim>           &dof,
+                               const AffineConstraints<double> &c,
+                               Vector<double>                  &dst) {
+        IndexSet relevant;
+        DoFTools::extract_locally_relevant_dofs(dof, relevant);
+        Vector<double> out(dof.locally_owned_dofs(), relevant, comm);
+        field.transfer->interpolate(out);
+        dst.copy_locally_owned_data_from(out);
+        c.distribute(dst);
+      };
+      restore(kept[0], dof_u, plain_u, solution.block(0));
+      restore(kept[1], dof_p, constraints_p, solution.block(1));
+      solution.update_ghost_values();
+      if (have_old)
+        {
+          initialize(old_solution);
+          restore(kept[2], dof_u, plain_u, old_solution.block(0));
+          old_solution.update_ghost_values();
+        }
+      kept.clear();
+    }
+
+    /**
      * @p v (laid out for u_constrained) copied into the layout of u_plain,
      * ghosted. FEEvaluation indexes a vector's ghosts by the layout of its
      * own DoF index; the two differ when periodic partners on other ranks
@@ -581,7 +662,10 @@ namespace MeltDEM::Flow
         {
           const auto cell_and_point =
             GridTools::find_active_cell_around_point(mapping, dof_p, x);
-          if (cell_and_point.first->is_locally_owned())
+          // on a distributed mesh the search may end in an artificial
+          // region and return no cell
+          if (cell_and_point.first.state() == IteratorState::valid &&
+              cell_and_point.first->is_locally_owned())
             {
               const Quadrature<dim> q(
                 GeometryInfo<dim>::project_to_unit_cell(cell_and_point.second));
@@ -1586,6 +1670,20 @@ namespace MeltDEM::Flow
                                           const unsigned int       direction)
   {
     impl->periodic.emplace_back(lower, upper, int(direction));
+  }
+
+  template <int dim, int degree>
+  void
+  StokesSolver<dim, degree>::prepare_mesh_change()
+  {
+    impl->prepare_mesh_change();
+  }
+
+  template <int dim, int degree>
+  void
+  StokesSolver<dim, degree>::finish_mesh_change()
+  {
+    impl->finish_mesh_change();
   }
 
   template <int dim, int degree>

@@ -1,7 +1,8 @@
 // Boundary conditions of the flow solver beyond prescribed velocities:
 // periodic faces (also with hanging nodes on them and in two directions)
 // and free slip, against exact channel flows that Q2 represents exactly,
-// and a periodic Taylor-Green vortex (no Dirichlet boundary at all).
+// and a periodic Taylor-Green vortex (no Dirichlet boundary at all); the
+// transfer of the flow state over mesh changes.
 #include <meltdem/flow/stokes_solver.h>
 
 #include <deal.II/base/function.h>
@@ -279,4 +280,63 @@ TEST_CASE("BDF2 Navier-Stokes in a fully periodic box: the Taylor-Green "
   CHECK(error < 2e-3 * norm);
   // E = 1/2 rho int |u|^2 = 1/2 rho 2 F^2 = rho F^2 over [0, 2]^2
   CHECK(std::abs(stats.kinetic_energy - rho * F * F) < 2e-3 * rho * F * F);
+}
+
+TEST_CASE("Mesh changes carry the whole BDF2 state: refining and coarsening "
+          "back mid-run changes nothing",
+          "[flow][boundaries]")
+{
+  // Taylor-Green with its exact Dirichlet data on [0, 1]^2: 6 steps
+  // uninterrupted vs. 3 steps, refine x < 0.5, coarsen back, 3 steps. Q2/Q1
+  // interpolation under refinement and the restriction back are exact, so
+  // velocity, previous velocity, pressure, time and step history must all
+  // survive for the results to agree to the solver tolerance.
+  const double nu = 0.05, dt = 0.02;
+  const auto   run = [&](const bool round_trip) {
+    parallel::distributed::Triangulation<2> mesh(
+      MPI_COMM_WORLD,
+      Triangulation<2>::limit_level_difference_at_vertices,
+      parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
+    GridGenerator::hyper_cube(mesh, 0, 1);
+    mesh.refine_global(3);
+    StokesData data;
+    data.viscosity = nu;
+    data.tolerance = 1e-12;
+    StokesSolver<2, 2> solver(mesh, data);
+    solver.set_dirichlet(0, std::make_shared<PeriodicTaylorGreen>(nu));
+    solver.setup();
+    solver.set_initial_velocity(PeriodicTaylorGreen(nu), 0);
+    for (unsigned int s = 0; s < 6; ++s)
+      {
+        if (round_trip && s == 3)
+          {
+            for (const auto &cell : mesh.active_cell_iterators())
+              if (cell->is_locally_owned() && cell->center()[0] < 0.5)
+                cell->set_refine_flag();
+            solver.prepare_mesh_change();
+            mesh.execute_coarsening_and_refinement();
+            solver.finish_mesh_change();
+            CHECK(mesh.n_global_active_cells() == 64 + 3 * 32);
+            for (const auto &cell : mesh.active_cell_iterators())
+              if (cell->is_locally_owned() && cell->level() == 4)
+                cell->set_coarsen_flag();
+            solver.prepare_mesh_change();
+            mesh.execute_coarsening_and_refinement();
+            solver.finish_mesh_change();
+            CHECK(mesh.n_global_active_cells() == 64);
+          }
+        solver.advance(dt);
+      }
+    CHECK(std::abs(solver.time() - 6 * dt) < 1e-14);
+    return std::make_pair(solver.statistics(),
+                          solver.pressure_at(Point<2>(0.3, 0.7)));
+  };
+  const auto [plain, plain_p]     = run(false);
+  const auto [changed, changed_p] = run(true);
+  INFO("kinetic energy " << plain.kinetic_energy << " vs "
+                         << changed.kinetic_energy << ", pressure " << plain_p
+                         << " vs " << changed_p);
+  CHECK(std::abs(changed.kinetic_energy - plain.kinetic_energy) <
+        1e-9 * plain.kinetic_energy);
+  CHECK(std::abs(changed_p - plain_p) < 1e-8 * std::abs(plain_p));
 }

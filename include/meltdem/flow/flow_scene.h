@@ -53,6 +53,8 @@ namespace MeltDEM::Flow
     std::string  angular_velocities   = "";
     bool         move_obstacles       = false; ///< centres follow the velocity
     unsigned int obstacle_refinements = 0;     ///< extra levels near obstacles
+    /// Moving obstacles: adapt the mesh every this many steps (0: never).
+    unsigned int refinement_interval = 0;
     /// Reference length and velocity of the force coefficients
     /// c = 2 F / (rho U^2 L) (0: no coefficient columns).
     double      reference_length   = 0;

@@ -140,6 +140,19 @@ namespace MeltDEM::Flow
     SolverInfo
     advance(const double dt);
 
+    /**
+     * Adaptive meshes: call prepare_mesh_change() after flagging cells and
+     * before Triangulation::execute_coarsening_and_refinement(), then
+     * finish_mesh_change(). The velocity (with the previous step's, for
+     * BDF2), the pressure, the time and the step history carry over
+     * (interpolation; exact under refinement); DoFs, constraints, multigrid
+     * and obstacle coefficients are rebuilt.
+     */
+    void
+    prepare_mesh_change();
+    void
+    finish_mesh_change();
+
     /// Size @p v like solution() (block 0 velocity, block 1 pressure).
     void
     initialize_vector(LinearAlgebra::distributed::BlockVector<double> &v) const;
