@@ -9,7 +9,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-rows = list(csv.DictReader(open(sys.argv[1])))
+rows = []
+for r in csv.DictReader(open(sys.argv[1])):
+    # the same mesh reached by two refinement paths: plot it once
+    if not any(q["cells"] == r["cells"] and q["penalty"] == r["penalty"] for q in rows):
+        rows.append(r)
 fig, ax = plt.subplots(figsize=(6.5, 4.5))
 for eta in sorted({r["penalty"] for r in rows}, key=float):
     sel = sorted((r for r in rows if r["penalty"] == eta), key=lambda r: float(r["seconds"]))
