@@ -1,0 +1,37 @@
+#ifndef meltdem_level_set_level_set_data_h
+#define meltdem_level_set_level_set_data_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+
+namespace MeltDEM::LevelSet
+{
+  using namespace dealii;
+
+  /// Parameters of the conservative level set (subsection "Level set").
+  struct LevelSetData
+  {
+    /// Degree p of the continuous Q_p elements (1 and 2 are instantiated).
+    unsigned int degree = 2;
+    /// Interface thickness eps of the profile phi = (1 - tanh(d/(2 eps)))/2
+    /// in units of the node spacing h_min / p; at least 1.
+    double interface_width = 1.0;
+    /// Reinitialisation: pseudo-time steps after every time step (0: none).
+    unsigned int reinitialization_steps = 2;
+    /// Pseudo-time step as a fraction of the forward-Euler limit of the
+    /// normal diffusion, 2 (h_min/p)^2 / (dim c_p eps) (c_1 = 12, c_2 = 15).
+    double reinitialization_step = 0.5;
+    /// Relative residual of the mass-matrix solves (CG, Jacobi).
+    double tolerance = 1e-12;
+
+    void
+    add_parameters(ParameterHandler &prm);
+
+    /// Throws InputError naming the parameter in @p section.
+    void
+    check(const std::string &section) const;
+  };
+} // namespace MeltDEM::LevelSet
+
+#endif

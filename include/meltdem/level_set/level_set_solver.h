@@ -1,0 +1,128 @@
+#ifndef meltdem_level_set_level_set_solver_h
+#define meltdem_level_set_level_set_solver_h
+
+#include <meltdem/level_set/level_set_data.h>
+
+#include <deal.II/base/function.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/lac/la_parallel_vector.h>
+
+#include <array>
+#include <memory>
+
+namespace MeltDEM::LevelSet
+{
+  /// Integral quantities of the level set.
+  struct LevelSetStatistics
+  {
+    double time   = 0; ///< t [s]
+    double volume = 0; ///< int phi dx: area (2D) or volume of phase 1
+    double min    = 0; ///< smallest nodal phi
+    double max    = 0; ///< largest nodal phi
+  };
+
+  /**
+   * Conservative level set (Olsson and Kreiss, J. Comput. Phys. 210 (2005)
+   * 225; Olsson, Kreiss and Zahedi, JCP 225 (2007) 785) on a distributed
+   * p4est mesh, continuous Q_p elements, all operators matrix-free.
+   *
+   * phi = (1 - tanh(d / (2 eps))) / 2 for the signed distance d (negative in
+   * phase 1, where phi -> 1); the interface is phi = 1/2, its thickness eps
+   * is tied to the node spacing h_min/p (LevelSetData::interface_width).
+   *
+   * Advection d phi/dt + u . grad phi = 0 (u divergence free) by SSP-RK3
+   * (Shu-Osher) in time, each stage one mass-matrix solve (CG, Jacobi).
+   * Boundaries are natural (no inflow of the interface assumed).
+   *
+   * Reinitialisation restores the profile without moving the mass:
+   *   d phi/dtau + div(phi (1 - phi) n) = div(eps (grad phi . n) n)
+   * with n = grad phi/|grad phi| frozen at its start (the 2007 form,
+   * diffusion only along n), forward Euler in pseudo time. In conservative
+   * (divergence) form, int phi dx changes only through boundary fluxes.
+   *
+   * Normals and curvature: L2 projections of n = grad phi/|grad phi| (pointing
+   * into phase 1) and of kappa = -div n (1/R > 0 for a disk of phase 1).
+   */
+  template <int dim, int degree>
+  class LevelSetSolver
+  {
+  public:
+    LevelSetSolver(const parallel::distributed::Triangulation<dim> &mesh,
+                   const LevelSetData                              &data);
+    ~LevelSetSolver();
+
+    /// Degrees of freedom, hanging-node constraints, matrix-free data.
+    void
+    setup();
+
+    /// phi from the signed distance @p d (negative inside phase 1) at t0.
+    void
+    set_signed_distance(const Function<dim> &d, const double t0 = 0);
+
+    /// Interface thickness eps [m].
+    double
+    epsilon() const;
+
+    /**
+     * One step t -> t + dt of the advection by the velocity field
+     * @p velocity (dim components, evaluated at the stage times through
+     * set_time()), followed by LevelSetData::reinitialization_steps of
+     * reinitialisation.
+     */
+    void
+    advance(const double dt, Function<dim> &velocity);
+
+    /// @p steps pseudo-time steps of the reinitialisation.
+    void
+    reinitialize(const unsigned int steps);
+
+    /// dt = C h_min / (p max |u|) over the quadrature points at time t;
+    /// infinite for u = 0.
+    double
+    time_step(Function<dim> &velocity, const double courant) const;
+
+    double
+    time() const;
+
+    LevelSetStatistics
+    statistics() const;
+
+    /**
+     * L1 distance of the sharp phases, int |H(phi_h - 1/2) - H(-d)| dx, for
+     * the signed distance @p d of the exact interface (sampled at 6^dim
+     * points per cell).
+     */
+    double
+    shape_error(const Function<dim> &d) const;
+
+    /// Project the normal and the curvature (see the class documentation).
+    void
+    compute_normal_and_curvature();
+    /// Component @p c of the projected normal (after
+    /// compute_normal_and_curvature(); ghosted).
+    const LinearAlgebra::distributed::Vector<double> &
+    normal(const unsigned int c) const;
+    /// The projected curvature kappa [1/m] (ghosted).
+    const LinearAlgebra::distributed::Vector<double> &
+    curvature() const;
+
+    /// phi (ghosted).
+    const LinearAlgebra::distributed::Vector<double> &
+    solution() const;
+    const DoFHandler<dim> &
+    dof_handler() const;
+    const Mapping<dim> &
+    mapping() const;
+    /// Smallest cell size h_min (edge length).
+    double
+    cell_size() const;
+
+  private:
+    class Implementation;
+    std::unique_ptr<Implementation> impl;
+  };
+} // namespace MeltDEM::LevelSet
+
+#endif

@@ -1,0 +1,53 @@
+#include <meltdem/core/exceptions.h>
+#include <meltdem/level_set/level_set_data.h>
+
+#include <cmath>
+
+namespace MeltDEM::LevelSet
+{
+  void
+  LevelSetData::add_parameters(ParameterHandler &prm)
+  {
+    prm.add_parameter("degree",
+                      degree,
+                      "Degree p of the continuous Q_p level-set elements.",
+                      Patterns::Integer(1, 2));
+    prm.add_parameter(
+      "interface width",
+      interface_width,
+      "Thickness eps of the tanh profile in node spacings h_min/p (>= 1: "
+      "a thinner profile is not resolved by the mesh).");
+    prm.add_parameter("reinitialization steps",
+                      reinitialization_steps,
+                      "Pseudo-time steps of the conservative "
+                      "reinitialisation after every time step (0: none).");
+    prm.add_parameter("reinitialization step",
+                      reinitialization_step,
+                      "Pseudo-time step as a fraction of the explicit "
+                      "(forward Euler) limit of the normal diffusion, "
+                      "2 (h_min/p)^2 / (dim c_p eps); at most 0.9.");
+    prm.add_parameter("tolerance",
+                      tolerance,
+                      "Relative residual of the mass-matrix solves.");
+  }
+
+
+
+  void
+  LevelSetData::check(const std::string &section) const
+  {
+    check_input(interface_width >= 1 && std::isfinite(interface_width),
+                "parameter '" + section + "/interface width'",
+                to_string(interface_width) +
+                  " node spacings: thinner than the mesh resolves",
+                "a width >= 1 (in units of h_min/degree)");
+    check_input(reinitialization_step > 0 && reinitialization_step <= 0.9,
+                "parameter '" + section + "/reinitialization step'",
+                to_string(reinitialization_step),
+                "0 < factor <= 0.9 (explicit stability)");
+    check_input(tolerance > 0 && tolerance < 1,
+                "parameter '" + section + "/tolerance'",
+                to_string(tolerance),
+                "0 < tolerance < 1");
+  }
+} // namespace MeltDEM::LevelSet

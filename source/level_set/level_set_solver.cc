@@ -1,0 +1,601 @@
+#include <meltdem/core/exceptions.h>
+#include <meltdem/level_set/level_set_solver.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/table.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/diagonal_matrix.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/matrix_free/fe_evaluation.h>
+#include <deal.II/matrix_free/matrix_free.h>
+#include <deal.II/matrix_free/tools.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <cmath>
+#include <limits>
+
+namespace MeltDEM::LevelSet
+{
+  template <int dim, int degree>
+  class LevelSetSolver<dim, degree>::Implementation
+  {
+  public:
+    using Vector  = LinearAlgebra::distributed::Vector<double>;
+    using Eval    = FEEvaluation<dim, degree, degree + 1, 1, double>;
+    using VA      = VectorizedArray<double>;
+    using QVector = Table<2, Tensor<1, dim, VA>>;
+
+    Implementation(const parallel::distributed::Triangulation<dim> &mesh,
+                   const LevelSetData                              &data)
+      : mesh(mesh)
+      , data(data)
+      , mapping(degree)
+      , fe(degree)
+      , dof(mesh)
+    {
+    }
+
+    const parallel::distributed::Triangulation<dim> &mesh;
+    LevelSetData                                     data;
+    MappingQ<dim>                                    mapping;
+    FE_Q<dim>                                        fe;
+    DoFHandler<dim>                                  dof;
+    AffineConstraints<double>                        constraints;
+    MatrixFree<dim, double>                          mf;
+    Vector                                           phi, mass_inverse, kappa;
+    std::array<Vector, dim>                          normals;
+    double                                           h_min = 0, t = 0;
+
+    void
+    setup()
+    {
+      data.check("Level set");
+      check_input(degree == data.degree,
+                  "parameter 'Level set/degree'",
+                  std::to_string(data.degree),
+                  "the degree this solver is built for, " +
+                    std::to_string(degree));
+      dof.distribute_dofs(fe);
+      h_min = GridTools::minimal_cell_diameter(mesh) / std::sqrt(double(dim));
+      IndexSet relevant;
+      DoFTools::extract_locally_relevant_dofs(dof, relevant);
+      constraints.clear();
+      constraints.reinit(relevant);
+      DoFTools::make_hanging_node_constraints(dof, constraints);
+      constraints.close();
+      typename MatrixFree<dim, double>::AdditionalData ad;
+      ad.tasks_parallel_scheme = MatrixFree<dim, double>::AdditionalData::none;
+      ad.mapping_update_flags  = update_values | update_gradients |
+                                update_JxW_values | update_quadrature_points;
+      mf.reinit(mapping, dof, constraints, QGauss<1>(degree + 1), ad);
+      mf.initialize_dof_vector(phi);
+      mf.initialize_dof_vector(kappa);
+      for (auto &n : normals)
+        mf.initialize_dof_vector(n);
+      mf.initialize_dof_vector(mass_inverse);
+      const std::function<void(Eval &)> mass = [](Eval &p) {
+        p.evaluate(EvaluationFlags::values);
+        for (unsigned int q = 0; q < p.n_q_points; ++q)
+          p.submit_value(p.get_value(q), q);
+        p.integrate(EvaluationFlags::values);
+      };
+      MatrixFreeTools::compute_diagonal(mf, mass_inverse, mass);
+      for (auto &m : mass_inverse)
+        m = m > 0 ? 1. / m : 1.;
+    }
+
+    double
+    node_spacing() const
+    {
+      return h_min / degree;
+    }
+
+    double
+    epsilon() const
+    {
+      return data.interface_width * node_spacing();
+    }
+
+    // ------------------------------------------------------ mass matrix
+    void
+    mass_vmult(Vector &dst, const Vector &src) const
+    {
+      src.update_ghost_values();
+      dst = 0;
+      Eval p(mf);
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        {
+          p.reinit(cell);
+          p.gather_evaluate(src, EvaluationFlags::values);
+          for (unsigned int q = 0; q < p.n_q_points; ++q)
+            p.submit_value(p.get_value(q), q);
+          p.integrate_scatter(EvaluationFlags::values, dst);
+        }
+      dst.compress(VectorOperation::add);
+    }
+
+    /// x = M^{-1} rhs (CG, Jacobi), hanging nodes distributed.
+    void
+    solve_mass(Vector &x, const Vector &rhs) const
+    {
+      x.reinit(phi);
+      const double norm = rhs.l2_norm();
+      if (norm == 0)
+        return;
+      struct Mass
+      {
+        const Implementation *self;
+        void
+        vmult(Vector &dst, const Vector &src) const
+        {
+          self->mass_vmult(dst, src);
+        }
+      } mass{this};
+      DiagonalMatrix<Vector> jacobi(mass_inverse);
+      SolverControl          control(500, data.tolerance * norm, false, false);
+      SolverCG<Vector>       cg(control);
+      cg.solve(mass, x, rhs, jacobi);
+      constraints.distribute(x);
+    }
+
+    // ------------------------------------------------------ advection
+    /// The velocity at the quadrature points at time @p time.
+    void
+    evaluate_velocity(QVector &u, Function<dim> &f, const double time) const
+    {
+      f.set_time(time);
+      Eval p(mf);
+      u.reinit(mf.n_cell_batches(), p.n_q_points);
+      dealii::Vector<double> value(dim);
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        {
+          p.reinit(cell);
+          for (unsigned int q = 0; q < p.n_q_points; ++q)
+            {
+              const Point<dim, VA> x = p.quadrature_point(q);
+              for (unsigned int v = 0;
+                   v < mf.n_active_entries_per_cell_batch(cell);
+                   ++v)
+                {
+                  Point<dim> xv;
+                  for (int d = 0; d < dim; ++d)
+                    xv[d] = x[d][v];
+                  f.vector_value(xv, value);
+                  for (int d = 0; d < dim; ++d)
+                    u(cell, q)[d][v] = value[d];
+                }
+            }
+        }
+    }
+
+    /// dst = -int w u . grad(src) dx
+    void
+    advection_rhs(Vector &dst, const Vector &src, const QVector &u) const
+    {
+      src.update_ghost_values();
+      dst = 0;
+      Eval p(mf);
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        {
+          p.reinit(cell);
+          p.gather_evaluate(src, EvaluationFlags::gradients);
+          for (unsigned int q = 0; q < p.n_q_points; ++q)
+            p.submit_value(-(u(cell, q) * p.get_gradient(q)), q);
+          p.integrate_scatter(EvaluationFlags::values, dst);
+        }
+      dst.compress(VectorOperation::add);
+    }
+
+    void
+    advance(const double dt, Function<dim> &f)
+    {
+      check_input(dt > 0 && std::isfinite(dt),
+                  "level-set time step",
+                  to_string(dt),
+                  "a finite time step > 0");
+      QVector      u;
+      Vector       rhs, k;
+      const Vector phi0 = phi;
+      rhs.reinit(phi);
+      // out = in + dt M^{-1} (-int w u(time) . grad in)
+      const auto stage = [&](const Vector &in, const double time, Vector &out) {
+        evaluate_velocity(u, f, time);
+        advection_rhs(rhs, in, u);
+        solve_mass(k, rhs);
+        out = in;
+        out.add(dt, k);
+      };
+      // SSP-RK3 (Shu and Osher 1988): stage times t, t + dt, t + dt/2
+      Vector phi1(phi0), phi2(phi0);
+      stage(phi0, t, phi1);
+      stage(phi1, t + dt, phi2);
+      phi2.sadd(0.25, 0.75, phi0);
+      stage(phi2, t + 0.5 * dt, phi1);
+      phi = phi0;
+      phi.sadd(1. / 3., 2. / 3., phi1);
+      constraints.distribute(phi);
+      t += dt;
+      reinitialize(data.reinitialization_steps);
+      phi.update_ghost_values();
+    }
+
+    /// grad phi / |grad phi| at the quadrature points (0 where the level
+    /// set is flat).
+    void
+    evaluate_normal(QVector &n) const
+    {
+      phi.update_ghost_values();
+      Eval         p(mf);
+      const double tiny = 1e-10 / epsilon();
+      n.reinit(mf.n_cell_batches(), p.n_q_points);
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        {
+          p.reinit(cell);
+          p.gather_evaluate(phi, EvaluationFlags::gradients);
+          for (unsigned int q = 0; q < p.n_q_points; ++q)
+            {
+              const auto g = p.get_gradient(q);
+              n(cell, q)   = g / std::max(g.norm(), VA(tiny));
+            }
+        }
+    }
+
+    /**
+     * Forward-Euler limit of the diffusion eps Laplace with consistent
+     * mass: dtau < 2 / lambda_max(M^-1 K), lambda_max ~ dim c_p / s^2 for
+     * the node spacing s = h/p, c_1 = 12, c_2 = 15 (the 1D element
+     * eigenvalue bounds). Measured on the single vortex (2D, Q2): stable at
+     * 0.75 of this, unstable at 1.5.
+     */
+    static double
+    explicit_diffusion_limit(const double spacing, const double eps)
+    {
+      const double c = degree == 1 ? 12. : 15.;
+      return 2. * spacing * spacing / (dim * c * eps);
+    }
+
+    void
+    reinitialize(const unsigned int steps)
+    {
+      if (steps == 0)
+        return;
+      const double eps  = epsilon();
+      const double dtau = data.reinitialization_step *
+                          explicit_diffusion_limit(node_spacing(), eps);
+      QVector n;
+      evaluate_normal(n);
+      Vector rhs, k;
+      rhs.reinit(phi);
+      Eval p(mf);
+      for (unsigned int s = 0; s < steps; ++s)
+        {
+          phi.update_ghost_values();
+          rhs = 0;
+          for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+            {
+              p.reinit(cell);
+              p.gather_evaluate(phi,
+                                EvaluationFlags::values |
+                                  EvaluationFlags::gradients);
+              for (unsigned int q = 0; q < p.n_q_points; ++q)
+                {
+                  const VA   v  = p.get_value(q);
+                  const auto nq = n(cell, q);
+                  // int grad w . (phi (1 - phi) n - eps (grad phi . n) n)
+                  p.submit_gradient(
+                    (v * (1. - v) - eps * (p.get_gradient(q) * nq)) * nq,
+                    q);
+                }
+              p.integrate_scatter(EvaluationFlags::gradients, rhs);
+            }
+          rhs.compress(VectorOperation::add);
+          solve_mass(k, rhs);
+          phi.add(dtau, k);
+          constraints.distribute(phi);
+        }
+      phi.update_ghost_values();
+    }
+
+    double
+    time_step(Function<dim> &f, const double courant) const
+    {
+      QVector u;
+      evaluate_velocity(u, f, t);
+      double umax = 0;
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        for (unsigned int q = 0; q < u.size(1); ++q)
+          for (unsigned int v = 0; v < mf.n_active_entries_per_cell_batch(cell);
+               ++v)
+            {
+              double s = 0;
+              for (int d = 0; d < dim; ++d)
+                s += u(cell, q)[d][v] * u(cell, q)[d][v];
+              umax = std::max(umax, std::sqrt(s));
+            }
+      umax = Utilities::MPI::max(umax, mesh.get_communicator());
+      return umax > 0 ? courant * node_spacing() / umax :
+                        std::numeric_limits<double>::infinity();
+    }
+
+    LevelSetStatistics
+    statistics() const
+    {
+      phi.update_ghost_values();
+      Eval   p(mf);
+      double volume = 0;
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        {
+          p.reinit(cell);
+          p.gather_evaluate(phi, EvaluationFlags::values);
+          for (unsigned int q = 0; q < p.n_q_points; ++q)
+            for (unsigned int v = 0;
+                 v < mf.n_active_entries_per_cell_batch(cell);
+                 ++v)
+              volume += p.get_value(q)[v] * p.JxW(q)[v];
+        }
+      const MPI_Comm     comm = mesh.get_communicator();
+      LevelSetStatistics s;
+      s.time    = t;
+      s.volume  = Utilities::MPI::sum(volume, comm);
+      double lo = std::numeric_limits<double>::max(), hi = -lo;
+      for (const double x : phi)
+        {
+          lo = std::min(lo, x);
+          hi = std::max(hi, x);
+        }
+      s.min = Utilities::MPI::min(lo, comm);
+      s.max = Utilities::MPI::max(hi, comm);
+      return s;
+    }
+
+    double
+    shape_error(const Function<dim> &d) const
+    {
+      phi.update_ghost_values();
+      const QIterated<dim> quadrature(QMidpoint<1>(), 6);
+      FEValues<dim>        fe_values(mapping,
+                              fe,
+                              quadrature,
+                              update_values | update_quadrature_points |
+                                update_JxW_values);
+      std::vector<double>  values(quadrature.size());
+      double               error = 0;
+      for (const auto &cell : dof.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            fe_values.get_function_values(phi, values);
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              {
+                const bool inside_h = values[q] > 0.5;
+                const bool inside = d.value(fe_values.quadrature_point(q)) < 0;
+                if (inside_h != inside)
+                  error += fe_values.JxW(q);
+              }
+          }
+      return Utilities::MPI::sum(error, mesh.get_communicator());
+    }
+
+    void
+    compute_normal_and_curvature()
+    {
+      QVector n;
+      evaluate_normal(n);
+      Eval                    p(mf);
+      std::array<Vector, dim> rhs;
+      for (auto &r : rhs)
+        {
+          r.reinit(phi);
+          r = 0;
+        }
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        for (int c = 0; c < dim; ++c)
+          {
+            p.reinit(cell);
+            for (unsigned int q = 0; q < p.n_q_points; ++q)
+              p.submit_value(n(cell, q)[c], q);
+            p.integrate_scatter(EvaluationFlags::values, rhs[c]);
+          }
+      for (int c = 0; c < dim; ++c)
+        {
+          rhs[c].compress(VectorOperation::add);
+          solve_mass(normals[c], rhs[c]);
+          normals[c].update_ghost_values();
+        }
+      // kappa = -div n: int w kappa = int grad w . n (boundary terms dropped)
+      Vector k_rhs;
+      k_rhs.reinit(phi);
+      std::vector<Eval> pn(dim, Eval(mf));
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        {
+          p.reinit(cell);
+          for (int c = 0; c < dim; ++c)
+            {
+              pn[c].reinit(cell);
+              pn[c].gather_evaluate(normals[c], EvaluationFlags::values);
+            }
+          for (unsigned int q = 0; q < p.n_q_points; ++q)
+            {
+              Tensor<1, dim, VA> nq;
+              for (int c = 0; c < dim; ++c)
+                nq[c] = pn[c].get_value(q);
+              p.submit_gradient(nq, q);
+            }
+          p.integrate_scatter(EvaluationFlags::gradients, k_rhs);
+        }
+      k_rhs.compress(VectorOperation::add);
+      solve_mass(kappa, k_rhs);
+      kappa.update_ghost_values();
+    }
+  };
+
+
+
+  template <int dim, int degree>
+  LevelSetSolver<dim, degree>::LevelSetSolver(
+    const parallel::distributed::Triangulation<dim> &mesh,
+    const LevelSetData                              &data)
+    : impl(std::make_unique<Implementation>(mesh, data))
+  {
+  }
+
+  template <int dim, int degree>
+  LevelSetSolver<dim, degree>::~LevelSetSolver() = default;
+
+  template <int dim, int degree>
+  void
+  LevelSetSolver<dim, degree>::setup()
+  {
+    impl->setup();
+  }
+
+  namespace
+  {
+    /// phi = (1 - tanh(d / (2 eps))) / 2 of a signed distance.
+    template <int dim>
+    class ConservativeProfile : public Function<dim>
+    {
+    public:
+      ConservativeProfile(const Function<dim> &d, const double eps)
+        : d(d)
+        , eps(eps)
+      {
+      }
+      double
+      value(const Point<dim> &x, const unsigned int) const override
+      {
+        return 0.5 * (1. - std::tanh(d.value(x) / (2. * eps)));
+      }
+
+    private:
+      const Function<dim> &d;
+      const double         eps;
+    };
+  } // namespace
+
+  template <int dim, int degree>
+  void
+  LevelSetSolver<dim, degree>::set_signed_distance(const Function<dim> &d,
+                                                   const double         t0)
+  {
+    auto &s = *impl;
+    s.phi   = 0;
+    VectorTools::interpolate(s.mapping,
+                             s.dof,
+                             ConservativeProfile<dim>(d, s.epsilon()),
+                             s.phi);
+    s.constraints.distribute(s.phi);
+    s.phi.update_ghost_values();
+    s.t = t0;
+  }
+
+  template <int dim, int degree>
+  double
+  LevelSetSolver<dim, degree>::epsilon() const
+  {
+    return impl->epsilon();
+  }
+
+  template <int dim, int degree>
+  void
+  LevelSetSolver<dim, degree>::advance(const double dt, Function<dim> &velocity)
+  {
+    impl->advance(dt, velocity);
+  }
+
+  template <int dim, int degree>
+  void
+  LevelSetSolver<dim, degree>::reinitialize(const unsigned int steps)
+  {
+    impl->reinitialize(steps);
+  }
+
+  template <int dim, int degree>
+  double
+  LevelSetSolver<dim, degree>::time_step(Function<dim> &velocity,
+                                         const double   courant) const
+  {
+    return impl->time_step(velocity, courant);
+  }
+
+  template <int dim, int degree>
+  double
+  LevelSetSolver<dim, degree>::time() const
+  {
+    return impl->t;
+  }
+
+  template <int dim, int degree>
+  LevelSetStatistics
+  LevelSetSolver<dim, degree>::statistics() const
+  {
+    return impl->statistics();
+  }
+
+  template <int dim, int degree>
+  double
+  LevelSetSolver<dim, degree>::shape_error(const Function<dim> &d) const
+  {
+    return impl->shape_error(d);
+  }
+
+  template <int dim, int degree>
+  void
+  LevelSetSolver<dim, degree>::compute_normal_and_curvature()
+  {
+    impl->compute_normal_and_curvature();
+  }
+
+  template <int dim, int degree>
+  const LinearAlgebra::distributed::Vector<double> &
+  LevelSetSolver<dim, degree>::normal(const unsigned int c) const
+  {
+    AssertIndexRange(c, dim);
+    return impl->normals[c];
+  }
+
+  template <int dim, int degree>
+  const LinearAlgebra::distributed::Vector<double> &
+  LevelSetSolver<dim, degree>::curvature() const
+  {
+    return impl->kappa;
+  }
+
+  template <int dim, int degree>
+  const LinearAlgebra::distributed::Vector<double> &
+  LevelSetSolver<dim, degree>::solution() const
+  {
+    return impl->phi;
+  }
+
+  template <int dim, int degree>
+  const DoFHandler<dim> &
+  LevelSetSolver<dim, degree>::dof_handler() const
+  {
+    return impl->dof;
+  }
+
+  template <int dim, int degree>
+  const Mapping<dim> &
+  LevelSetSolver<dim, degree>::mapping() const
+  {
+    return impl->mapping;
+  }
+
+  template <int dim, int degree>
+  double
+  LevelSetSolver<dim, degree>::cell_size() const
+  {
+    return impl->h_min;
+  }
+
+  template class LevelSetSolver<2, 1>;
+  template class LevelSetSolver<2, 2>;
+  template class LevelSetSolver<3, 1>;
+  template class LevelSetSolver<3, 2>;
+} // namespace MeltDEM::LevelSet

@@ -1,0 +1,189 @@
+// Conservative level set: the reinitialisation keeps a resolved profile
+// and the mass, the curvature of a disk and a sphere, and the single vortex
+// (time reversed): mass conservation and convergence of the shape error.
+#include <meltdem/level_set/level_set_solver.h>
+
+#include <deal.II/base/function.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/grid/grid_generator.h>
+
+#include <cmath>
+
+#include <catch2/catch.hpp>
+
+using namespace dealii;
+using namespace MeltDEM::LevelSet;
+
+namespace
+{
+  /// Signed distance of a ball of radius R at c (negative inside).
+  template <int dim>
+  class Ball : public Function<dim>
+  {
+  public:
+    Ball(const Point<dim> &c, const double R)
+      : c(c)
+      , R(R)
+    {
+    }
+    double
+    value(const Point<dim> &x, const unsigned int) const override
+    {
+      return x.distance(c) - R;
+    }
+
+  private:
+    const Point<dim> c;
+    const double     R;
+  };
+
+  /// The single vortex (LeVeque 1996): stream function
+  /// sin^2(pi x) sin^2(pi y) cos(pi t / T) / pi, reversed at T/2.
+  class SingleVortex : public Function<2>
+  {
+  public:
+    explicit SingleVortex(const double T)
+      : Function<2>(2)
+      , T(T)
+    {
+    }
+    void
+    vector_value(const Point<2> &p, Vector<double> &u) const override
+    {
+      const double sx = std::sin(M_PI * p[0]), cx = std::cos(M_PI * p[0]);
+      const double sy = std::sin(M_PI * p[1]), cy = std::cos(M_PI * p[1]);
+      const double f = std::cos(M_PI * this->get_time() / T);
+      u[0]           = -2 * sx * sx * sy * cy * f;
+      u[1]           = 2 * sx * cx * sy * sy * f;
+    }
+
+  private:
+    const double T;
+  };
+
+  /// int kappa |grad phi| / int |grad phi|: the interface average of the
+  /// projected curvature.
+  template <int dim, int p>
+  double
+  mean_curvature(const LevelSetSolver<dim, p> &ls)
+  {
+    const QGauss<dim>           q(p + 2);
+    FEValues<dim>               fe_values(ls.mapping(),
+                            ls.dof_handler().get_fe(),
+                            q,
+                            update_values | update_gradients |
+                              update_JxW_values);
+    std::vector<double>         k(q.size());
+    std::vector<Tensor<1, dim>> g(q.size());
+    double                      num = 0, den = 0;
+    for (const auto &cell : ls.dof_handler().active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          fe_values.get_function_values(ls.curvature(), k);
+          fe_values.get_function_gradients(ls.solution(), g);
+          for (unsigned int i = 0; i < q.size(); ++i)
+            {
+              num += k[i] * g[i].norm() * fe_values.JxW(i);
+              den += g[i].norm() * fe_values.JxW(i);
+            }
+        }
+    return Utilities::MPI::sum(num, MPI_COMM_WORLD) /
+           Utilities::MPI::sum(den, MPI_COMM_WORLD);
+  }
+} // namespace
+
+TEST_CASE("Reinitialisation keeps a resolved disk: mass to round-off, shape "
+          "unchanged",
+          "[level_set]")
+{
+  parallel::distributed::Triangulation<2> mesh(MPI_COMM_WORLD);
+  GridGenerator::hyper_cube(mesh, 0, 1);
+  mesh.refine_global(4);
+  LevelSetSolver<2, 2> ls(mesh, LevelSetData());
+  ls.setup();
+  const Ball<2> disk(Point<2>(0.5, 0.75), 0.15);
+  ls.set_signed_distance(disk);
+  const double V0 = ls.statistics().volume;
+  ls.reinitialize(100);
+  const LevelSetStatistics s = ls.statistics();
+  INFO("volume change " << (s.volume - V0) / V0 << ", shape error "
+                        << ls.shape_error(disk) << ", phi in [" << s.min << ", "
+                        << s.max << "]");
+  // conservative form: only boundary fluxes (phi ~ 1e-9 there) change it
+  CHECK(std::abs(s.volume - V0) < 1e-12 * V0);
+  CHECK(ls.shape_error(disk) < 1e-3 * M_PI * 0.15 * 0.15); // measured 0
+  CHECK(s.min > -1e-6);
+  CHECK(s.max < 1 + 1e-6);
+}
+
+TEST_CASE("Curvature of a disk (1/R) and a sphere (2/R) from the level set",
+          "[level_set]")
+{
+  {
+    parallel::distributed::Triangulation<2> mesh(MPI_COMM_WORLD);
+    GridGenerator::hyper_cube(mesh, 0, 1);
+    mesh.refine_global(4);
+    LevelSetSolver<2, 2> ls(mesh, LevelSetData());
+    ls.setup();
+    ls.set_signed_distance(Ball<2>(Point<2>(0.5, 0.5), 0.25));
+    ls.compute_normal_and_curvature();
+    const double kappa = mean_curvature(ls);
+    INFO("2D: mean curvature " << kappa << " vs 4");
+    CHECK(std::abs(kappa - 4) < 1e-2 * 4); // measured 1e-3
+  }
+  {
+    parallel::distributed::Triangulation<3> mesh(MPI_COMM_WORLD);
+    GridGenerator::hyper_cube(mesh, 0, 1);
+    mesh.refine_global(4);
+    LevelSetSolver<3, 2> ls(mesh, LevelSetData());
+    ls.setup();
+    const double R = 0.25;
+    ls.set_signed_distance(Ball<3>(Point<3>(0.5, 0.5, 0.5), R));
+    ls.compute_normal_and_curvature();
+    // the tanh profile weights the shells R + d (variance pi^2 eps^2 / 3 of
+    // d) by their area: <kappa> = 2 R / (R^2 + pi^2 eps^2 / 3), not 2/R
+    const double eps      = ls.epsilon();
+    const double expected = 2 * R / (R * R + M_PI * M_PI * eps * eps / 3);
+    const double kappa    = mean_curvature(ls);
+    INFO("3D: mean curvature " << kappa << " vs " << expected
+                               << " (2/R = " << 2 / R << ")");
+    CHECK(std::abs(kappa - expected) < 1e-2 * expected); // measured 1e-4
+  }
+}
+
+TEST_CASE("Single vortex (T = 2, time reversed): mass conserved, shape error "
+          "converges",
+          "[level_set]")
+{
+  const double        T = 2;
+  const Ball<2>       disk(Point<2>(0.5, 0.75), 0.15);
+  std::vector<double> errors;
+  for (unsigned int refinement = 4; refinement <= 5; ++refinement)
+    {
+      parallel::distributed::Triangulation<2> mesh(MPI_COMM_WORLD);
+      GridGenerator::hyper_cube(mesh, 0, 1);
+      mesh.refine_global(refinement);
+      LevelSetSolver<2, 2> ls(mesh, LevelSetData());
+      ls.setup();
+      ls.set_signed_distance(disk);
+      const double V0 = ls.statistics().volume;
+      SingleVortex u(T);
+      // the fastest speed of the field is 1: a fixed step, Courant 0.2
+      const double       dt    = 0.2 * ls.cell_size() / 2;
+      const unsigned int steps = std::ceil(T / dt);
+      for (unsigned int s = 0; s < steps; ++s)
+        ls.advance(T / steps, u);
+      const double V = ls.statistics().volume;
+      errors.push_back(ls.shape_error(disk));
+      INFO("refinement " << refinement << ": volume change " << (V - V0) / V0
+                         << ", L1 shape error " << errors.back());
+      CHECK(std::abs(V - V0) < 1e-7 * V0); // measured 1e-8, 6e-10
+    }
+  const double order = std::log2(errors[0] / errors[1]);
+  INFO("L1 errors " << errors[0] << ", " << errors[1] << ": order " << order);
+  CHECK(order > 1.0);                           // measured 1.72
+  CHECK(errors[1] < 0.06 * M_PI * 0.15 * 0.15); // measured 4.6% of the area
+}
