@@ -4,6 +4,7 @@
 #include <meltdem/core/parameter_file.h>
 #include <meltdem/dem/dem_scene.h>
 #include <meltdem/flow/flow_scene.h>
+#include <meltdem/level_set/level_set_scene.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -23,10 +24,12 @@ namespace MeltDEM::Core
     prm.add_parameter("scene",
                       scene,
                       "Which components the scene builds: dem (particles, "
-                      "walls, contacts; no mesh) or flow (mesh and "
+                      "walls, contacts; no mesh), flow (mesh and "
                       "Navier-Stokes solver with fixed or prescribed "
-                      "obstacles; subsections 'Flow scene' and 'Flow').",
-                      Patterns::Selection("dem|flow"));
+                      "obstacles; subsections 'Flow scene' and 'Flow') or "
+                      "level set (mesh and level set advected by a "
+                      "prescribed velocity; 'Level set scene', 'Level set').",
+                      Patterns::Selection("dem|flow|level set"));
     prm.leave_subsection();
   }
 
@@ -64,9 +67,10 @@ namespace MeltDEM::Core
 
     struct AllParameters
     {
-      ProblemData         problem;
-      DEM::DEMSceneData   dem;
-      Flow::FlowSceneData flow;
+      ProblemData                 problem;
+      DEM::DEMSceneData           dem;
+      Flow::FlowSceneData         flow;
+      LevelSet::LevelSetSceneData level_set;
 
       void
       declare(ParameterHandler &prm, const ListSizes &sizes)
@@ -74,6 +78,7 @@ namespace MeltDEM::Core
         problem.add_parameters(prm);
         dem.add_parameters(prm, sizes.n_materials, sizes.n_walls);
         flow.add_parameters(prm);
+        level_set.add_parameters(prm);
       }
     };
 
@@ -100,10 +105,12 @@ namespace MeltDEM::Core
         resolve_input_path(parameters.dem.insertion.file, filename);
 
       // the parameters used, beside the results (rank 0)
-      const bool        flow = parameters.problem.scene == "flow";
-      const std::string directory =
-        flow ? parameters.flow.directory : parameters.dem.output.directory;
-      const auto save_parameters = [&]() {
+      const bool        flow      = parameters.problem.scene == "flow";
+      const bool        level_set = parameters.problem.scene == "level set";
+      const std::string directory = flow      ? parameters.flow.directory :
+                                    level_set ? parameters.level_set.directory :
+                                                parameters.dem.output.directory;
+      const auto        save_parameters = [&]() {
         if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
           return;
         create_directories(directory);
@@ -125,6 +132,19 @@ namespace MeltDEM::Core
                                     out,
                                     MPI_COMM_WORLD,
                                     save_parameters);
+        }
+      else if (level_set)
+        {
+          if (parameters.problem.dimension == 2)
+            LevelSet::run_level_set_scene<2>(parameters.level_set,
+                                             out,
+                                             MPI_COMM_WORLD,
+                                             save_parameters);
+          else
+            LevelSet::run_level_set_scene<3>(parameters.level_set,
+                                             out,
+                                             MPI_COMM_WORLD,
+                                             save_parameters);
         }
       else if (parameters.problem.dimension == 2)
         {

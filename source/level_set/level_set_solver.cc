@@ -25,10 +25,11 @@ namespace MeltDEM::LevelSet
   class LevelSetSolver<dim, degree>::Implementation
   {
   public:
-    using Vector  = LinearAlgebra::distributed::Vector<double>;
-    using Eval    = FEEvaluation<dim, degree, degree + 1, 1, double>;
-    using VA      = VectorizedArray<double>;
-    using QVector = Table<2, Tensor<1, dim, VA>>;
+    using Vector   = LinearAlgebra::distributed::Vector<double>;
+    using Eval     = FEEvaluation<dim, degree, degree + 1, 1, double>;
+    using FaceEval = FEFaceEvaluation<dim, degree, degree + 1, 1, double>;
+    using VA       = VectorizedArray<double>;
+    using QVector  = Table<2, Tensor<1, dim, VA>>;
 
     Implementation(const parallel::distributed::Triangulation<dim> &mesh,
                    const LevelSetData                              &data)
@@ -48,8 +49,10 @@ namespace MeltDEM::LevelSet
     AffineConstraints<double>                        constraints;
     MatrixFree<dim, double>                          mf;
     Vector                                           phi, mass_inverse, kappa;
-    std::array<Vector, dim>                          normals;
-    double                                           h_min = 0, t = 0;
+    /// The initial level set: the inflow value at the boundary.
+    Vector                  phi_inflow;
+    std::array<Vector, dim> normals;
+    double                  h_min = 0, t = 0;
 
     void
     setup()
@@ -72,8 +75,12 @@ namespace MeltDEM::LevelSet
       ad.tasks_parallel_scheme = MatrixFree<dim, double>::AdditionalData::none;
       ad.mapping_update_flags  = update_values | update_gradients |
                                 update_JxW_values | update_quadrature_points;
+      ad.mapping_update_flags_boundary_faces =
+        update_values | update_JxW_values | update_normal_vectors |
+        update_quadrature_points;
       mf.reinit(mapping, dof, constraints, QGauss<1>(degree + 1), ad);
       mf.initialize_dof_vector(phi);
+      mf.initialize_dof_vector(phi_inflow);
       mf.initialize_dof_vector(kappa);
       for (auto &n : normals)
         mf.initialize_dof_vector(n);
@@ -144,38 +151,81 @@ namespace MeltDEM::LevelSet
     }
 
     // ------------------------------------------------------ advection
-    /// The velocity at the quadrature points at time @p time.
+    /// The velocity at the cell quadrature points and its normal component
+    /// u . n at the boundary-face quadrature points.
+    struct QuadratureVelocity
+    {
+      QVector      cells;
+      Table<2, VA> boundary_normal;
+    };
+
+    /// @p f at the points of one batch (lanes beyond @p n_lanes unused).
+    static Tensor<1, dim, VA>
+    lane_values(Function<dim>          &f,
+                const Point<dim, VA>   &x,
+                const unsigned int      n_lanes,
+                dealii::Vector<double> &value)
+    {
+      Tensor<1, dim, VA> u;
+      for (unsigned int v = 0; v < n_lanes; ++v)
+        {
+          Point<dim> xv;
+          for (int d = 0; d < dim; ++d)
+            xv[d] = x[d][v];
+          f.vector_value(xv, value);
+          for (int d = 0; d < dim; ++d)
+            u[d][v] = value[d];
+        }
+      return u;
+    }
+
     void
-    evaluate_velocity(QVector &u, Function<dim> &f, const double time) const
+    evaluate_velocity(QuadratureVelocity &u,
+                      Function<dim>      &f,
+                      const double        time) const
     {
       f.set_time(time);
-      Eval p(mf);
-      u.reinit(mf.n_cell_batches(), p.n_q_points);
       dealii::Vector<double> value(dim);
+      Eval                   p(mf);
+      u.cells.reinit(mf.n_cell_batches(), p.n_q_points);
       for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
         {
           p.reinit(cell);
           for (unsigned int q = 0; q < p.n_q_points; ++q)
-            {
-              const Point<dim, VA> x = p.quadrature_point(q);
-              for (unsigned int v = 0;
-                   v < mf.n_active_entries_per_cell_batch(cell);
-                   ++v)
-                {
-                  Point<dim> xv;
-                  for (int d = 0; d < dim; ++d)
-                    xv[d] = x[d][v];
-                  f.vector_value(xv, value);
-                  for (int d = 0; d < dim; ++d)
-                    u(cell, q)[d][v] = value[d];
-                }
-            }
+            u.cells(cell, q) =
+              lane_values(f,
+                          p.quadrature_point(q),
+                          mf.n_active_entries_per_cell_batch(cell),
+                          value);
+        }
+      FaceEval           pf(mf, true);
+      const unsigned int first = mf.n_inner_face_batches();
+      u.boundary_normal.reinit(mf.n_boundary_face_batches(), pf.n_q_points);
+      for (unsigned int b = 0; b < mf.n_boundary_face_batches(); ++b)
+        {
+          pf.reinit(first + b);
+          for (unsigned int q = 0; q < pf.n_q_points; ++q)
+            u.boundary_normal(b, q) =
+              lane_values(f,
+                          pf.quadrature_point(q),
+                          mf.n_active_entries_per_face_batch(first + b),
+                          value) *
+              pf.get_normal_vector(q);
         }
     }
 
-    /// dst = -int w u . grad(src) dx
+    /**
+     * dst = -int w u . grad(src) dx + int_{u.n < 0} w (u . n)(src - phi_in) ds:
+     * the advective form with the inflow value imposed weakly (upwind), the
+     * inflow value phi_in being the initial level set at the boundary. Without
+     * the boundary term, continuous elements leave an inflow boundary
+     * undetermined and noise enters there (measured: 15% area oscillation in
+     * a rigid rotation whose field crosses the box boundary).
+     */
     void
-    advection_rhs(Vector &dst, const Vector &src, const QVector &u) const
+    advection_rhs(Vector                   &dst,
+                  const Vector             &src,
+                  const QuadratureVelocity &u) const
     {
       src.update_ghost_values();
       dst = 0;
@@ -185,8 +235,28 @@ namespace MeltDEM::LevelSet
           p.reinit(cell);
           p.gather_evaluate(src, EvaluationFlags::gradients);
           for (unsigned int q = 0; q < p.n_q_points; ++q)
-            p.submit_value(-(u(cell, q) * p.get_gradient(q)), q);
+            p.submit_value(-(u.cells(cell, q) * p.get_gradient(q)), q);
           p.integrate_scatter(EvaluationFlags::values, dst);
+        }
+      FaceEval           pf(mf, true), pin(mf, true);
+      const unsigned int first = mf.n_inner_face_batches();
+      for (unsigned int b = 0; b < mf.n_boundary_face_batches(); ++b)
+        {
+          pf.reinit(first + b);
+          pin.reinit(first + b);
+          pf.gather_evaluate(src, EvaluationFlags::values);
+          pin.gather_evaluate(phi_inflow, EvaluationFlags::values);
+          for (unsigned int q = 0; q < pf.n_q_points; ++q)
+            {
+              const VA un = u.boundary_normal(b, q);
+              const VA inflow =
+                compare_and_apply_mask<SIMDComparison::less_than>(un,
+                                                                  VA(0.),
+                                                                  un,
+                                                                  VA(0.));
+              pf.submit_value(inflow * (pf.get_value(q) - pin.get_value(q)), q);
+            }
+          pf.integrate_scatter(EvaluationFlags::values, dst);
         }
       dst.compress(VectorOperation::add);
     }
@@ -198,9 +268,9 @@ namespace MeltDEM::LevelSet
                   "level-set time step",
                   to_string(dt),
                   "a finite time step > 0");
-      QVector      u;
-      Vector       rhs, k;
-      const Vector phi0 = phi;
+      QuadratureVelocity u;
+      Vector             rhs, k;
+      const Vector       phi0 = phi;
       rhs.reinit(phi);
       // out = in + dt M^{-1} (-int w u(time) . grad in)
       const auto stage = [&](const Vector &in, const double time, Vector &out) {
@@ -304,17 +374,17 @@ namespace MeltDEM::LevelSet
     double
     time_step(Function<dim> &f, const double courant) const
     {
-      QVector u;
+      QuadratureVelocity u;
       evaluate_velocity(u, f, t);
       double umax = 0;
       for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
-        for (unsigned int q = 0; q < u.size(1); ++q)
+        for (unsigned int q = 0; q < u.cells.size(1); ++q)
           for (unsigned int v = 0; v < mf.n_active_entries_per_cell_batch(cell);
                ++v)
             {
               double s = 0;
               for (int d = 0; d < dim; ++d)
-                s += u(cell, q)[d][v] * u(cell, q)[d][v];
+                s += u.cells(cell, q)[d][v] * u.cells(cell, q)[d][v];
               umax = std::max(umax, std::sqrt(s));
             }
       umax = Utilities::MPI::max(umax, mesh.get_communicator());
@@ -491,6 +561,8 @@ namespace MeltDEM::LevelSet
                              s.phi);
     s.constraints.distribute(s.phi);
     s.phi.update_ghost_values();
+    s.phi_inflow = s.phi;
+    s.phi_inflow.update_ghost_values();
     s.t = t0;
   }
 
