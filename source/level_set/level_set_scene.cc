@@ -266,7 +266,15 @@ namespace MeltDEM::LevelSet
                     "whole numbers >= 1");
         cells[d] = static_cast<unsigned int>(n[d]);
       }
-    const Point<dim> centre(parse_vector<dim>(data.centre, S + "Shape/centre"));
+    // points: a 2D scene ignores the third coordinate of the 3D defaults
+    const auto parse_point = [&](const std::string &text,
+                                 const std::string &name) {
+      std::string in = text;
+      if (const auto parts = split_list(text); dim == 2 && parts.size() == 3)
+        in = parts[0] + ", " + parts[1];
+      return Point<dim>(parse_vector<dim>(in, S + name));
+    };
+    const Point<dim> centre = parse_point(data.centre, "Shape/centre");
     positive(data.radius, "Shape/radius");
     check_input(data.shape == "disk" || dim == 2,
                 "parameter '" + S + "Shape/shape'",
@@ -288,8 +296,8 @@ namespace MeltDEM::LevelSet
                 "rotation or uniform in 3D");
     if (data.velocity == "single vortex")
       positive(data.period, "Velocity/period");
-    const Point<dim> rotation_centre(
-      parse_vector<dim>(data.rotation_centre, S + "Velocity/rotation centre"));
+    const Point<dim> rotation_centre =
+      parse_point(data.rotation_centre, "Velocity/rotation centre");
     const Tensor<1, dim> uniform =
       parse_vector<dim>(data.uniform_velocity, S + "Velocity/uniform velocity");
     positive(data.end_time, "Time/end time");
