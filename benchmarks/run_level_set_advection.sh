@@ -17,7 +17,7 @@ for case in single_vortex zalesak; do
   for reinit in 0 1; do
     for ref in $refinements; do
       sed -e "s/set refinements  = .*/set refinements  = $ref/" \
-          -e "s/set reinitialization steps = .*/set reinitialization steps = $reinit/" \
+          -e "s/set reinitialization steps .*/set reinitialization steps = $reinit/" \
           -e "s|set directory    = .*|set directory    = $work/run|" \
           -e "s/set vtu interval = .*/set vtu interval = 0/" \
           "$here/../parameter_files/level_set_$case.prm" > "$work/run.prm"

@@ -53,6 +53,7 @@ namespace MeltDEM::LevelSet
     Vector                  phi_inflow;
     std::array<Vector, dim> normals;
     double                  h_min = 0, t = 0;
+    unsigned long           n_steps = 0; ///< time steps taken
 
     void
     setup()
@@ -290,7 +291,8 @@ namespace MeltDEM::LevelSet
       phi.sadd(1. / 3., 2. / 3., phi1);
       constraints.distribute(phi);
       t += dt;
-      reinitialize(data.reinitialization_steps);
+      if (++n_steps % data.reinitialization_interval == 0)
+        reinitialize(data.reinitialization_steps);
       phi.update_ghost_values();
     }
 

@@ -19,6 +19,8 @@ namespace MeltDEM::LevelSet
     double interface_width = 1.0;
     /// Reinitialisation: pseudo-time steps after every time step (0: none).
     unsigned int reinitialization_steps = 2;
+    /// Reinitialise after every this many time steps (>= 1).
+    unsigned int reinitialization_interval = 1;
     /// Pseudo-time step as a fraction of the forward-Euler limit of the
     /// normal diffusion, 2 (h_min/p)^2 / (dim c_p eps) (c_1 = 12, c_2 = 15).
     double reinitialization_step = 0.5;

@@ -69,7 +69,7 @@ namespace MeltDEM::LevelSet
      * One step t -> t + dt of the advection by the velocity field
      * @p velocity (dim components, evaluated at the stage times through
      * set_time()), followed by LevelSetData::reinitialization_steps of
-     * reinitialisation.
+     * reinitialisation after every reinitialization_interval-th step.
      */
     void
     advance(const double dt, Function<dim> &velocity);
