@@ -10,6 +10,7 @@
 #include <deal.II/base/function.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
 #include <deal.II/numerics/data_out.h>
 
 #include <algorithm>
@@ -33,6 +34,19 @@ namespace MeltDEM::LevelSet
                         refinements,
                         "Global refinements of the coarse mesh.",
                         Patterns::Integer(0, 12));
+      prm.add_parameter(
+        "interface refinements",
+        interface_refinements,
+        "Extra refinement levels where the interface profile "
+        "is (nodal phi in (1e-4, 1 - 1e-4)); the interface width "
+        "follows the finest cells.",
+        Patterns::Integer(0, 8));
+      prm.add_parameter("refinement interval",
+                        refinement_interval,
+                        "With interface refinements: adapt the mesh every "
+                        "this many steps (refine ahead, coarsen behind, phi "
+                        "interpolated).",
+                        Patterns::Integer(1));
       prm.leave_subsection();
 
       prm.enter_subsection("Shape");
@@ -327,6 +341,25 @@ namespace MeltDEM::LevelSet
     parallel::distributed::Triangulation<dim> mesh(comm);
     GridGenerator::subdivided_hyper_rectangle(mesh, cells, lower, upper);
     mesh.refine_global(data.refinements);
+    // initial refinement around the shape: the band |d| < cell diameter +
+    // 10 eps (phi = 1e-4 at 9.2 eps) of the finest level, eps = width h_fine /
+    // p
+    {
+      const double h_fine = GridTools::minimal_cell_diameter(mesh) /
+                            std::sqrt(double(dim)) /
+                            std::pow(2., data.interface_refinements);
+      const double eps =
+        data.level_set.interface_width * h_fine / data.level_set.degree;
+      for (unsigned int level = 0; level < data.interface_refinements; ++level)
+        {
+          for (const auto &cell : mesh.active_cell_iterators())
+            if (cell->is_locally_owned() &&
+                std::abs(shape->value(cell->center())) <
+                  cell->diameter() + 10 * eps)
+              cell->set_refine_flag();
+          mesh.execute_coarsening_and_refinement();
+        }
+    }
     // the degree is a template argument: 1 and 2 are built
     const auto run = [&](auto &solver) {
       solver.setup();
@@ -412,8 +445,8 @@ namespace MeltDEM::LevelSet
       SectionTimer     timer;
       ProgressReporter progress(log, 0, data.end_time, data.progress_interval);
       const auto       start = std::chrono::steady_clock::now();
-      unsigned long    step  = 0;
-      double           t     = 0;
+      unsigned long    step = 0, mesh_changes = 0;
+      double           t = 0;
       while (t < data.end_time * (1 - 1e-12))
         {
           double dt = data.time_step;
@@ -430,6 +463,22 @@ namespace MeltDEM::LevelSet
             SectionTimer::Scope scope(&timer, "advection + reinitialisation");
             solver.advance(dt, *velocity);
           }
+          if (data.interface_refinements > 0 &&
+              (step + 1) % data.refinement_interval == 0)
+            {
+              SectionTimer::Scope scope(&timer, "mesh adaptation");
+              for (unsigned int pass = 0;
+                   pass < data.interface_refinements &&
+                   solver.flag_interface_cells(data.refinements,
+                                               data.interface_refinements);
+                   ++pass)
+                {
+                  solver.prepare_mesh_change();
+                  mesh.execute_coarsening_and_refinement();
+                  solver.finish_mesh_change();
+                  ++mesh_changes;
+                }
+            }
           t = solver.time();
           ++step;
           {
@@ -452,6 +501,9 @@ namespace MeltDEM::LevelSet
           write_frame();
         }
       progress.finish(step, t);
+      if (mesh_changes > 0)
+        log << mesh_changes << " mesh changes following the interface, "
+            << mesh.n_global_active_cells() << " cells at the end\n";
 
       // the reversed vortex after a period and whole rotations return to
       // the initial shape: the shape error against it

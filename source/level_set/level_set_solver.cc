@@ -3,6 +3,7 @@
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/table.h>
+#include <deal.II/distributed/solution_transfer.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
@@ -16,6 +17,7 @@
 #include <deal.II/matrix_free/tools.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -54,6 +56,81 @@ namespace MeltDEM::LevelSet
     std::array<Vector, dim> normals;
     double                  h_min = 0, t = 0;
     unsigned long           n_steps = 0; ///< time steps taken
+
+    /// phi and the inflow values kept over a mesh change (all relevant
+    /// DoFs ghosted), one transfer each.
+    using Transfer = parallel::distributed::SolutionTransfer<dim, Vector>;
+    std::array<Vector, 2>                    kept;
+    std::array<std::unique_ptr<Transfer>, 2> transfers;
+    double                                   fixed_epsilon = 0;
+
+    void
+    prepare_mesh_change()
+    {
+      IndexSet relevant;
+      DoFTools::extract_locally_relevant_dofs(dof, relevant);
+      const Vector *fields[2] = {&phi, &phi_inflow};
+      for (unsigned int i = 0; i < 2; ++i)
+        {
+          kept[i].reinit(dof.locally_owned_dofs(),
+                         relevant,
+                         mesh.get_communicator());
+          kept[i].copy_locally_owned_data_from(*fields[i]);
+          kept[i].update_ghost_values();
+          transfers[i] = std::make_unique<Transfer>(dof);
+          transfers[i]->prepare_for_coarsening_and_refinement(kept[i]);
+        }
+    }
+
+    void
+    finish_mesh_change()
+    {
+      AssertThrow(transfers[0],
+                  ExcMessage("finish_mesh_change() without "
+                             "prepare_mesh_change()"));
+      const double eps = epsilon();
+      setup();
+      fixed_epsilon = eps;
+      IndexSet relevant;
+      DoFTools::extract_locally_relevant_dofs(dof, relevant);
+      Vector *fields[2] = {&phi, &phi_inflow};
+      for (unsigned int i = 0; i < 2; ++i)
+        {
+          Vector out(dof.locally_owned_dofs(),
+                     relevant,
+                     mesh.get_communicator());
+          transfers[i]->interpolate(out);
+          fields[i]->copy_locally_owned_data_from(out);
+          constraints.distribute(*fields[i]);
+          fields[i]->update_ghost_values();
+          transfers[i].reset();
+          kept[i].reinit(0);
+        }
+    }
+
+    bool
+    flag_interface_cells(const unsigned int base,
+                         const unsigned int extra) const
+    {
+      phi.update_ghost_values();
+      dealii::Vector<double> local(fe.n_dofs_per_cell());
+      bool                   changes = false;
+      for (const auto &cell : dof.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            cell->get_dof_values(phi, local);
+            const auto [lo, hi] =
+              std::minmax_element(local.begin(), local.end());
+            const bool         near   = *hi > 1e-4 && *lo < 1 - 1e-4;
+            const unsigned int target = base + (near ? extra : 0);
+            if (cell->level() < int(target))
+              cell->set_refine_flag();
+            else if (cell->level() > int(target))
+              cell->set_coarsen_flag();
+            changes |= cell->level() != int(target);
+          }
+      return Utilities::MPI::logical_or(changes, mesh.get_communicator());
+    }
 
     void
     setup()
@@ -106,7 +183,8 @@ namespace MeltDEM::LevelSet
     double
     epsilon() const
     {
-      return data.interface_width * node_spacing();
+      return fixed_epsilon > 0 ? fixed_epsilon :
+                                 data.interface_width * node_spacing();
     }
 
     // ------------------------------------------------------ mass matrix
@@ -566,6 +644,29 @@ namespace MeltDEM::LevelSet
     s.phi_inflow = s.phi;
     s.phi_inflow.update_ghost_values();
     s.t = t0;
+  }
+
+  template <int dim, int degree>
+  void
+  LevelSetSolver<dim, degree>::prepare_mesh_change()
+  {
+    impl->prepare_mesh_change();
+  }
+
+  template <int dim, int degree>
+  void
+  LevelSetSolver<dim, degree>::finish_mesh_change()
+  {
+    impl->finish_mesh_change();
+  }
+
+  template <int dim, int degree>
+  bool
+  LevelSetSolver<dim, degree>::flag_interface_cells(
+    const unsigned int base,
+    const unsigned int extra) const
+  {
+    return impl->flag_interface_cells(base, extra);
   }
 
   template <int dim, int degree>

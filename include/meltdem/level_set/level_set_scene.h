@@ -29,6 +29,10 @@ namespace MeltDEM::LevelSet
     std::string  upper        = "1, 1, 1";
     std::string  subdivisions = "1, 1, 1";
     unsigned int refinements  = 5;
+    /// Extra levels where the interface profile is (0: a uniform mesh).
+    unsigned int interface_refinements = 0;
+    /// Adapt the mesh to the interface every this many steps.
+    unsigned int refinement_interval = 5;
 
     std::string shape      = "disk";
     std::string centre     = "0.5, 0.75, 0.5";

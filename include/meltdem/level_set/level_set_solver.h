@@ -97,6 +97,32 @@ namespace MeltDEM::LevelSet
     double
     shape_error(const Function<dim> &d) const;
 
+    /**
+     * Adaptive meshes: after flagging cells, prepare_mesh_change(), then
+     * Triangulation::execute_coarsening_and_refinement(), then
+     * finish_mesh_change(): phi and the inflow values carry over
+     * (interpolation), DoFs, constraints and matrix-free data are rebuilt.
+     * The interface width stays the one of setup() (eps is tied to the
+     * finest cells, where the interface is kept).
+     */
+    void
+    prepare_mesh_change();
+    void
+    finish_mesh_change();
+
+    /**
+     * Flag for the target level @p base + @p extra the cells that the
+     * interface profile crosses (some nodal phi in (1e-4, 1 - 1e-4): only
+     * where phi is constant to 1e-4 may cells coarsen, since interpolation
+     * to the parent does not conserve int phi; measured on Zalesak's disk
+     * with (0.01, 0.99): 3.4% area change, with 1e-4: 3.7e-4), for @p base
+     * the others; one level per call (call it @p extra times to reach the
+     * target). Returns whether any cell was flagged (all ranks).
+     */
+    bool
+    flag_interface_cells(const unsigned int base,
+                         const unsigned int extra) const;
+
     /// Project the normal and the curvature (see the class documentation).
     void
     compute_normal_and_curvature();
