@@ -447,3 +447,74 @@ TEST_CASE("BDF2 Navier-Stokes: the Taylor-Green vortex converges at order 2 "
   CHECK(errors.back() < 1e-3 * norm);
   CHECK(std::abs(energy - 0.25 * rho * F * F) < 1e-3 * 0.25 * rho * F * F);
 }
+
+TEST_CASE("Brinkman sphere in a spherical container (3D, 2744 cells): drag "
+          "and torque against the exact values",
+          "[flow][brinkman]")
+{
+  // sphere a = 0.25 at the centre of a container b = 1, mu = 1; the same
+  // mesh as parameter_files/flow_sphere_fixed.prm at (2 + 1) refinements.
+  // Errors at this resolution (benchmarks/run_sphere_drag.sh: they fall
+  // with h, +1.3% drag at 9408 cells): drag +2.8%, torque +4.1%.
+  const double a = 0.25, b = 1, l = a / b;
+  const auto   make_mesh = [&](parallel::distributed::Triangulation<3> &mesh) {
+    GridGenerator::hyper_ball(mesh, Point<3>(), b);
+    mesh.refine_global(2);
+    for (const auto &cell : mesh.active_cell_iterators())
+      if (cell->is_locally_owned() &&
+          std::abs(cell->center().norm() - a) < cell->diameter())
+        cell->set_refine_flag();
+    mesh.execute_coarsening_and_refinement();
+  };
+  StokesData data;
+  data.viscosity      = 1;
+  data.penalty        = 1e-7;
+  data.max_iterations = 3000;
+  ObstacleState<3> sphere;
+  sphere.centre = Point<3>();
+  sphere.radius = a;
+  {
+    // the wall moves at U = 1: F = 6 pi mu a U K (Cunningham, Williams)
+    const double K =
+      (1 - std::pow(l, 5)) / (1 - 2.25 * l + 2.5 * std::pow(l, 3) -
+                              2.25 * std::pow(l, 5) + std::pow(l, 6));
+    const double                            exact = 6 * M_PI * a * K;
+    parallel::distributed::Triangulation<3> mesh(
+      MPI_COMM_WORLD,
+      Triangulation<3>::limit_level_difference_at_vertices,
+      parallel::distributed::Triangulation<3>::construct_multigrid_hierarchy);
+    make_mesh(mesh);
+    REQUIRE(mesh.n_global_active_cells() == 2744);
+    StokesSolver<3, 2> solver(mesh, data);
+    solver.set_dirichlet(0,
+                         std::make_shared<Functions::ConstantFunction<3>>(
+                           std::vector<double>{1, 0, 0}));
+    solver.setup();
+    solver.set_obstacles({sphere});
+    solver.solve();
+    const Tensor<1, 3> F = solver.obstacle_loads()[0].force;
+    INFO("drag " << F << " vs " << exact);
+    CHECK(std::abs(F[0] - exact) < 0.035 * exact);
+    CHECK(std::abs(F[1]) + std::abs(F[2]) < 1e-6 * exact);
+  }
+  {
+    // the sphere spins at omega = 1 in fluid at rest:
+    // T = -8 pi mu a^3 omega / (1 - (a/b)^3)
+    const double exact = -8 * M_PI * std::pow(a, 3) / (1 - std::pow(l, 3));
+    parallel::distributed::Triangulation<3> mesh(
+      MPI_COMM_WORLD,
+      Triangulation<3>::limit_level_difference_at_vertices,
+      parallel::distributed::Triangulation<3>::construct_multigrid_hierarchy);
+    make_mesh(mesh);
+    StokesSolver<3, 2> solver(mesh, data);
+    solver.set_dirichlet(0, std::make_shared<Functions::ZeroFunction<3>>(3));
+    solver.setup();
+    sphere.angular_velocity[2] = 1;
+    solver.set_obstacles({sphere});
+    solver.solve();
+    const auto load = solver.obstacle_loads()[0];
+    INFO("torque " << load.torque << " vs " << exact);
+    CHECK(std::abs(load.torque[2] - exact) < 0.05 * std::abs(exact));
+    CHECK(load.force.norm() < 1e-6 * std::abs(exact) / a);
+  }
+}
