@@ -392,6 +392,10 @@ namespace MeltDEM::LevelSet
           << data.level_set.reinitialization_steps
           << " reinitialisation steps per step\n";
 
+      // phase 1: int phi dx; phase 2: the rest of the box
+      double box_volume = 1;
+      for (int d = 0; d < dim; ++d)
+        box_volume *= upper[d] - lower[d];
       IO::CSVWriter statistics;
       if (root)
         statistics.open(data.directory + "/statistics.csv",
@@ -399,6 +403,7 @@ namespace MeltDEM::LevelSet
                          "step",
                          "dt",
                          "volume",
+                         "volume_phase_2",
                          "relative_volume_change",
                          "min_phi",
                          "max_phi"});
@@ -416,6 +421,7 @@ namespace MeltDEM::LevelSet
                               double(step),
                               dt,
                               s.volume,
+                              box_volume - s.volume,
                               (s.volume - s0.volume) / s0.volume,
                               s.min,
                               s.max});
