@@ -187,3 +187,70 @@ TEST_CASE("Single vortex (T = 2, time reversed): mass conserved, shape error "
   CHECK(order > 1.0);                           // measured 1.72
   CHECK(errors[1] < 0.06 * M_PI * 0.15 * 0.15); // measured 4.6% of the area
 }
+
+#include <meltdem/flow/stokes_solver.h>
+
+#include <deal.II/numerics/fe_field_function.h>
+
+TEST_CASE("One-way coupling: the flow solver's velocity advects the level set "
+          "(solid-body rotation in a disk, a quarter turn)",
+          "[level_set]")
+{
+  // Stokes flow in the unit disk with the wall turning at omega: the rigid
+  // rotation u = omega (-y, x) is the exact solution, and Q2 holds it. The
+  // level set reads it through FEFieldFunction on the same mesh; a disk
+  // R = 0.2 at (0.5, 0) must arrive at (0, 0.5) after a quarter turn.
+  const double                            omega = 2 * M_PI;
+  parallel::distributed::Triangulation<2> mesh(
+    MPI_COMM_WORLD,
+    Triangulation<2>::limit_level_difference_at_vertices,
+    parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
+  GridGenerator::hyper_ball(mesh, Point<2>(), 1.);
+  mesh.refine_global(3);
+
+  MeltDEM::Flow::StokesData flow_data;
+  flow_data.viscosity = 1;
+  MeltDEM::Flow::StokesSolver<2, 2> flow(mesh, flow_data);
+  class Wall : public Function<2>
+  {
+  public:
+    explicit Wall(const double omega)
+      : Function<2>(2)
+      , omega(omega)
+    {
+    }
+    double
+    value(const Point<2> &x, const unsigned int c) const override
+    {
+      return c == 0 ? -omega * x[1] : omega * x[0];
+    }
+
+  private:
+    const double omega;
+  };
+  flow.set_dirichlet(0, std::make_shared<Wall>(omega));
+  flow.setup();
+  flow.solve();
+
+  Functions::FEFieldFunction<2, LinearAlgebra::distributed::Vector<double>>
+    velocity(flow.velocity_dof_handler(),
+             flow.solution().block(0),
+             flow.mapping());
+
+  LevelSetSolver<2, 2> ls(mesh, LevelSetData());
+  ls.setup();
+  ls.set_signed_distance(Ball<2>(Point<2>(0.5, 0), 0.2));
+  const double V0    = ls.statistics().volume;
+  const double T     = 0.25; // a quarter of the period 2 pi / omega = 1
+  const double dt    = ls.time_step(velocity, 0.2);
+  const auto   steps = static_cast<unsigned int>(std::ceil(T / dt));
+  for (unsigned int s = 0; s < steps; ++s)
+    ls.advance(T / steps, velocity);
+  const double error = ls.shape_error(Ball<2>(Point<2>(0, 0.5), 0.2));
+  const double area  = M_PI * 0.2 * 0.2;
+  INFO("volume change " << (ls.statistics().volume - V0) / V0 << ", L1 error "
+                        << error / area << " of the area");
+  // measured 1.4e-7 and 0.3% (1 and 2 ranks; hyper_ball refined 3 times)
+  CHECK(std::abs(ls.statistics().volume - V0) < 1e-6 * V0);
+  CHECK(error < 0.02 * area);
+}
