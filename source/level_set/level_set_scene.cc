@@ -396,6 +396,12 @@ namespace MeltDEM::LevelSet
       double box_volume = 1;
       for (int d = 0; d < dim; ++d)
         box_volume *= upper[d] - lower[d];
+      if (data.radius < 1.5 * solver.cell_size())
+        log << "  note: the shape's radius " << data.radius
+            << " m spans fewer than three cells: the profile is about as wide "
+               "as the shape (phi stays well below 1 inside) and the shape "
+               "error is large; raise 'Level set scene/Geometry/refinements' "
+               "or 'interface refinements' to resolve it\n";
       IO::CSVWriter statistics;
       if (root)
         statistics.open(data.directory + "/statistics.csv",
