@@ -41,9 +41,11 @@ namespace MeltDEM::Flow
 
     /**
      * Coefficients at the quadrature points of every cell batch of a
-     * MatrixFree object: viscosity mu and reaction sigma = rho chi / eta,
-     * and (active level only) the penalty source rho chi u_s / eta. The
-     * obstacles are looked up once per cell.
+     * MatrixFree object: density rho and viscosity mu (MaterialFunction),
+     * reaction sigma = rho (chi / eta + r) (r: the time-derivative or
+     * relaxation rate per unit density, 1/s) and (active level only) the
+     * penalty source rho chi u_s / eta. The obstacles are looked up once
+     * per cell.
      */
     /// Quadrature point @p q of lane @p v of an FEEvaluation.
     template <int dim, typename FEEval>
@@ -78,7 +80,7 @@ namespace MeltDEM::Flow
     template <int dim, typename Number>
     struct CellCoefficients
     {
-      Table<2, VectorizedArray<Number>>                 mu, sigma;
+      Table<2, VectorizedArray<Number>>                 rho, mu, sigma;
       Table<2, Tensor<1, dim, VectorizedArray<Number>>> source;
 
       template <int degree>
@@ -86,12 +88,14 @@ namespace MeltDEM::Flow
       fill(const MatrixFree<dim, Number> &mf,
            const unsigned int             dof_index,
            const StokesData              &data,
+           const MaterialFunction<dim>   &material,
            const ObstacleSet<dim>        &obstacles,
            const bool                     with_source,
            const double                   reaction)
       {
         FEEvaluation<dim, degree, degree + 1, dim, Number> phi(mf, dof_index);
         const unsigned int n_cells = mf.n_cell_batches(), n_q = phi.n_q_points;
+        rho.reinit(n_cells, n_q);
         mu.reinit(n_cells, n_q);
         sigma.reinit(n_cells, n_q);
         if (with_source)
@@ -111,9 +115,11 @@ namespace MeltDEM::Flow
                     Tensor<1, dim>   us;
                     const double     chi =
                       near.empty() ? 0. : obstacles.mask(x, near, us);
-                    const double s    = data.density * chi / data.penalty;
-                    mu(cell, q)[v]    = data.viscosity;
-                    sigma(cell, q)[v] = s + reaction;
+                    const auto [density, viscosity] = material(x);
+                    const double s    = density * chi / data.penalty;
+                    rho(cell, q)[v]   = density;
+                    mu(cell, q)[v]    = viscosity;
+                    sigma(cell, q)[v] = s + density * reaction;
                     if (with_source)
                       for (int d = 0; d < dim; ++d)
                         source(cell, q)[d][v] = s * us[d];
@@ -189,13 +195,19 @@ namespace MeltDEM::Flow
       using FEEval = FEEvaluation<dim, degree, degree + 1, dim, Number>;
 
       void
-      set_coefficients(const StokesData       &data,
-                       const ObstacleSet<dim> &obst,
-                       const double            reaction)
+      set_coefficients(const StokesData            &data,
+                       const MaterialFunction<dim> &material,
+                       const ObstacleSet<dim>      &obst,
+                       const double                 reaction)
       {
         symmetric = data.symmetric_gradient;
-        coefficients
-          .template fill<degree>(*this->data, 0, data, obst, false, reaction);
+        coefficients.template fill<degree>(*this->data,
+                                           0,
+                                           data,
+                                           material,
+                                           obst,
+                                           false,
+                                           reaction);
       }
 
       void
@@ -286,6 +298,9 @@ namespace MeltDEM::Flow
       , fe_p(degree - 1)
       , dof_u(mesh)
       , dof_p(mesh)
+      , material([rho = data.density, mu = data.viscosity](const Point<dim> &) {
+        return std::make_pair(rho, mu);
+      })
     {
     }
 
@@ -296,7 +311,9 @@ namespace MeltDEM::Flow
     FE_Q<dim>                                                    fe_p;
     DoFHandler<dim>                                              dof_u, dof_p;
     std::map<types::boundary_id, std::shared_ptr<Function<dim>>> dirichlet;
-    std::set<types::boundary_id>                                 free_slip;
+    /// rho and mu at a point (default: StokesData's constants).
+    MaterialFunction<dim>        material;
+    std::set<types::boundary_id> free_slip;
     /// Periodic pairs (lower id, upper id, direction).
     std::vector<std::tuple<types::boundary_id, types::boundary_id, int>>
                                    periodic;
@@ -470,7 +487,8 @@ namespace MeltDEM::Flow
       with_advection = true;
     }
 
-    /// Set the relaxation or time-derivative coefficient rho c0 / dt.
+    /// Set the relaxation or time-derivative rate r (c0 / dt; the reaction
+    /// is rho r).
     void
     set_reaction(const double value)
     {
@@ -510,19 +528,19 @@ namespace MeltDEM::Flow
                             -w,
                             &old_solution.block(0));
           evaluate_velocity(history,
-                            data.density * c1 / dt,
+                            c1 / dt,
                             solution.block(0),
-                            -data.density * c2 / dt,
+                            -c2 / dt,
                             &old_solution.block(0));
         }
       else
         {
           evaluate_velocity(advection, 1., solution.block(0));
-          evaluate_velocity(history, data.density / dt, solution.block(0));
+          evaluate_velocity(history, 1. / dt, solution.block(0));
         }
       with_advection = true;
       with_history   = true;
-      set_reaction(data.density * c0 / dt);
+      set_reaction(c0 / dt);
 
       BlockVector      previous(solution);
       const SolverInfo info = solve(&previous);
@@ -572,7 +590,7 @@ namespace MeltDEM::Flow
           for (unsigned int q = 0; q < u.n_q_points; ++q)
             {
               const auto u2 = u.get_value(q).norm_square();
-              const auto e  = u2 * u.JxW(q);
+              const auto e  = coefficients.rho(cell, q) * u2 * u.JxW(q);
               const auto d  = u.get_divergence(q);
               const auto g  = d * d * u.JxW(q);
               for (unsigned int l = 0;
@@ -588,7 +606,7 @@ namespace MeltDEM::Flow
       const MPI_Comm comm = mesh.get_communicator();
       FlowStatistics s;
       s.time           = current_time;
-      s.kinetic_energy = 0.5 * data.density * Utilities::MPI::sum(energy, comm);
+      s.kinetic_energy = 0.5 * Utilities::MPI::sum(energy, comm);
       s.divergence_l2  = std::sqrt(Utilities::MPI::sum(divergence, comm));
       s.max_velocity   = std::sqrt(Utilities::MPI::max(max_u, comm));
       return s;
@@ -618,7 +636,7 @@ namespace MeltDEM::Flow
       // outweighs viscosity mu k^2 (Re_L > 1); the steady state is unchanged
       {
         const double extent = std::pow(GridTools::volume(mesh), 1. / dim);
-        reaction = data.density * solution.block(0).linfty_norm() / extent;
+        reaction            = solution.block(0).linfty_norm() / extent;
         set_obstacles(obstacles.states());
       }
       with_history = true;
@@ -962,13 +980,24 @@ namespace MeltDEM::Flow
                 std::vector<QGauss<1>>{QGauss<1>(degree + 1)},
                 ad);
 
-      // lumped pressure mass: the Schur complement preconditioner
+      // diagonal of the pressure mass weighted by 1/mu: the Schur complement
+      // preconditioner S^-1 ~ -M_(1/mu)^-1 (Silvester-Wathen, variable mu)
       mf.initialize_dof_vector(pressure_mass_inverse, p_index);
       {
-        const std::function<void(PEval &)> mass = [](PEval &p) {
+        const std::function<void(PEval &)> mass = [this](PEval &p) {
           p.evaluate(EvaluationFlags::values);
           for (unsigned int q = 0; q < p.n_q_points; ++q)
-            p.submit_value(p.get_value(q), q);
+            {
+              VectorizedArray<double> inverse_mu = 1.;
+              for (unsigned int v = 0; v < VectorizedArray<double>::size(); ++v)
+                {
+                  Point<dim> x;
+                  for (int d = 0; d < dim; ++d)
+                    x[d] = p.quadrature_point(q)[d][v];
+                  inverse_mu[v] = 1. / material(x).second;
+                }
+              p.submit_value(inverse_mu * p.get_value(q), q);
+            }
           p.integrate(EvaluationFlags::values);
         };
         MatrixFreeTools::compute_diagonal(mf,
@@ -1039,6 +1068,7 @@ namespace MeltDEM::Flow
       coefficients.template fill<degree>(mf,
                                          u_constrained,
                                          data,
+                                         material,
                                          obstacles,
                                          true,
                                          reaction);
@@ -1046,7 +1076,10 @@ namespace MeltDEM::Flow
            level <= mg_operators.max_level();
            ++level)
         {
-          mg_operators[level].set_coefficients(data, obstacles, reaction);
+          mg_operators[level].set_coefficients(data,
+                                               material,
+                                               obstacles,
+                                               reaction);
           mg_operators[level].compute_diagonal();
         }
       use_penalty_schur = !states.empty() || reaction > 0;
@@ -1111,8 +1144,10 @@ namespace MeltDEM::Flow
                   near.empty() ?
                       0. :
                       obstacles.mask(fe_values.quadrature_point(q), near, us);
+                const double rho =
+                  material(fe_values.quadrature_point(q)).first;
                 const double coefficient =
-                  1. / (data.density * chi / data.penalty + reaction + sigma_0);
+                  1. / (rho * (chi / data.penalty + reaction) + sigma_0);
                 for (unsigned int i = 0; i < n; ++i)
                   for (unsigned int j = 0; j < n; ++j)
                     cell_matrix(i, j) +=
@@ -1194,7 +1229,8 @@ namespace MeltDEM::Flow
         viscous_flux(u, q, coefficients.mu(cell, q), data.symmetric_gradient);
       auto value = coefficients.sigma(cell, q) * u.get_value(q);
       if (with_advection)
-        value += data.density * convective(u, q, advection(cell, q));
+        value +=
+          coefficients.rho(cell, q) * convective(u, q, advection(cell, q));
       return std::make_pair(flux, value);
     }
 
@@ -1287,7 +1323,7 @@ namespace MeltDEM::Flow
             {
               auto f = load(u, cell, q);
               if (with_history)
-                f += history(cell, q);
+                f += coefficients.rho(cell, q) * history(cell, q);
               u.submit_value(f, q);
             }
           u.integrate_scatter(EvaluationFlags::values, dst);
@@ -1323,9 +1359,10 @@ namespace MeltDEM::Flow
                                              data.symmetric_gradient);
               auto value = f - coefficients.sigma(cell, q) * u.get_value(q);
               if (with_advection)
-                value -= data.density * convective(u, q, advection(cell, q));
+                value -= coefficients.rho(cell, q) *
+                         convective(u, q, advection(cell, q));
               if (with_history)
-                value += history(cell, q);
+                value += coefficients.rho(cell, q) * history(cell, q);
               p.submit_value(u.get_divergence(q), q);
               u.submit_gradient(-flux, q);
               u.submit_value(value, q);
@@ -1440,7 +1477,7 @@ namespace MeltDEM::Flow
           // p = S^{-1} r_p with S ~ -M_p / mu
           dst.block(1) = src.block(1);
           dst.block(1).scale(self->pressure_mass_inverse);
-          dst.block(1) *= -self->data.viscosity;
+          dst.block(1) *= -1.; // the mass is weighted by 1/mu
 
           // ... - L_c^{-1} r_p where the penalty dominates
           if (self->use_penalty_schur)
@@ -1578,9 +1615,9 @@ namespace MeltDEM::Flow
                     Tensor<1, dim> uq;
                     for (int d = 0; d < dim; ++d)
                       uq[d] = u.get_value(q)[d][v];
-                    const Tensor<1, dim> f = data.density * chi / data.penalty *
-                                             (uq - states[i].velocity_at(x)) *
-                                             u.JxW(q)[v];
+                    const Tensor<1, dim> f =
+                      material(x).first * chi / data.penalty *
+                      (uq - states[i].velocity_at(x)) * u.JxW(q)[v];
                     loads[i].force += f;
                     const Tensor<1, dim> r = x - states[i].centre;
                     if constexpr (dim == 2)
@@ -1654,6 +1691,13 @@ namespace MeltDEM::Flow
     const std::shared_ptr<Function<dim>> &velocity)
   {
     impl->dirichlet[id] = velocity;
+  }
+
+  template <int dim, int degree>
+  void
+  StokesSolver<dim, degree>::set_material(const MaterialFunction<dim> &material)
+  {
+    impl->material = material;
   }
 
   template <int dim, int degree>

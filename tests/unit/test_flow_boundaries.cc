@@ -340,3 +340,142 @@ TEST_CASE("Mesh changes carry the whole BDF2 state: refining and coarsening "
         1e-9 * plain.kinetic_energy);
   CHECK(std::abs(changed_p - plain_p) < 1e-8 * std::abs(plain_p));
 }
+
+namespace
+{
+  /// Smoothed two-layer material, y > 1/2 heavy and viscous:
+  /// a(y) = a_1 + (a_2 - a_1) H(y), H = (1 + tanh((y - 1/2)/w))/2.
+  struct Layers
+  {
+    double rho_1 = 1, rho_2 = 1000, mu_1 = 0.01, mu_2 = 1, w = 0.05;
+    double
+    H(const double y) const
+    {
+      return 0.5 * (1 + std::tanh((y - 0.5) / w));
+    }
+    double
+    dH(const double y) const
+    {
+      const double c = std::cosh((y - 0.5) / w);
+      return 0.5 / (w * c * c);
+    }
+    double
+    rho(const double y) const
+    {
+      return rho_1 + (rho_2 - rho_1) * H(y);
+    }
+    double
+    mu(const double y) const
+    {
+      return mu_1 + (mu_2 - mu_1) * H(y);
+    }
+  };
+
+  /// Forcing of the exact shear flow u = (sin(pi y) e^-t, 0), p = 0:
+  /// f_x = rho dU/dt - d/dy(mu dU/dy).
+  class LayeredForcing : public Function<2>
+  {
+  public:
+    explicit LayeredForcing(const Layers &m)
+      : Function<2>(2)
+      , m(m)
+    {
+    }
+    double
+    value(const Point<2> &x, const unsigned int c) const override
+    {
+      if (c != 0)
+        return 0;
+      const double y = x[1], e = std::exp(-this->get_time());
+      const double U  = std::sin(M_PI * y) * e,
+                   dU = M_PI * std::cos(M_PI * y) * e, ddU = -M_PI * M_PI * U;
+      return -m.rho(y) * U - ((m.mu_2 - m.mu_1) * m.dH(y) * dU + m.mu(y) * ddU);
+    }
+
+  private:
+    const Layers m;
+  };
+
+  class LayeredExact : public Function<2>
+  {
+  public:
+    LayeredExact()
+      : Function<2>(2)
+    {
+    }
+    double
+    value(const Point<2> &x, const unsigned int c) const override
+    {
+      return c == 0 ? std::sin(M_PI * x[1]) * std::exp(-this->get_time()) : 0.;
+    }
+  };
+} // namespace
+
+TEST_CASE("Variable density (ratio 1000) and viscosity (ratio 100): a "
+          "manufactured two-layer shear flow converges in time with BDF2",
+          "[flow][boundaries]")
+{
+  const Layers        layers;
+  const double        T = 0.5;
+  std::vector<double> errors;
+  double              energy_error = 0;
+  for (const double dt : {0.02, 0.01})
+    {
+      parallel::distributed::Triangulation<2> mesh(
+        MPI_COMM_WORLD,
+        Triangulation<2>::limit_level_difference_at_vertices,
+        parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
+      GridGenerator::hyper_cube(mesh, 0, 1, true);
+      std::vector<GridTools::PeriodicFacePair<
+        typename parallel::distributed::Triangulation<2>::cell_iterator>>
+        pairs;
+      GridTools::collect_periodic_faces(mesh, 0, 1, 0, pairs);
+      mesh.add_periodicity(pairs);
+      mesh.refine_global(5);
+      StokesData data;
+      data.symmetric_gradient = true; // 2 mu eps(u): variable viscosity
+      data.tolerance          = 1e-12;
+      StokesSolver<2, 2> solver(mesh, data);
+      solver.set_material([&](const Point<2> &x) {
+        return std::make_pair(layers.rho(x[1]), layers.mu(x[1]));
+      });
+      solver.set_periodic(0, 1, 0);
+      solver.set_dirichlet(2, std::make_shared<Functions::ZeroFunction<2>>(2));
+      solver.set_dirichlet(3, std::make_shared<Functions::ZeroFunction<2>>(2));
+      solver.set_body_force(std::make_shared<LayeredForcing>(layers));
+      solver.setup();
+      solver.set_initial_velocity(LayeredExact(), 0);
+      const unsigned int steps = std::lround(T / dt);
+      for (unsigned int s = 0; s < steps; ++s)
+        solver.advance(dt);
+      LayeredExact exact;
+      exact.set_time(T);
+      const double error = l2_norm_of(solver,
+                                      solver.velocity_dof_handler(),
+                                      solver.solution().block(0),
+                                      exact,
+                                      mesh);
+      // ||u(T)|| = e^-T / sqrt(2) on the unit square
+      errors.push_back(error / (std::exp(-T) / std::sqrt(2.)));
+      // E = 1/2 int rho sin^2(pi y) e^-2T dx: by quadrature in y
+      double    e_exact = 0;
+      const int n       = 4000;
+      for (int i = 0; i < n; ++i)
+        {
+          const double y = (i + 0.5) / n;
+          e_exact += 0.5 * layers.rho(y) * std::pow(std::sin(M_PI * y), 2) / n;
+        }
+      e_exact *= std::exp(-2 * T);
+      energy_error =
+        std::abs(solver.statistics().kinetic_energy - e_exact) / e_exact;
+    }
+  const double order = std::log2(errors[0] / errors[1]);
+  INFO("relative L2 errors " << errors[0] << ", " << errors[1] << " (order "
+                             << order << "), kinetic energy error "
+                             << energy_error);
+  // measured (1 and 2 ranks): 4.0e-4, 1.0e-4, order 2.00; energy 2e-4
+  CHECK(order > 1.7);
+  CHECK(order < 2.4);
+  CHECK(errors[1] < 1e-3);
+  CHECK(energy_error < 1e-3);
+}

@@ -10,8 +10,10 @@
 #include <deal.II/fe/mapping_q.h>
 #include <deal.II/lac/la_parallel_block_vector.h>
 
+#include <functional>
 #include <map>
 #include <memory>
+#include <utility>
 
 namespace MeltDEM::Flow
 {
@@ -22,6 +24,11 @@ namespace MeltDEM::Flow
     double       residual   = 0; ///< final residual relative to the initial
     unsigned int nonlinear_steps = 0; ///< Picard steps (Navier-Stokes)
   };
+
+  /// Density rho [kg/m^3] and dynamic viscosity mu [Pa s] at a point.
+  template <int dim>
+  using MaterialFunction =
+    std::function<std::pair<double, double>(const Point<dim> &)>;
 
   /// Integral quantities of the flow state.
   struct FlowStatistics
@@ -68,6 +75,17 @@ namespace MeltDEM::Flow
     void
     set_dirichlet(const types::boundary_id              id,
                   const std::shared_ptr<Function<dim>> &velocity);
+
+    /**
+     * Density and viscosity varying in space (before setup(); default: the
+     * constants of StokesData). Evaluated at the quadrature points of the
+     * mesh and of every multigrid level: rho enters the time derivative,
+     * convection, penalty and kinetic energy, mu the viscous term (use
+     * StokesData::symmetric_gradient = true for a varying mu) and the
+     * Schur-complement preconditioner (pressure mass weighted by 1/mu).
+     */
+    void
+    set_material(const MaterialFunction<dim> &material);
 
     /// Free slip u . n = 0, zero tangential traction, on boundary @p id
     /// (before setup()): plane boundaries normal to a coordinate axis.
