@@ -1299,13 +1299,19 @@ namespace MeltDEM::Flow
     {
       Tensor<1, dim, VectorizedArray<double>> f = coefficients.source(cell, q);
       if (body_force)
-        for (unsigned int v = 0; v < mf.n_active_entries_per_cell_batch(cell);
-             ++v)
-          {
-            const Point<dim> x = lane_point<dim>(u, q, v);
-            for (int d = 0; d < dim; ++d)
-              f[d][v] += body_force->value(x, d);
-          }
+        {
+          // one vector_value() per point (a field function looks the point
+          // up once, not once per component)
+          dealii::Vector<double> value(dim);
+          for (unsigned int v = 0;
+               v < mf.n_active_entries_per_cell_batch(cell);
+               ++v)
+            {
+              body_force->vector_value(lane_point<dim>(u, q, v), value);
+              for (int d = 0; d < dim; ++d)
+                f[d][v] += value[d];
+            }
+        }
       return f;
     }
 

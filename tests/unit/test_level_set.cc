@@ -189,6 +189,7 @@ TEST_CASE("Single vortex (T = 2, time reversed): mass conserved, shape error "
 }
 
 #include <meltdem/flow/stokes_solver.h>
+#include <meltdem/level_set/capillary_force.h>
 
 #include <deal.II/numerics/fe_field_function.h>
 
@@ -253,4 +254,57 @@ TEST_CASE("One-way coupling: the flow solver's velocity advects the level set "
   // measured 1.4e-7 and 0.3% (1 and 2 ranks; hyper_ball refined 3 times)
   CHECK(std::abs(ls.statistics().volume - V0) < 1e-6 * V0);
   CHECK(error < 0.02 * area);
+}
+
+TEST_CASE("Static drop (continuum surface force): the pressure jump tends "
+          "to sigma/R, the spurious currents fall with refinement",
+          "[level_set]")
+{
+  // a drop R = 0.25 at the centre of the unit square, sigma = 1, mu = 1,
+  // steady Stokes, no-slip walls: Young-Laplace dp = sigma / R = 4
+  const double R = 0.25, sigma = 1;
+  // pressure jump and max |u| on 2^r cells with the interface width
+  // @p width node spacings
+  const auto run = [&](const unsigned int refinement, const double width) {
+    parallel::distributed::Triangulation<2> mesh(
+      MPI_COMM_WORLD,
+      Triangulation<2>::limit_level_difference_at_vertices,
+      parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
+    GridGenerator::hyper_cube(mesh, 0, 1);
+    mesh.refine_global(refinement);
+    LevelSetData ls_data;
+    ls_data.interface_width = width;
+    LevelSetSolver<2, 2> ls(mesh, ls_data);
+    ls.setup();
+    ls.set_signed_distance(Ball<2>(Point<2>(0.5, 0.5), R));
+    ls.compute_normal_and_curvature();
+    MeltDEM::Flow::StokesData data;
+    data.viscosity = 1;
+    MeltDEM::Flow::StokesSolver<2, 2> flow(mesh, data);
+    flow.set_dirichlet(0, std::make_shared<Functions::ZeroFunction<2>>(2));
+    flow.set_body_force(std::make_shared<CapillaryForce<2, 2>>(ls, sigma));
+    flow.setup();
+    flow.solve();
+    return std::make_pair(flow.pressure_at(Point<2>(0.5, 0.5)) -
+                            flow.pressure_at(Point<2>(0.05, 0.05)),
+                          flow.statistics().max_velocity);
+  };
+  // eps = h/2: the regularised jump tends to sigma / R as eps -> 0
+  const auto [dp_4, u_4] = run(4, 1);
+  const auto [dp_5, u_5] = run(5, 1);
+  INFO("eps = h/2: pressure jump " << dp_4 << ", " << dp_5 << " vs "
+                                   << sigma / R << "; max |u| " << u_4 << ", "
+                                   << u_5);
+  // measured 4.291 (+7.3%), 4.058 (+1.5%)
+  CHECK(std::abs(dp_5 - sigma / R) < 0.03 * sigma / R);
+  CHECK(std::abs(dp_5 - sigma / R) < 0.3 * std::abs(dp_4 - sigma / R));
+  // a fixed eps (= h_4 / 2): the regularised problem has u = 0 (a radial
+  // force sigma phi'(r) / r is a gradient); the currents vanish with h
+  const auto [dq_5, v_5] = run(5, 2);
+  const auto [dq_6, v_6] = run(6, 4);
+  INFO("fixed eps: max |u| " << u_4 << ", " << v_5 << ", " << v_6
+                             << " (capillary velocity sigma/mu = 1)");
+  // measured 1.8e-3, 1.3e-4, 9.9e-6
+  CHECK(v_5 < 0.2 * u_4);
+  CHECK(v_6 < 0.2 * v_5);
 }
