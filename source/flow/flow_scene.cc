@@ -6,6 +6,8 @@
 #include <meltdem/flow/flow_scene.h>
 #include <meltdem/flow/stokes_solver.h>
 #include <meltdem/io/csv.h>
+#include <meltdem/level_set/capillary_force.h>
+#include <meltdem/level_set/shapes.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/distributed/tria.h>
@@ -95,6 +97,23 @@ namespace MeltDEM::Flow
       prm.add_parameter("reference velocity",
                         reference_velocity,
                         "U [m/s] of the force coefficients.");
+      prm.leave_subsection();
+
+      prm.enter_subsection("Interface");
+      prm.add_parameter("drop radius",
+                        drop_radius,
+                        "Radius [m] of a static drop (a conservative level "
+                        "set on the same mesh, not advected) whose surface "
+                        "tension acts as the continuum surface force "
+                        "sigma kappa grad phi; 0: none.");
+      prm.add_parameter("drop centre", drop_centre, "Centre of the drop [m].");
+      prm.add_parameter("surface tension",
+                        surface_tension,
+                        "sigma [N/m] of the drop's interface.");
+      prm.add_parameter("interface width",
+                        interface_width,
+                        "Interface thickness eps in node spacings h_min/2 "
+                        "(>= 1).");
       prm.leave_subsection();
 
       prm.enter_subsection("Obstacles");
@@ -487,6 +506,25 @@ namespace MeltDEM::Flow
       }
     const Tensor<1, dim> gravity =
       parse_vector<dim>(data.gravity, S + "Geometry/gravity");
+    // a static drop: a 2D scene ignores the third coordinate of the default
+    Point<dim> drop_centre;
+    check_input(data.drop_radius >= 0 && std::isfinite(data.drop_radius),
+                "parameter '" + S + "Interface/drop radius'",
+                to_string(data.drop_radius),
+                "0 (no drop) or a radius > 0");
+    if (data.drop_radius > 0)
+      {
+        std::string text = data.drop_centre;
+        if (const auto parts = split_list(text); dim == 2 && parts.size() == 3)
+          text = parts[0] + ", " + parts[1];
+        drop_centre =
+          Point<dim>(parse_vector<dim>(text, S + "Interface/drop centre"));
+        check_input(data.surface_tension >= 0 &&
+                      std::isfinite(data.surface_tension),
+                    "parameter '" + S + "Interface/surface tension'",
+                    to_string(data.surface_tension),
+                    "a finite sigma >= 0");
+      }
 
     std::vector<Point<dim>> pressure_points;
     for (const auto &p :
@@ -629,13 +667,69 @@ namespace MeltDEM::Flow
       solver.set_free_slip(id);
     for (const auto d : periodic_directions)
       solver.set_periodic(2 * d, 2 * d + 1, d);
-    if (gravity.norm() > 0)
+    // a static drop: its level set on the same mesh, the capillary force
+    std::unique_ptr<LevelSet::LevelSetSolver<dim, 2>> drop;
+    std::shared_ptr<Function<dim>>                    capillary;
+    if (data.drop_radius > 0)
       {
-        std::vector<double> f(dim);
+        LevelSet::LevelSetData interface;
+        interface.interface_width = data.interface_width;
+        interface.check(S + "Interface");
+        drop =
+          std::make_unique<LevelSet::LevelSetSolver<dim, 2>>(mesh, interface);
+        drop->setup();
+        drop->set_signed_distance(
+          LevelSet::BallDistance<dim>(drop_centre, data.drop_radius));
+        check_input(drop->epsilon() < 0.5 * data.drop_radius,
+                    "parameter '" + S + "Interface/drop radius'",
+                    to_string(data.drop_radius) +
+                      " m, less than two interface widths (eps = " +
+                      to_string(drop->epsilon()) + " m)",
+                    "a drop resolved by the mesh (refine)");
+        drop->compute_normal_and_curvature();
+        capillary = std::make_shared<LevelSet::CapillaryForce<dim, 2>>(
+          *drop,
+          data.surface_tension);
+      }
+    if (gravity.norm() > 0 || capillary)
+      {
+        std::vector<double> g(dim);
         for (int d = 0; d < dim; ++d)
-          f[d] = data.flow.density * gravity[d];
-        solver.set_body_force(
-          std::make_shared<Functions::ConstantFunction<dim>>(f));
+          g[d] = data.flow.density * gravity[d];
+        // rho g plus the capillary force, one point lookup per point
+        class Forces : public Function<dim>
+        {
+        public:
+          Forces(const std::vector<double>            &g,
+                 const std::shared_ptr<Function<dim>> &capillary)
+            : Function<dim>(dim)
+            , g(g)
+            , capillary(capillary)
+          {
+          }
+          void
+          vector_value(const Point<dim> &x, Vector<double> &f) const override
+          {
+            if (capillary)
+              capillary->vector_value(x, f);
+            else
+              f = 0;
+            for (int d = 0; d < dim; ++d)
+              f[d] += g[d];
+          }
+          double
+          value(const Point<dim> &x, const unsigned int c) const override
+          {
+            Vector<double> f(dim);
+            vector_value(x, f);
+            return f[c];
+          }
+
+        private:
+          const std::vector<double>            g;
+          const std::shared_ptr<Function<dim>> capillary;
+        };
+        solver.set_body_force(std::make_shared<Forces>(g, capillary));
       }
     solver.setup();
     solver.set_obstacles(obstacles);
@@ -657,6 +751,11 @@ namespace MeltDEM::Flow
         << data.flow.viscosity << " Pa s, penalty eta " << data.flow.penalty
         << " s\n";
 
+    if (drop)
+      log << "  static drop: radius " << data.drop_radius << " m, surface "
+          << "tension " << data.surface_tension << " N/m, interface width "
+          << drop->epsilon() << " m; Young-Laplace pressure jump "
+          << data.surface_tension * (dim - 1) / data.drop_radius << " Pa\n";
     for (unsigned int i = 0; i < obstacles.size(); ++i)
       if (obstacles[i].radius < 2 * data.flow.mask_width * solver.cell_size())
         log << "  note: obstacle " << i << " (radius " << obstacles[i].radius

@@ -71,6 +71,13 @@ namespace MeltDEM::Flow
     double       courant_number = 0.5;
     unsigned int picard_steps   = 100;
 
+    /// A static drop of phase 1 (a level set, not advected) whose surface
+    /// tension enters as the continuum surface force; radius 0: none.
+    std::string drop_centre     = "0.5, 0.5, 0.5";
+    double      drop_radius     = 0;
+    double      surface_tension = 0; ///< sigma [N/m]
+    double      interface_width = 1; ///< eps in node spacings h_min / 2
+
     StokesData flow;
 
     std::string  directory         = "output";
