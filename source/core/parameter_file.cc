@@ -245,6 +245,41 @@ namespace MeltDEM
 
 
   template <int dim>
+  Point<dim>
+  parse_point(const std::string &text, const std::string &parameter)
+  {
+    std::string in = text;
+    if (const auto parts = split_list(text); dim == 2 && parts.size() == 3)
+      in = parts[0] + ", " + parts[1];
+    return Point<dim>(parse_vector<dim>(in, parameter));
+  }
+
+
+
+  template <int dim>
+  std::vector<unsigned int>
+  parse_subdivisions(const std::string &text, const std::string &parameter)
+  {
+    std::string in = text;
+    if (const auto parts = split_list(text);
+        dim == 2 && parts.size() == 3 && parts[2] == "1")
+      in = parts[0] + ", " + parts[1];
+    const Tensor<1, dim>      n = parse_vector<dim>(in, parameter);
+    std::vector<unsigned int> cells(dim);
+    for (int d = 0; d < dim; ++d)
+      {
+        check_input(n[d] >= 1 && n[d] == std::round(n[d]) && n[d] < 1e4,
+                    "parameter '" + parameter + "'",
+                    to_string(n[d]),
+                    "whole numbers >= 1");
+        cells[d] = static_cast<unsigned int>(n[d]);
+      }
+    return cells;
+  }
+
+
+
+  template <int dim>
   AngularVector<dim>
   parse_axial_vector(const std::string &text, const std::string &parameter)
   {
@@ -282,6 +317,14 @@ namespace MeltDEM
   parse_vector<2>(const std::string &, const std::string &);
   template Tensor<1, 3>
   parse_vector<3>(const std::string &, const std::string &);
+  template Point<2>
+  parse_point<2>(const std::string &, const std::string &);
+  template Point<3>
+  parse_point<3>(const std::string &, const std::string &);
+  template std::vector<unsigned int>
+  parse_subdivisions<2>(const std::string &, const std::string &);
+  template std::vector<unsigned int>
+  parse_subdivisions<3>(const std::string &, const std::string &);
   template AngularVector<2>
   parse_axial_vector<2>(const std::string &, const std::string &);
   template AngularVector<3>

@@ -371,26 +371,14 @@ namespace MeltDEM::Flow
           parse_vector<dim>(data.lower, S + "Geometry/lower corner"));
         upper = Point<dim>(
           parse_vector<dim>(data.upper, S + "Geometry/upper corner"));
-        // a 2D scene may keep the 3D default "1, 1, 1": a single layer
-        std::string subdivisions = data.subdivisions;
-        if (const auto parts = split_list(subdivisions);
-            dim == 2 && parts.size() == 3 && parts[2] == "1")
-          subdivisions = parts[0] + ", " + parts[1];
-        const auto n =
-          parse_vector<dim>(subdivisions, S + "Geometry/subdivisions");
+        cells = parse_subdivisions<dim>(data.subdivisions,
+                                        S + "Geometry/subdivisions");
         for (int d = 0; d < dim; ++d)
-          {
-            check_input(upper[d] > lower[d],
-                        "parameter '" + S + "Geometry/upper corner'",
-                        "not above the lower corner in direction " +
-                          std::to_string(d),
-                        "upper > lower in every direction");
-            check_input(n[d] >= 1 && n[d] == std::round(n[d]) && n[d] < 1e4,
-                        "parameter '" + S + "Geometry/subdivisions'",
-                        to_string(n[d]),
-                        "whole numbers >= 1");
-            cells[d] = static_cast<unsigned int>(n[d]);
-          }
+          check_input(upper[d] > lower[d],
+                      "parameter '" + S + "Geometry/upper corner'",
+                      "not above the lower corner in direction " +
+                        std::to_string(d),
+                      "upper > lower in every direction");
       }
 
     // obstacles
@@ -514,11 +502,8 @@ namespace MeltDEM::Flow
                 "0 (no drop) or a radius > 0");
     if (data.drop_radius > 0)
       {
-        std::string text = data.drop_centre;
-        if (const auto parts = split_list(text); dim == 2 && parts.size() == 3)
-          text = parts[0] + ", " + parts[1];
         drop_centre =
-          Point<dim>(parse_vector<dim>(text, S + "Interface/drop centre"));
+          parse_point<dim>(data.drop_centre, S + "Interface/drop centre");
         check_input(data.surface_tension >= 0 &&
                       std::isfinite(data.surface_tension),
                     "parameter '" + S + "Interface/surface tension'",

@@ -207,33 +207,14 @@ namespace MeltDEM::LevelSet
       parse_vector<dim>(data.lower, S + "Geometry/lower corner"));
     const Point<dim> upper(
       parse_vector<dim>(data.upper, S + "Geometry/upper corner"));
-    std::string subdivisions = data.subdivisions;
-    if (const auto parts = split_list(subdivisions);
-        dim == 2 && parts.size() == 3 && parts[2] == "1")
-      subdivisions = parts[0] + ", " + parts[1];
-    const auto n = parse_vector<dim>(subdivisions, S + "Geometry/subdivisions");
-    std::vector<unsigned int> cells(dim);
+    const std::vector<unsigned int> cells =
+      parse_subdivisions<dim>(data.subdivisions, S + "Geometry/subdivisions");
     for (int d = 0; d < dim; ++d)
-      {
-        check_input(upper[d] > lower[d],
-                    "parameter '" + S + "Geometry/upper corner'",
-                    "not above the lower corner",
-                    "upper > lower in every direction");
-        check_input(n[d] >= 1 && n[d] == std::round(n[d]) && n[d] < 1e4,
-                    "parameter '" + S + "Geometry/subdivisions'",
-                    to_string(n[d]),
-                    "whole numbers >= 1");
-        cells[d] = static_cast<unsigned int>(n[d]);
-      }
-    // points: a 2D scene ignores the third coordinate of the 3D defaults
-    const auto parse_point = [&](const std::string &text,
-                                 const std::string &name) {
-      std::string in = text;
-      if (const auto parts = split_list(text); dim == 2 && parts.size() == 3)
-        in = parts[0] + ", " + parts[1];
-      return Point<dim>(parse_vector<dim>(in, S + name));
-    };
-    const Point<dim> centre = parse_point(data.centre, "Shape/centre");
+      check_input(upper[d] > lower[d],
+                  "parameter '" + S + "Geometry/upper corner'",
+                  "not above the lower corner",
+                  "upper > lower in every direction");
+    const Point<dim> centre = parse_point<dim>(data.centre, S + "Shape/centre");
     positive(data.radius, "Shape/radius");
     check_input(data.shape == "disk" || dim == 2,
                 "parameter '" + S + "Shape/shape'",
@@ -256,7 +237,7 @@ namespace MeltDEM::LevelSet
     if (data.velocity == "single vortex")
       positive(data.period, "Velocity/period");
     const Point<dim> rotation_centre =
-      parse_point(data.rotation_centre, "Velocity/rotation centre");
+      parse_point<dim>(data.rotation_centre, S + "Velocity/rotation centre");
     const Tensor<1, dim> uniform =
       parse_vector<dim>(data.uniform_velocity, S + "Velocity/uniform velocity");
     positive(data.end_time, "Time/end time");

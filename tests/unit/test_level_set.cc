@@ -2,6 +2,7 @@
 // and the mass, the curvature of a disk and a sphere, and the single vortex
 // (time reversed): mass conservation and convergence of the shape error.
 #include <meltdem/level_set/level_set_solver.h>
+#include <meltdem/level_set/shapes.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/quadrature_lib.h>
@@ -18,26 +19,8 @@ using namespace MeltDEM::LevelSet;
 
 namespace
 {
-  /// Signed distance of a ball of radius R at c (negative inside).
   template <int dim>
-  class Ball : public Function<dim>
-  {
-  public:
-    Ball(const Point<dim> &c, const double R)
-      : c(c)
-      , R(R)
-    {
-    }
-    double
-    value(const Point<dim> &x, const unsigned int) const override
-    {
-      return x.distance(c) - R;
-    }
-
-  private:
-    const Point<dim> c;
-    const double     R;
-  };
+  using Ball = BallDistance<dim>;
 
   /// The single vortex (LeVeque 1996): stream function
   /// sin^2(pi x) sin^2(pi y) cos(pi t / T) / pi, reversed at T/2.

@@ -4,6 +4,7 @@
 #include <meltdem/core/tensor_utilities.h>
 
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/point.h>
 
 #include <string>
 #include <vector>
@@ -45,6 +46,22 @@ namespace MeltDEM
   template <int dim>
   Tensor<1, dim>
   parse_vector(const std::string &text, const std::string &parameter);
+
+  /**
+   * Read a point parameter: as parse_vector(), except that a 2D scene
+   * ignores a third coordinate (so that 3D default points serve 2D scenes).
+   */
+  template <int dim>
+  Point<dim>
+  parse_point(const std::string &text, const std::string &parameter);
+
+  /**
+   * Read the cells per direction of a box: whole numbers >= 1 (below 1e4);
+   * a 2D scene accepts a third value 1 (the 3D default "1, 1, 1").
+   */
+  template <int dim>
+  std::vector<unsigned int>
+  parse_subdivisions(const std::string &text, const std::string &parameter);
 
   /**
    * Read an axial vector parameter (angular velocity): three values in 3D;
