@@ -13,10 +13,14 @@
 
 #include <cmath>
 
+#include "flow_test_helpers.h"
 #include <catch2/catch.hpp>
 
 using namespace dealii;
 using namespace MeltDEM::Flow;
+using MeltDEM::Testing::l2_error;
+using MeltDEM::Testing::make_periodic;
+using MeltDEM::Testing::TaylorGreen;
 
 namespace
 {
@@ -53,27 +57,6 @@ namespace
     const bool   free_top;
   };
 
-  template <int dim>
-  double
-  l2_norm_of(const StokesSolver<dim, 2>                       &solver,
-             const DoFHandler<dim>                            &dofs,
-             const LinearAlgebra::distributed::Vector<double> &v,
-             const Function<dim>                              &reference,
-             const parallel::distributed::Triangulation<dim>  &mesh)
-  {
-    Vector<float> cellwise(mesh.n_active_cells());
-    VectorTools::integrate_difference(solver.mapping(),
-                                      dofs,
-                                      v,
-                                      reference,
-                                      cellwise,
-                                      QGauss<dim>(4),
-                                      VectorTools::L2_norm);
-    return VectorTools::compute_global_error(mesh,
-                                             cellwise,
-                                             VectorTools::L2_norm);
-  }
-
   /// Box [0, 2] x [0, 1] (x [0, 1]) with faces colorized 0 ... 2 dim - 1,
   /// periodic in x (and z), refined uniformly and once more where
   /// |x - 1| < @p refined_half_width (hanging nodes inside; at the periodic
@@ -93,13 +76,11 @@ namespace
                                               Point<dim>(),
                                               upper,
                                               true);
-    std::vector<GridTools::PeriodicFacePair<
-      typename parallel::distributed::Triangulation<dim>::cell_iterator>>
-      pairs;
-    GridTools::collect_periodic_faces(mesh, 0, 1, 0, pairs);
+    std::vector<std::tuple<unsigned int, unsigned int, int>> pairs = {
+      {0, 1, 0}};
     if (dim == 3)
-      GridTools::collect_periodic_faces(mesh, 4, 5, 2, pairs);
-    mesh.add_periodicity(pairs);
+      pairs.emplace_back(4, 5, 2);
+    make_periodic(mesh, pairs);
     mesh.refine_global(dim == 2 ? 2 : 1);
     for (const auto &cell : mesh.active_cell_iterators())
       if (cell->is_locally_owned() &&
@@ -139,22 +120,22 @@ namespace
     const SolverInfo info = solver.solve();
 
     const ChannelProfile<dim> exact(G, mu, H, free_top);
-    const double              error = l2_norm_of(solver,
-                                    solver.velocity_dof_handler(),
-                                    solver.solution().block(0),
-                                    exact,
-                                    mesh);
-    const double              norm  = l2_norm_of(solver,
-                                   solver.velocity_dof_handler(),
-                                   solver.solution().block(0),
-                                   Functions::ZeroFunction<dim>(dim),
-                                   mesh);
+    const double              error = l2_error(solver,
+                                  solver.velocity_dof_handler(),
+                                  solver.solution().block(0),
+                                  exact,
+                                  mesh);
+    const double              norm  = l2_error(solver,
+                                 solver.velocity_dof_handler(),
+                                 solver.solution().block(0),
+                                 Functions::ZeroFunction<dim>(dim),
+                                 mesh);
     // the pressure balances nothing: zero (zero mean, no outflow)
-    const double pressure = l2_norm_of(solver,
-                                       solver.pressure_dof_handler(),
-                                       solver.solution().block(1),
-                                       Functions::ZeroFunction<dim>(),
-                                       mesh);
+    const double pressure = l2_error(solver,
+                                     solver.pressure_dof_handler(),
+                                     solver.solution().block(1),
+                                     Functions::ZeroFunction<dim>(),
+                                     mesh);
     INFO(dim << "D, " << (free_top ? "free slip" : "no slip")
              << " top: relative velocity error " << error / norm
              << ", pressure " << pressure << ", iterations "
@@ -209,30 +190,6 @@ TEST_CASE("Hanging nodes on a periodic face stop the setup with a message",
                         Catch::Contains("0, 1, 2, 3"));
 }
 
-namespace
-{
-  /// Taylor-Green vortex (period 2 in x and y), exact for Navier-Stokes:
-  /// u = (sin(pi x) cos(pi y), -cos(pi x) sin(pi y)) exp(-2 pi^2 nu t).
-  class PeriodicTaylorGreen : public Function<2>
-  {
-  public:
-    explicit PeriodicTaylorGreen(const double nu)
-      : Function<2>(2)
-      , nu(nu)
-    {
-    }
-    double
-    value(const Point<2> &x, const unsigned int c) const override
-    {
-      const double F = std::exp(-2 * M_PI * M_PI * nu * this->get_time());
-      return F * (c == 0 ? std::sin(M_PI * x[0]) * std::cos(M_PI * x[1]) :
-                           -std::cos(M_PI * x[0]) * std::sin(M_PI * x[1]));
-    }
-
-  private:
-    const double nu;
-  };
-} // namespace
 
 TEST_CASE("BDF2 Navier-Stokes in a fully periodic box: the Taylor-Green "
           "vortex decays at the exact rate",
@@ -244,12 +201,7 @@ TEST_CASE("BDF2 Navier-Stokes in a fully periodic box: the Taylor-Green "
     Triangulation<2>::limit_level_difference_at_vertices,
     parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
   GridGenerator::hyper_cube(mesh, 0, 2, true);
-  std::vector<GridTools::PeriodicFacePair<
-    typename parallel::distributed::Triangulation<2>::cell_iterator>>
-    pairs;
-  GridTools::collect_periodic_faces(mesh, 0, 1, 0, pairs);
-  GridTools::collect_periodic_faces(mesh, 2, 3, 1, pairs);
-  mesh.add_periodicity(pairs);
+  make_periodic(mesh, {{0, 1, 0}, {2, 3, 1}});
   mesh.refine_global(4);
   StokesData data;
   data.density   = rho;
@@ -258,17 +210,17 @@ TEST_CASE("BDF2 Navier-Stokes in a fully periodic box: the Taylor-Green "
   solver.set_periodic(0, 1, 0);
   solver.set_periodic(2, 3, 1);
   solver.setup();
-  solver.set_initial_velocity(PeriodicTaylorGreen(nu), 0);
+  solver.set_initial_velocity(TaylorGreen(nu), 0);
   const unsigned int steps = std::lround(T / dt);
   for (unsigned int s = 0; s < steps; ++s)
     solver.advance(dt);
-  PeriodicTaylorGreen exact(nu);
+  TaylorGreen exact(nu);
   exact.set_time(T);
-  const double error = l2_norm_of(solver,
-                                  solver.velocity_dof_handler(),
-                                  solver.solution().block(0),
-                                  exact,
-                                  mesh);
+  const double error = l2_error(solver,
+                                solver.velocity_dof_handler(),
+                                solver.solution().block(0),
+                                exact,
+                                mesh);
   // ||u(T)||_L2 over [0, 2]^2: int |u|^2 = 2 F^2
   const double         F     = std::exp(-2 * M_PI * M_PI * nu * T);
   const double         norm  = std::sqrt(2.) * F;
@@ -303,9 +255,9 @@ TEST_CASE("Mesh changes carry the whole BDF2 state: refining and coarsening "
     data.viscosity = nu;
     data.tolerance = 1e-12;
     StokesSolver<2, 2> solver(mesh, data);
-    solver.set_dirichlet(0, std::make_shared<PeriodicTaylorGreen>(nu));
+    solver.set_dirichlet(0, std::make_shared<TaylorGreen>(nu));
     solver.setup();
-    solver.set_initial_velocity(PeriodicTaylorGreen(nu), 0);
+    solver.set_initial_velocity(TaylorGreen(nu), 0);
     for (unsigned int s = 0; s < 6; ++s)
       {
         if (round_trip && s == 3)
@@ -426,11 +378,7 @@ TEST_CASE("Variable density (ratio 1000) and viscosity (ratio 100): a "
         Triangulation<2>::limit_level_difference_at_vertices,
         parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
       GridGenerator::hyper_cube(mesh, 0, 1, true);
-      std::vector<GridTools::PeriodicFacePair<
-        typename parallel::distributed::Triangulation<2>::cell_iterator>>
-        pairs;
-      GridTools::collect_periodic_faces(mesh, 0, 1, 0, pairs);
-      mesh.add_periodicity(pairs);
+      make_periodic(mesh, {{0, 1, 0}});
       mesh.refine_global(5);
       StokesData data;
       data.symmetric_gradient = true; // 2 mu eps(u): variable viscosity
@@ -450,11 +398,11 @@ TEST_CASE("Variable density (ratio 1000) and viscosity (ratio 100): a "
         solver.advance(dt);
       LayeredExact exact;
       exact.set_time(T);
-      const double error = l2_norm_of(solver,
-                                      solver.velocity_dof_handler(),
-                                      solver.solution().block(0),
-                                      exact,
-                                      mesh);
+      const double error = l2_error(solver,
+                                    solver.velocity_dof_handler(),
+                                    solver.solution().block(0),
+                                    exact,
+                                    mesh);
       // ||u(T)|| = e^-T / sqrt(2) on the unit square
       errors.push_back(error / (std::exp(-T) / std::sqrt(2.)));
       // E = 1/2 int rho sin^2(pi y) e^-2T dx: by quadrature in y

@@ -11,10 +11,13 @@
 
 #include <cmath>
 
+#include "flow_test_helpers.h"
 #include <catch2/catch.hpp>
 
 using namespace dealii;
 using namespace MeltDEM::Flow;
+using MeltDEM::Testing::l2_error;
+using MeltDEM::Testing::TaylorGreen;
 
 namespace
 {
@@ -61,27 +64,6 @@ namespace
       return 2 * M_PI * M_PI * ExactVelocity().value(x, c) + grad_p;
     }
   };
-
-  template <int dim>
-  double
-  l2_error(const StokesSolver<dim, 2>                       &solver,
-           const DoFHandler<dim>                            &dofs,
-           const LinearAlgebra::distributed::Vector<double> &v,
-           const Function<dim>                              &exact,
-           const parallel::distributed::Triangulation<dim>  &mesh)
-  {
-    Vector<float> cellwise(mesh.n_active_cells());
-    VectorTools::integrate_difference(solver.mapping(),
-                                      dofs,
-                                      v,
-                                      exact,
-                                      cellwise,
-                                      QGauss<dim>(4),
-                                      VectorTools::L2_norm);
-    return VectorTools::compute_global_error(mesh,
-                                             cellwise,
-                                             VectorTools::L2_norm);
-  }
 
   /// Drag per unit length on a cylinder of radius a at rest in a
   /// concentric cylinder of radius b moving at U (Stokes flow):
@@ -356,32 +338,6 @@ TEST_CASE("Stokes drag of a sphere in a concentric spherical container (3D, "
 }
 
 
-
-namespace
-{
-  /// Taylor-Green vortex, an exact solution of the Navier-Stokes equations
-  /// without forcing: u = (sin(pi x) cos(pi y), -cos(pi x) sin(pi y)) F(t),
-  /// F = exp(-2 pi^2 nu t), p = rho/4 (cos(2 pi x) + cos(2 pi y)) F^2.
-  class TaylorGreen : public Function<2>
-  {
-  public:
-    explicit TaylorGreen(const double nu)
-      : Function<2>(2)
-      , nu(nu)
-    {
-    }
-    double
-    value(const Point<2> &x, const unsigned int c) const override
-    {
-      const double F = std::exp(-2 * M_PI * M_PI * nu * this->get_time());
-      return F * (c == 0 ? std::sin(M_PI * x[0]) * std::cos(M_PI * x[1]) :
-                           -std::cos(M_PI * x[0]) * std::sin(M_PI * x[1]));
-    }
-
-  private:
-    const double nu;
-  };
-} // namespace
 
 TEST_CASE("BDF2 Navier-Stokes: the Taylor-Green vortex converges at order 2 "
           "in time",
