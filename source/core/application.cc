@@ -5,6 +5,7 @@
 #include <meltdem/dem/dem_scene.h>
 #include <meltdem/flow/flow_scene.h>
 #include <meltdem/level_set/level_set_scene.h>
+#include <meltdem/two_phase/two_phase_scene.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -28,8 +29,11 @@ namespace MeltDEM::Core
                       "Navier-Stokes solver with fixed or prescribed "
                       "obstacles; subsections 'Flow scene' and 'Flow') or "
                       "level set (mesh and level set advected by a "
-                      "prescribed velocity; 'Level set scene', 'Level set').",
-                      Patterns::Selection("dem|flow|level set"));
+                      "prescribed velocity; 'Level set scene', 'Level set') "
+                      "or two phase (flow with density, viscosity and "
+                      "surface tension from a level set; 'Two phase scene', "
+                      "'Flow', 'Level set').",
+                      Patterns::Selection("dem|flow|level set|two phase"));
     prm.leave_subsection();
   }
 
@@ -71,6 +75,7 @@ namespace MeltDEM::Core
       DEM::DEMSceneData           dem;
       Flow::FlowSceneData         flow;
       LevelSet::LevelSetSceneData level_set;
+      TwoPhase::TwoPhaseSceneData two_phase;
 
       void
       declare(ParameterHandler &prm, const ListSizes &sizes)
@@ -79,6 +84,7 @@ namespace MeltDEM::Core
         dem.add_parameters(prm, sizes.n_materials, sizes.n_walls);
         flow.add_parameters(prm);
         level_set.add_parameters(prm);
+        two_phase.add_parameters(prm);
       }
     };
 
@@ -107,8 +113,10 @@ namespace MeltDEM::Core
       // the parameters used, beside the results (rank 0)
       const bool        flow      = parameters.problem.scene == "flow";
       const bool        level_set = parameters.problem.scene == "level set";
+      const bool        two_phase = parameters.problem.scene == "two phase";
       const std::string directory = flow      ? parameters.flow.directory :
                                     level_set ? parameters.level_set.directory :
+                                    two_phase ? parameters.two_phase.directory :
                                                 parameters.dem.output.directory;
       const auto        save_parameters = [&]() {
         if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
@@ -132,6 +140,22 @@ namespace MeltDEM::Core
                                     out,
                                     MPI_COMM_WORLD,
                                     save_parameters);
+        }
+      else if (two_phase)
+        {
+          // the solvers' subsections are shared with the other scenes
+          parameters.two_phase.flow      = parameters.flow.flow;
+          parameters.two_phase.level_set = parameters.level_set.level_set;
+          if (parameters.problem.dimension == 2)
+            TwoPhase::run_two_phase_scene<2>(parameters.two_phase,
+                                             out,
+                                             MPI_COMM_WORLD,
+                                             save_parameters);
+          else
+            TwoPhase::run_two_phase_scene<3>(parameters.two_phase,
+                                             out,
+                                             MPI_COMM_WORLD,
+                                             save_parameters);
         }
       else if (level_set)
         {

@@ -39,14 +39,6 @@ namespace MeltDEM::Flow
     using Vector      = LinearAlgebra::distributed::Vector<Number>;
     using BlockVector = LinearAlgebra::distributed::BlockVector<double>;
 
-    /**
-     * Coefficients at the quadrature points of every cell batch of a
-     * MatrixFree object: density rho and viscosity mu (MaterialFunction),
-     * reaction sigma = rho (chi / eta + r) (r: the time-derivative or
-     * relaxation rate per unit density, 1/s) and (active level only) the
-     * penalty source rho chi u_s / eta. The obstacles are looked up once
-     * per cell.
-     */
     /// Quadrature point @p q of lane @p v of an FEEvaluation.
     template <int dim, typename FEEval>
     inline Point<dim>
@@ -77,30 +69,45 @@ namespace MeltDEM::Flow
       return BoundingBox<dim>({lo, hi});
     }
 
+    /**
+     * Coefficients at the quadrature points of every cell batch of a
+     * MatrixFree object: density rho and viscosity mu (MaterialField),
+     * reaction sigma = rho (chi / eta + r) (r: the time-derivative or
+     * relaxation rate per unit density, 1/s) and (active mesh only) the
+     * source: penalty source rho chi u_s / eta plus the field's force. The
+     * obstacles are looked up once per cell.
+     */
     template <int dim, typename Number>
     struct CellCoefficients
     {
       Table<2, VectorizedArray<Number>>                 rho, mu, sigma;
       Table<2, Tensor<1, dim, VectorizedArray<Number>>> source;
 
+      /// @p level_cells: @p mf is a multigrid level's (no source there).
       template <int degree>
       void
       fill(const MatrixFree<dim, Number> &mf,
            const unsigned int             dof_index,
            const StokesData              &data,
-           const MaterialFunction<dim>   &material,
+           const MaterialField<dim>      &material,
            const ObstacleSet<dim>        &obstacles,
-           const bool                     with_source,
+           const bool                     level_cells,
            const double                   reaction)
       {
         FEEvaluation<dim, degree, degree + 1, dim, Number> phi(mf, dof_index);
         const unsigned int n_cells = mf.n_cell_batches(), n_q = phi.n_q_points;
+        const bool         with_source = !level_cells;
+        const bool         with_force  = with_source && material.has_force();
         rho.reinit(n_cells, n_q);
         mu.reinit(n_cells, n_q);
         sigma.reinit(n_cells, n_q);
         if (with_source)
           source.reinit(n_cells, n_q);
-        std::vector<unsigned int> near;
+        std::vector<unsigned int>   near;
+        std::vector<Point<dim>>     x(n_q);
+        std::vector<double>         density, viscosity;
+        std::vector<Tensor<2, dim>> inverse_jacobian(n_q);
+        std::vector<Tensor<1, dim>> force;
         for (unsigned int cell = 0; cell < n_cells; ++cell)
           {
             phi.reinit(cell);
@@ -108,21 +115,39 @@ namespace MeltDEM::Flow
                  v < mf.n_active_entries_per_cell_batch(cell);
                  ++v)
               {
+                const auto dof_cell = mf.get_cell_iterator(cell, v, dof_index);
+                const typename Triangulation<dim>::cell_iterator mesh_cell(
+                  &dof_cell->get_triangulation(),
+                  dof_cell->level(),
+                  dof_cell->index());
+                for (unsigned int q = 0; q < n_q; ++q)
+                  x[q] = lane_point<dim>(phi, q, v);
+                material.values(mesh_cell, level_cells, x, density, viscosity);
+                if (with_force)
+                  {
+                    for (unsigned int q = 0; q < n_q; ++q)
+                      {
+                        const auto jinv = phi.inverse_jacobian(q);
+                        for (int d = 0; d < dim; ++d)
+                          for (int e = 0; e < dim; ++e)
+                            inverse_jacobian[q][d][e] = jinv[d][e][v];
+                      }
+                    material.force(mesh_cell, x, inverse_jacobian, force);
+                  }
                 obstacles.candidates(lane_box<dim>(phi, v), near);
                 for (unsigned int q = 0; q < n_q; ++q)
                   {
-                    const Point<dim> x = lane_point<dim>(phi, q, v);
-                    Tensor<1, dim>   us;
-                    const double     chi =
-                      near.empty() ? 0. : obstacles.mask(x, near, us);
-                    const auto [density, viscosity] = material(x);
-                    const double s    = density * chi / data.penalty;
-                    rho(cell, q)[v]   = density;
-                    mu(cell, q)[v]    = viscosity;
-                    sigma(cell, q)[v] = s + density * reaction;
+                    Tensor<1, dim> us;
+                    const double   chi =
+                      near.empty() ? 0. : obstacles.mask(x[q], near, us);
+                    const double s    = density[q] * chi / data.penalty;
+                    rho(cell, q)[v]   = density[q];
+                    mu(cell, q)[v]    = viscosity[q];
+                    sigma(cell, q)[v] = s + density[q] * reaction;
                     if (with_source)
                       for (int d = 0; d < dim; ++d)
-                        source(cell, q)[d][v] = s * us[d];
+                        source(cell, q)[d][v] =
+                          s * us[d] + (with_force ? force[q][d] : 0.);
                   }
               }
           }
@@ -195,10 +220,10 @@ namespace MeltDEM::Flow
       using FEEval = FEEvaluation<dim, degree, degree + 1, dim, Number>;
 
       void
-      set_coefficients(const StokesData            &data,
-                       const MaterialFunction<dim> &material,
-                       const ObstacleSet<dim>      &obst,
-                       const double                 reaction)
+      set_coefficients(const StokesData         &data,
+                       const MaterialField<dim> &material,
+                       const ObstacleSet<dim>   &obst,
+                       const double              reaction)
       {
         symmetric = data.symmetric_gradient;
         coefficients.template fill<degree>(*this->data,
@@ -206,7 +231,7 @@ namespace MeltDEM::Flow
                                            data,
                                            material,
                                            obst,
-                                           false,
+                                           true,
                                            reaction);
       }
 
@@ -298,9 +323,10 @@ namespace MeltDEM::Flow
       , fe_p(degree - 1)
       , dof_u(mesh)
       , dof_p(mesh)
-      , material([rho = data.density, mu = data.viscosity](const Point<dim> &) {
-        return std::make_pair(rho, mu);
-      })
+      , material(std::make_shared<PointwiseMaterial<dim>>(
+          [rho = data.density, mu = data.viscosity](const Point<dim> &) {
+            return std::make_pair(rho, mu);
+          }))
     {
     }
 
@@ -311,9 +337,9 @@ namespace MeltDEM::Flow
     FE_Q<dim>                                                    fe_p;
     DoFHandler<dim>                                              dof_u, dof_p;
     std::map<types::boundary_id, std::shared_ptr<Function<dim>>> dirichlet;
-    /// rho and mu at a point (default: StokesData's constants).
-    MaterialFunction<dim>        material;
-    std::set<types::boundary_id> free_slip;
+    /// rho and mu (default: StokesData's constants), perhaps a force.
+    std::shared_ptr<MaterialField<dim>> material;
+    std::set<types::boundary_id>        free_slip;
     /// Periodic pairs (lower id, upper id, direction).
     std::vector<std::tuple<types::boundary_id, types::boundary_id, int>>
                                    periodic;
@@ -912,6 +938,7 @@ namespace MeltDEM::Flow
                   std::to_string(data.velocity_degree),
                   "the degree this solver is built for, " +
                     std::to_string(degree));
+      material->reinit(QGauss<dim>(degree + 1));
       dof_u.distribute_dofs(fe_u);
       dof_u.distribute_mg_dofs();
       dof_p.distribute_dofs(fe_p);
@@ -980,34 +1007,6 @@ namespace MeltDEM::Flow
                 std::vector<QGauss<1>>{QGauss<1>(degree + 1)},
                 ad);
 
-      // diagonal of the pressure mass weighted by 1/mu: the Schur complement
-      // preconditioner S^-1 ~ -M_(1/mu)^-1 (Silvester-Wathen, variable mu)
-      mf.initialize_dof_vector(pressure_mass_inverse, p_index);
-      {
-        const std::function<void(PEval &)> mass = [this](PEval &p) {
-          p.evaluate(EvaluationFlags::values);
-          for (unsigned int q = 0; q < p.n_q_points; ++q)
-            {
-              VectorizedArray<double> inverse_mu = 1.;
-              for (unsigned int v = 0; v < VectorizedArray<double>::size(); ++v)
-                {
-                  Point<dim> x;
-                  for (int d = 0; d < dim; ++d)
-                    x[d] = p.quadrature_point(q)[d][v];
-                  inverse_mu[v] = 1. / material(x).second;
-                }
-              p.submit_value(inverse_mu * p.get_value(q), q);
-            }
-          p.integrate(EvaluationFlags::values);
-        };
-        MatrixFreeTools::compute_diagonal(mf,
-                                          pressure_mass_inverse,
-                                          mass,
-                                          p_index);
-        for (auto &m : pressure_mass_inverse)
-          m = m > 0 ? 1. / m : 0.;
-      }
-
       // multigrid hierarchy for the velocity block
       const unsigned int n_levels = mesh.n_global_levels();
       mg_constrained.clear();
@@ -1068,23 +1067,52 @@ namespace MeltDEM::Flow
       coefficients.template fill<degree>(mf,
                                          u_constrained,
                                          data,
-                                         material,
+                                         *material,
                                          obstacles,
-                                         true,
+                                         false,
                                          reaction);
       for (unsigned int level = mg_operators.min_level();
            level <= mg_operators.max_level();
            ++level)
         {
           mg_operators[level].set_coefficients(data,
-                                               material,
+                                               *material,
                                                obstacles,
                                                reaction);
           mg_operators[level].compute_diagonal();
         }
+      compute_pressure_mass();
       use_penalty_schur = !states.empty() || reaction > 0;
       if (use_penalty_schur)
         assemble_pressure_laplace();
+    }
+
+    /// Diagonal of the pressure mass weighted by 1/mu (after the
+    /// coefficients): the Schur complement preconditioner
+    /// S^-1 ~ -M_(1/mu)^-1 (Silvester-Wathen, variable mu).
+    void
+    compute_pressure_mass()
+    {
+      mf.initialize_dof_vector(pressure_mass_inverse, p_index);
+      const std::function<void(PEval &)> mass = [this](PEval &p) {
+        p.evaluate(EvaluationFlags::values);
+        const unsigned int cell = p.get_current_cell_index();
+        for (unsigned int q = 0; q < p.n_q_points; ++q)
+          {
+            VectorizedArray<double> inverse_mu = 1.;
+            for (unsigned int v = 0; v < VectorizedArray<double>::size(); ++v)
+              if (coefficients.mu(cell, q)[v] > 0)
+                inverse_mu[v] = 1. / coefficients.mu(cell, q)[v];
+            p.submit_value(inverse_mu * p.get_value(q), q);
+          }
+        p.integrate(EvaluationFlags::values);
+      };
+      MatrixFreeTools::compute_diagonal(mf,
+                                        pressure_mass_inverse,
+                                        mass,
+                                        p_index);
+      for (auto &m : pressure_mass_inverse)
+        m = m > 0 ? 1. / m : 0.;
     }
 
     /**
@@ -1131,11 +1159,17 @@ namespace MeltDEM::Flow
       FullMatrix<double>                   cell_matrix(n, n);
       std::vector<types::global_dof_index> indices(n);
       std::vector<unsigned int>            near;
+      std::vector<double>                  density, viscosity;
       for (const auto &cell : dof_p.active_cell_iterators())
         if (cell->is_locally_owned())
           {
             fe_values.reinit(cell);
             cell_matrix = 0;
+            material->values(cell,
+                             false,
+                             fe_values.get_quadrature_points(),
+                             density,
+                             viscosity);
             obstacles.candidates(cell->bounding_box(), near);
             for (unsigned int q = 0; q < quadrature.size(); ++q)
               {
@@ -1144,10 +1178,8 @@ namespace MeltDEM::Flow
                   near.empty() ?
                       0. :
                       obstacles.mask(fe_values.quadrature_point(q), near, us);
-                const double rho =
-                  material(fe_values.quadrature_point(q)).first;
                 const double coefficient =
-                  1. / (rho * (chi / data.penalty + reaction) + sigma_0);
+                  1. / (density[q] * (chi / data.penalty + reaction) + sigma_0);
                 for (unsigned int i = 0; i < n; ++i)
                   for (unsigned int j = 0; j < n; ++j)
                     cell_matrix(i, j) +=
@@ -1303,8 +1335,7 @@ namespace MeltDEM::Flow
           // one vector_value() per point (a field function looks the point
           // up once, not once per component)
           dealii::Vector<double> value(dim);
-          for (unsigned int v = 0;
-               v < mf.n_active_entries_per_cell_batch(cell);
+          for (unsigned int v = 0; v < mf.n_active_entries_per_cell_batch(cell);
                ++v)
             {
               body_force->vector_value(lane_point<dim>(u, q, v), value);
@@ -1622,7 +1653,7 @@ namespace MeltDEM::Flow
                     for (int d = 0; d < dim; ++d)
                       uq[d] = u.get_value(q)[d][v];
                     const Tensor<1, dim> f =
-                      material(x).first * chi / data.penalty *
+                      coefficients.rho(cell, q)[v] * chi / data.penalty *
                       (uq - states[i].velocity_at(x)) * u.JxW(q)[v];
                     loads[i].force += f;
                     const Tensor<1, dim> r = x - states[i].centre;
@@ -1703,7 +1734,24 @@ namespace MeltDEM::Flow
   void
   StokesSolver<dim, degree>::set_material(const MaterialFunction<dim> &material)
   {
-    impl->material = material;
+    impl->material = std::make_shared<PointwiseMaterial<dim>>(material);
+  }
+
+  template <int dim, int degree>
+  void
+  StokesSolver<dim, degree>::set_material_field(
+    const std::shared_ptr<MaterialField<dim>> &field)
+  {
+    Assert(field, ExcInternalError());
+    impl->material = field;
+  }
+
+  template <int dim, int degree>
+  void
+  StokesSolver<dim, degree>::update_material()
+  {
+    impl->material->reinit(QGauss<dim>(degree + 1));
+    impl->set_obstacles(impl->obstacles.states());
   }
 
   template <int dim, int degree>

@@ -15,6 +15,8 @@
 #include <deal.II/matrix_free/fe_evaluation.h>
 #include <deal.II/matrix_free/matrix_free.h>
 #include <deal.II/matrix_free/tools.h>
+#include <deal.II/multigrid/mg_constrained_dofs.h>
+#include <deal.II/multigrid/mg_transfer_matrix_free.h>
 #include <deal.II/numerics/vector_tools.h>
 
 #include <algorithm>
@@ -32,6 +34,12 @@ namespace MeltDEM::LevelSet
     using FaceEval = FEFaceEvaluation<dim, degree, degree + 1, 1, double>;
     using VA       = VectorizedArray<double>;
     using QVector  = Table<2, Tensor<1, dim, VA>>;
+    /// A flow velocity field (Taylor-Hood Q2) read at the level-set points.
+    static constexpr int velocity_degree = 2;
+    using VelocityEval =
+      FEEvaluation<dim, velocity_degree, degree + 1, dim, double>;
+    using VelocityFaceEval =
+      FEFaceEvaluation<dim, velocity_degree, degree + 1, dim, double>;
 
     Implementation(const parallel::distributed::Triangulation<dim> &mesh,
                    const LevelSetData                              &data)
@@ -54,8 +62,16 @@ namespace MeltDEM::LevelSet
     /// The initial level set: the inflow value at the boundary.
     Vector                  phi_inflow;
     std::array<Vector, dim> normals;
-    double                  h_min = 0, t = 0;
-    unsigned long           n_steps = 0; ///< time steps taken
+    /// The flow's velocity DoFs (set_velocity_dof_handler()), MatrixFree
+    /// index 1, and the velocity read through it (ghosted).
+    const DoFHandler<dim>    *velocity_dofs = nullptr;
+    AffineConstraints<double> no_constraints;
+    mutable Vector            velocity;
+    /// phi on the multigrid levels (meshes with a multigrid hierarchy).
+    MGConstrainedDoFs                                  mg_constrained;
+    std::unique_ptr<MGTransferMatrixFree<dim, double>> mg_transfer;
+    double                                             h_min = 0, t = 0;
+    unsigned long n_steps = 0; ///< time steps taken
 
     /// phi and the inflow values kept over a mesh change (all relevant
     /// DoFs ghosted), one transfer each.
@@ -156,7 +172,36 @@ namespace MeltDEM::LevelSet
       ad.mapping_update_flags_boundary_faces =
         update_values | update_JxW_values | update_normal_vectors |
         update_quadrature_points;
-      mf.reinit(mapping, dof, constraints, QGauss<1>(degree + 1), ad);
+      if (velocity_dofs)
+        {
+          check_input(velocity_dofs->get_fe().n_components() == dim &&
+                        velocity_dofs->get_fe().degree == velocity_degree,
+                      "the velocity field of the level set",
+                      velocity_dofs->get_fe().get_name(),
+                      "a Q" + std::to_string(velocity_degree) +
+                        " vector field (the flow solver's velocity)");
+          no_constraints.clear();
+          no_constraints.close();
+          mf.reinit(
+            mapping,
+            std::vector<const DoFHandler<dim> *>{&dof, velocity_dofs},
+            std::vector<const AffineConstraints<double> *>{&constraints,
+                                                           &no_constraints},
+            std::vector<QGauss<1>>{QGauss<1>(degree + 1)},
+            ad);
+          mf.initialize_dof_vector(velocity, 1);
+        }
+      else
+        mf.reinit(mapping, dof, constraints, QGauss<1>(degree + 1), ad);
+      if (mesh.is_multilevel_hierarchy_constructed())
+        {
+          dof.distribute_mg_dofs();
+          mg_constrained.clear();
+          mg_constrained.initialize(dof);
+          mg_transfer =
+            std::make_unique<MGTransferMatrixFree<dim, double>>(mg_constrained);
+          mg_transfer->build(dof);
+        }
       mf.initialize_dof_vector(phi);
       mf.initialize_dof_vector(phi_inflow);
       mf.initialize_dof_vector(kappa);
@@ -293,6 +338,47 @@ namespace MeltDEM::LevelSet
         }
     }
 
+    /// The velocity field (1 - c) u_a + c u_b of set_velocity_dof_handler()
+    /// at the quadrature points.
+    void
+    evaluate_velocity(QuadratureVelocity &u,
+                      const Vector       &u_a,
+                      const Vector       &u_b,
+                      const double        c) const
+    {
+      AssertThrow(velocity_dofs,
+                  ExcMessage(
+                    "LevelSetSolver: advection by a velocity field "
+                    "needs set_velocity_dof_handler() before setup()"));
+      AssertThrow(u_a.locally_owned_size() == velocity.locally_owned_size() &&
+                    u_b.locally_owned_size() == velocity.locally_owned_size(),
+                  ExcMessage("LevelSetSolver: the velocity vector does not "
+                             "match the velocity DoFs"));
+      for (unsigned int i = 0; i < velocity.locally_owned_size(); ++i)
+        velocity.local_element(i) =
+          (1. - c) * u_a.local_element(i) + c * u_b.local_element(i);
+      velocity.update_ghost_values();
+      VelocityEval ue(mf, 1);
+      u.cells.reinit(mf.n_cell_batches(), ue.n_q_points);
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        {
+          ue.reinit(cell);
+          ue.gather_evaluate(velocity, EvaluationFlags::values);
+          for (unsigned int q = 0; q < ue.n_q_points; ++q)
+            u.cells(cell, q) = ue.get_value(q);
+        }
+      VelocityFaceEval   uf(mf, true, 1);
+      const unsigned int first = mf.n_inner_face_batches();
+      u.boundary_normal.reinit(mf.n_boundary_face_batches(), uf.n_q_points);
+      for (unsigned int b = 0; b < mf.n_boundary_face_batches(); ++b)
+        {
+          uf.reinit(first + b);
+          uf.gather_evaluate(velocity, EvaluationFlags::values);
+          for (unsigned int q = 0; q < uf.n_q_points; ++q)
+            u.boundary_normal(b, q) = uf.get_value(q) * uf.get_normal_vector(q);
+        }
+    }
+
     /**
      * dst = -int w u . grad(src) dx + int_{u.n < 0} w (u . n)(src - phi_in) ds:
      * the advective form with the inflow value imposed weakly (upwind), the
@@ -340,8 +426,28 @@ namespace MeltDEM::LevelSet
       dst.compress(VectorOperation::add);
     }
 
+    /// The velocity at the quadrature points at time t + c dt of a step.
+    using VelocityAtStage =
+      std::function<void(QuadratureVelocity &, const double c)>;
+
     void
     advance(const double dt, Function<dim> &f)
+    {
+      advance(dt, [&](QuadratureVelocity &u, const double c) {
+        evaluate_velocity(u, f, t + c * dt);
+      });
+    }
+
+    void
+    advance(const double dt, const Vector &u_start, const Vector &u_end)
+    {
+      advance(dt, [&](QuadratureVelocity &u, const double c) {
+        evaluate_velocity(u, u_start, u_end, c);
+      });
+    }
+
+    void
+    advance(const double dt, const VelocityAtStage &velocity_at)
     {
       check_input(dt > 0 && std::isfinite(dt),
                   "level-set time step",
@@ -351,9 +457,9 @@ namespace MeltDEM::LevelSet
       Vector             rhs, k;
       const Vector       phi0 = phi;
       rhs.reinit(phi);
-      // out = in + dt M^{-1} (-int w u(time) . grad in)
-      const auto stage = [&](const Vector &in, const double time, Vector &out) {
-        evaluate_velocity(u, f, time);
+      // out = in + dt M^{-1} (-int w u(t + c dt) . grad in)
+      const auto stage = [&](const Vector &in, const double c, Vector &out) {
+        velocity_at(u, c);
         advection_rhs(rhs, in, u);
         solve_mass(k, rhs);
         out = in;
@@ -361,10 +467,10 @@ namespace MeltDEM::LevelSet
       };
       // SSP-RK3 (Shu and Osher 1988): stage times t, t + dt, t + dt/2
       Vector phi1(phi0), phi2(phi0);
-      stage(phi0, t, phi1);
-      stage(phi1, t + dt, phi2);
+      stage(phi0, 0., phi1);
+      stage(phi1, 1., phi2);
       phi2.sadd(0.25, 0.75, phi0);
-      stage(phi2, t + 0.5 * dt, phi1);
+      stage(phi2, 0.5, phi1);
       phi = phi0;
       phi.sadd(1. / 3., 2. / 3., phi1);
       constraints.distribute(phi);
@@ -456,6 +562,12 @@ namespace MeltDEM::LevelSet
     {
       QuadratureVelocity u;
       evaluate_velocity(u, f, t);
+      return time_step(u, courant);
+    }
+
+    double
+    time_step(const QuadratureVelocity &u, const double courant) const
+    {
       double umax = 0;
       for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
         for (unsigned int q = 0; q < u.cells.size(1); ++q)
@@ -501,6 +613,173 @@ namespace MeltDEM::LevelSet
       s.min = Utilities::MPI::min(lo, comm);
       s.max = Utilities::MPI::max(hi, comm);
       return s;
+    }
+
+    /**
+     * 2D: area and length of the sharp phase {phi > 1/2} by marching
+     * squares on 4p x 4p subsquares of every cell (phi interpolated
+     * linearly along the subsquare edges): noise in the bulk, which
+     * int |grad phi| dx would count, stays out.
+     */
+    std::pair<double, double>
+    sharp_area_and_length() const
+    {
+      const unsigned int      m = 4 * degree;
+      std::vector<Point<dim>> unit;
+      for (unsigned int j = 0; j <= m; ++j)
+        for (unsigned int i = 0; i <= m; ++i)
+          unit.emplace_back(double(i) / m, double(j) / m);
+      const Quadrature<dim> points(unit);
+      FEValues<dim>         fe_values(mapping,
+                              fe,
+                              points,
+                              update_values | update_quadrature_points);
+      std::vector<double>   values(points.size());
+      double                area = 0, length = 0;
+      for (const auto &cell : dof.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            fe_values.get_function_values(phi, values);
+            for (unsigned int j = 0; j < m; ++j)
+              for (unsigned int i = 0; i < m; ++i)
+                {
+                  // corners counter-clockwise
+                  const unsigned int      c[4] = {j * (m + 1) + i,
+                                                  j * (m + 1) + i + 1,
+                                                  (j + 1) * (m + 1) + i + 1,
+                                                  (j + 1) * (m + 1) + i};
+                  std::vector<Point<dim>> polygon;
+                  Point<dim>              crossing[4];
+                  bool                    crosses[4], inside[4];
+                  for (unsigned int k = 0; k < 4; ++k)
+                    inside[k] = values[c[k]] > 0.5;
+                  for (unsigned int k = 0; k < 4; ++k)
+                    {
+                      const unsigned int a = c[k], b = c[(k + 1) % 4];
+                      const Point<dim>  &pa = fe_values.quadrature_point(a);
+                      const Point<dim>  &pb = fe_values.quadrature_point(b);
+                      if (inside[k])
+                        polygon.push_back(pa);
+                      crosses[k] = inside[k] != inside[(k + 1) % 4];
+                      if (crosses[k])
+                        {
+                          const double w =
+                            (0.5 - values[a]) / (values[b] - values[a]);
+                          crossing[k] = pa + w * (pb - pa);
+                          polygon.push_back(crossing[k]);
+                        }
+                    }
+                  // shoelace
+                  for (unsigned int k = 0; k < polygon.size(); ++k)
+                    {
+                      const Point<dim> &p0 = polygon[k];
+                      const Point<dim> &p1 = polygon[(k + 1) % polygon.size()];
+                      area += 0.5 * (p0[0] * p1[1] - p1[0] * p0[1]);
+                    }
+                  // segments: around each inside corner whose two edges
+                  // both cross (the saddle: two segments)
+                  unsigned int n_crossings = 0;
+                  for (unsigned int k = 0; k < 4; ++k)
+                    n_crossings += crosses[k];
+                  if (n_crossings == 2)
+                    {
+                      Point<dim> ends[2];
+                      for (unsigned int k = 0, e = 0; k < 4; ++k)
+                        if (crosses[k])
+                          ends[e++] = crossing[k];
+                      length += ends[0].distance(ends[1]);
+                    }
+                  else if (n_crossings == 4)
+                    for (unsigned int k = 0; k < 4; ++k)
+                      if (inside[k])
+                        length += crossing[(k + 3) % 4].distance(crossing[k]);
+                }
+          }
+      const MPI_Comm comm = mesh.get_communicator();
+      return {Utilities::MPI::sum(area, comm),
+              Utilities::MPI::sum(length, comm)};
+    }
+
+    PhaseStatistics<dim>
+    phase_statistics(const Vector *u_field) const
+    {
+      phi.update_ghost_values();
+      QuadratureVelocity u;
+      if (u_field)
+        evaluate_velocity(u, *u_field, *u_field, 0.);
+      Eval                 p(mf), pk(mf);
+      PhaseStatistics<dim> s;
+      double               curvature_integral = 0;
+      kappa.update_ghost_values();
+      Point<dim> moment;
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        {
+          p.reinit(cell);
+          p.gather_evaluate(phi,
+                            EvaluationFlags::values |
+                              EvaluationFlags::gradients);
+          pk.reinit(cell);
+          pk.gather_evaluate(kappa, EvaluationFlags::values);
+          for (unsigned int q = 0; q < p.n_q_points; ++q)
+            for (unsigned int v = 0;
+                 v < mf.n_active_entries_per_cell_batch(cell);
+                 ++v)
+              {
+                const double w = p.get_value(q)[v] * p.JxW(q)[v];
+                s.volume += w;
+                for (int d = 0; d < dim; ++d)
+                  {
+                    moment[d] += w * p.quadrature_point(q)[d][v];
+                    if (u_field)
+                      s.velocity[d] += w * u.cells(cell, q)[d][v];
+                  }
+                double g2 = 0;
+                for (int d = 0; d < dim; ++d)
+                  g2 += std::pow(p.get_gradient(q)[d][v], 2);
+                s.interface_area += std::sqrt(g2) * p.JxW(q)[v];
+                curvature_integral +=
+                  pk.get_value(q)[v] * std::sqrt(g2) * p.JxW(q)[v];
+              }
+        }
+      const MPI_Comm comm = mesh.get_communicator();
+      s.time              = t;
+      s.volume            = Utilities::MPI::sum(s.volume, comm);
+      s.interface_area    = Utilities::MPI::sum(s.interface_area, comm);
+      s.sharp_volume =
+        s.volume - numbers::PI * numbers::PI * epsilon() * epsilon() / 6. *
+                     Utilities::MPI::sum(curvature_integral, comm);
+      if constexpr (dim == 2)
+        std::tie(s.sharp_volume, s.interface_area) = sharp_area_and_length();
+      for (int d = 0; d < dim; ++d)
+        {
+          s.centroid[d] = Utilities::MPI::sum(moment[d], comm) / s.volume;
+          s.velocity[d] = Utilities::MPI::sum(s.velocity[d], comm) / s.volume;
+        }
+      return s;
+    }
+
+    void
+    level_solutions(MGLevelObject<Vector> &levels) const
+    {
+      AssertThrow(mg_transfer,
+                  ExcMessage("LevelSetSolver: level values need a mesh "
+                             "with a multigrid hierarchy"));
+      phi.update_ghost_values();
+      const unsigned int    n_levels = mesh.n_global_levels();
+      MGLevelObject<Vector> interpolated(0, n_levels - 1);
+      mg_transfer->interpolate_to_mg(dof, interpolated, phi);
+      levels.resize(0, n_levels - 1);
+      for (unsigned int level = 0; level < n_levels; ++level)
+        {
+          IndexSet relevant;
+          DoFTools::extract_locally_relevant_level_dofs(dof, level, relevant);
+          levels[level].reinit(dof.locally_owned_mg_dofs(level),
+                               relevant,
+                               mesh.get_communicator());
+          levels[level].copy_locally_owned_data_from(interpolated[level]);
+          levels[level].update_ghost_values();
+        }
     }
 
     double
@@ -681,6 +960,51 @@ namespace MeltDEM::LevelSet
   LevelSetSolver<dim, degree>::advance(const double dt, Function<dim> &velocity)
   {
     impl->advance(dt, velocity);
+  }
+
+  template <int dim, int degree>
+  void
+  LevelSetSolver<dim, degree>::set_velocity_dof_handler(
+    const DoFHandler<dim> &velocity)
+  {
+    impl->velocity_dofs = &velocity;
+  }
+
+  template <int dim, int degree>
+  void
+  LevelSetSolver<dim, degree>::advance(
+    const double                                      dt,
+    const LinearAlgebra::distributed::Vector<double> &u_start,
+    const LinearAlgebra::distributed::Vector<double> &u_end)
+  {
+    impl->advance(dt, u_start, u_end);
+  }
+
+  template <int dim, int degree>
+  double
+  LevelSetSolver<dim, degree>::time_step(
+    const LinearAlgebra::distributed::Vector<double> &velocity,
+    const double                                      courant) const
+  {
+    typename Implementation::QuadratureVelocity u;
+    impl->evaluate_velocity(u, velocity, velocity, 0.);
+    return impl->time_step(u, courant);
+  }
+
+  template <int dim, int degree>
+  PhaseStatistics<dim>
+  LevelSetSolver<dim, degree>::phase_statistics(
+    const LinearAlgebra::distributed::Vector<double> *velocity) const
+  {
+    return impl->phase_statistics(velocity);
+  }
+
+  template <int dim, int degree>
+  void
+  LevelSetSolver<dim, degree>::level_solutions(
+    MGLevelObject<LinearAlgebra::distributed::Vector<double>> &levels) const
+  {
+    impl->level_solutions(levels);
   }
 
   template <int dim, int degree>

@@ -1,6 +1,7 @@
 #ifndef meltdem_flow_stokes_solver_h
 #define meltdem_flow_stokes_solver_h
 
+#include <meltdem/flow/material_field.h>
 #include <meltdem/flow/obstacles.h>
 #include <meltdem/flow/stokes_data.h>
 
@@ -24,11 +25,6 @@ namespace MeltDEM::Flow
     double       residual   = 0; ///< final residual relative to the initial
     unsigned int nonlinear_steps = 0; ///< Picard steps (Navier-Stokes)
   };
-
-  /// Density rho [kg/m^3] and dynamic viscosity mu [Pa s] at a point.
-  template <int dim>
-  using MaterialFunction =
-    std::function<std::pair<double, double>(const Point<dim> &)>;
 
   /// Integral quantities of the flow state.
   struct FlowStatistics
@@ -86,6 +82,20 @@ namespace MeltDEM::Flow
      */
     void
     set_material(const MaterialFunction<dim> &material);
+
+    /**
+     * Density, viscosity and a force per volume from a field on the mesh
+     * (a level set; replaces set_material()): before setup(), or after it
+     * followed by update_material(). After the field changed,
+     * update_material() re-evaluates it (mesh, multigrid levels,
+     * preconditioners).
+     */
+    void
+    set_material_field(const std::shared_ptr<MaterialField<dim>> &field);
+
+    /// Re-evaluate the material field (after setup()).
+    void
+    update_material();
 
     /// Free slip u . n = 0, zero tangential traction, on boundary @p id
     /// (before setup()): plane boundaries normal to a coordinate axis.

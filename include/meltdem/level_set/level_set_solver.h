@@ -4,6 +4,7 @@
 #include <meltdem/level_set/level_set_data.h>
 
 #include <deal.II/base/function.h>
+#include <deal.II/base/mg_level_object.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/mapping_q.h>
@@ -21,6 +22,30 @@ namespace MeltDEM::LevelSet
     double volume = 0; ///< int phi dx: area (2D) or volume of phase 1
     double min    = 0; ///< smallest nodal phi
     double max    = 0; ///< largest nodal phi
+  };
+
+  /// Moments of phase 1 (weights phi), e.g. of a bubble.
+  template <int dim>
+  struct PhaseStatistics
+  {
+    double         time   = 0; ///< t [s]
+    double         volume = 0; ///< int phi dx [m^dim]
+    Point<dim>     centroid;   ///< int x phi dx / int phi dx [m]
+    Tensor<1, dim> velocity;   ///< int u phi dx / int phi dx [m/s]
+    /// The interface length (2D: of the contour phi = 1/2, marching
+    /// squares) or area (3D: int |grad phi| dx, since |grad phi| integrates
+    /// to 1 across the profile) [m^(dim-1)].
+    double interface_area = 0;
+    /**
+     * Volume inside the sharp interface phi = 1/2 [m^dim]: across the
+     * profile phi = 1/(1 + exp(d/eps)), int (phi - H(-d)) (1 + kappa d) dd =
+     * kappa pi^2 eps^2 / 6, so V = int phi dx - pi^2 eps^2/6 int kappa
+     * |grad phi| dx (in 2D the last integral is 2 pi for a closed curve: a
+     * disk's int phi exceeds pi R^2 by pi^3 eps^2 / 3). Uses the curvature
+     * of the last compute_normal_and_curvature(). 2D: the area inside the
+     * contour phi = 1/2 (marching squares on 4p x 4p subsquares per cell).
+     */
+    double sharp_volume = 0;
   };
 
   /**
@@ -73,6 +98,44 @@ namespace MeltDEM::LevelSet
      */
     void
     advance(const double dt, Function<dim> &velocity);
+
+    /**
+     * Advection by the flow's velocity field on the same mesh (before
+     * setup(); a Q2 vector field; call finish_mesh_change() after the flow
+     * solver's on adaptive meshes).
+     */
+    void
+    set_velocity_dof_handler(const DoFHandler<dim> &velocity);
+
+    /**
+     * One step t -> t + dt (see the other advance()) by the velocity field
+     * of set_velocity_dof_handler(), linear in time from @p u_start at t to
+     * @p u_end at t + dt (e.g. u^n and the extrapolation 2 u^n - u^{n-1}).
+     */
+    void
+    advance(const double                                      dt,
+            const LinearAlgebra::distributed::Vector<double> &u_start,
+            const LinearAlgebra::distributed::Vector<double> &u_end);
+
+    /// time_step() for a velocity field of set_velocity_dof_handler().
+    double
+    time_step(const LinearAlgebra::distributed::Vector<double> &velocity,
+              const double                                      courant) const;
+
+    /// Volume, centroid, interface measure and (given a velocity field of
+    /// set_velocity_dof_handler()) mean velocity of phase 1.
+    PhaseStatistics<dim>
+    phase_statistics(const LinearAlgebra::distributed::Vector<double>
+                       *velocity = nullptr) const;
+
+    /**
+     * phi on every level of the multigrid hierarchy (the mesh was built
+     * with it): injection from the active cells, ghosted on the locally
+     * relevant level DoFs (for coefficients of multigrid level operators).
+     */
+    void
+    level_solutions(
+      MGLevelObject<LinearAlgebra::distributed::Vector<double>> &levels) const;
 
     /// @p steps pseudo-time steps of the reinitialisation.
     void

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Rising bubble (Hysing et al. 2009, test case 1; parameter_files/two_phase_rising_bubble.prm):
+# per mesh, the errors of the minimum circularity, the maximum rise velocity
+# (and their times) and the centroid height at t = 3 against the reference
+# values, with the wall time; CSV, the time series of each run and a PNG:
+#   benchmarks/run_rising_bubble.sh [BUILD_DIR=build] [OUT_DIR=benchmarks/results] [REFINEMENTS="3 4 5"]
+set -euo pipefail
+build=$(realpath "${1:-build}")
+out=${2:-benchmarks/results}
+refinements=${3:-"3 4 5"}
+here=$(cd "$(dirname "$0")" && pwd)
+mkdir -p "$out/rising_bubble_runs"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+csv="$work/rising_bubble.csv"
+echo "refinement,cells,h,steps,seconds,relative_volume_change,min_circularity,time_min_circularity,max_rise_velocity,time_max_rise_velocity,final_height,error_circularity,error_rise_velocity,error_height,largest_error" > "$csv"
+for ref in $refinements; do
+  sed -e "s/set refinements          = .*/set refinements          = $ref/" \
+      -e "s|set directory    = .*|set directory    = $work/run|" \
+      -e "s/set vtu interval = .*/set vtu interval = 0/" \
+      "$here/../parameter_files/two_phase_rising_bubble.prm" > "$work/run.prm"
+  rm -rf "$work/run"
+  "$build/meltdem" "$work/run.prm" > "$work/run.log"
+  cp "$work/run/statistics.csv" "$out/rising_bubble_runs/statistics_refinement_$ref.csv"
+  # result.csv: cells,h_min,epsilon,steps,seconds,volume change,min c,t,max v,t,height
+  IFS=, read -r cells h eps steps seconds dv cmin tc vmax tv yc < <(tail -1 "$work/run/result.csv")
+  # reference (Hysing et al., the finest grids): 0.9013, 0.2417, 1.0813
+  errors=$(/usr/bin/python3 -c "
+ec = abs($cmin - 0.9013) / 0.9013
+ev = abs($vmax - 0.2417) / 0.2417
+ey = abs($yc - 1.0813) / 1.0813
+print('%.4e,%.4e,%.4e,%.4e' % (ec, ev, ey, max(ec, ev, ey)))")
+  echo "$ref,$cells,$h,$steps,$seconds,$dv,$cmin,$tc,$vmax,$tv,$yc,$errors" | tee -a "$csv"
+done
+mv "$csv" "$out/rising_bubble.csv"
+/usr/bin/python3 "$here/plot_rising_bubble.py" "$out/rising_bubble.csv" "$out/rising_bubble_runs" "$out/rising_bubble.png"
+echo "wrote $out/rising_bubble.csv, rising_bubble_runs/ and rising_bubble.png"

@@ -1,0 +1,94 @@
+#ifndef meltdem_two_phase_two_phase_material_h
+#define meltdem_two_phase_two_phase_material_h
+
+#include <meltdem/flow/material_field.h>
+#include <meltdem/level_set/level_set_solver.h>
+
+#include <deal.II/base/mg_level_object.h>
+#include <deal.II/base/table.h>
+#include <deal.II/lac/la_parallel_vector.h>
+
+namespace MeltDEM::TwoPhase
+{
+  using namespace dealii;
+
+  /// Density rho [kg/m^3] and dynamic viscosity mu [Pa s] of one phase.
+  struct PhaseProperties
+  {
+    double density   = 1;
+    double viscosity = 1;
+  };
+
+  /**
+   * The flow's material from a conservative level set phi (phase 1 where
+   * phi = 1): with the smoothed Heaviside H = min(max(phi, 0), 1),
+   *   rho = rho_2 + (rho_1 - rho_2) H,   mu = mu_2 + (mu_1 - mu_2) H,
+   * and the force per volume
+   *   f = sigma kappa grad phi + rho g   [N/m^3]
+   * (continuum surface force, Brackbill, Kothe and Zemach, JCP 100 (1992)
+   * 335, with the level set's projected curvature kappa; gravity g). phi
+   * and kappa are read at the flow solver's quadrature points from their
+   * nodal values (the same mesh), on multigrid levels from
+   * LevelSetSolver::level_solutions(). Call update() whenever the level set
+   * (and, with surface tension, its curvature) changed, then the flow
+   * solver's update_material().
+   */
+  template <int dim, int degree>
+  class TwoPhaseMaterial : public Flow::MaterialField<dim>
+  {
+  public:
+    TwoPhaseMaterial(const LevelSet::LevelSetSolver<dim, degree> &level_set,
+                     const PhaseProperties                       &phase_1,
+                     const PhaseProperties                       &phase_2,
+                     const double          surface_tension,
+                     const Tensor<1, dim> &gravity);
+
+    /// Level values of phi (after the level set changed).
+    void
+    update();
+
+    void
+    reinit(const Quadrature<dim> &quadrature) override;
+
+    void
+    values(const typename Triangulation<dim>::cell_iterator &cell,
+           const bool                                        level_cell,
+           const std::vector<Point<dim>>                    &x,
+           std::vector<double>                              &rho,
+           std::vector<double>                              &mu) const override;
+
+    bool
+    has_force() const override;
+
+    void
+    force(const typename Triangulation<dim>::cell_iterator &cell,
+          const std::vector<Point<dim>>                    &x,
+          const std::vector<Tensor<2, dim>>                &inverse_jacobian,
+          std::vector<Tensor<1, dim>>                      &f) const override;
+
+    /// rho and mu of the smoothed Heaviside H of phi.
+    std::pair<double, double>
+    material(const double phi) const;
+
+  private:
+    using Vector = LinearAlgebra::distributed::Vector<double>;
+
+    /// Nodal values of @p field on the (active or level) cell.
+    void
+    cell_values(const typename Triangulation<dim>::cell_iterator &cell,
+                const bool                                        level_cell,
+                const Vector                                     &field,
+                std::vector<double>                              &local) const;
+
+    const LevelSet::LevelSetSolver<dim, degree> &level_set;
+    PhaseProperties                              phase_1, phase_2;
+    double                                       sigma;
+    Tensor<1, dim>                               gravity;
+    /// shape(q, j), shape_gradient(q, j): basis j at unit point q.
+    Table<2, double>         shape;
+    Table<2, Tensor<1, dim>> shape_gradient;
+    MGLevelObject<Vector>    levels;
+  };
+} // namespace MeltDEM::TwoPhase
+
+#endif
