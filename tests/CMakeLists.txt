@@ -45,3 +45,10 @@ add_test(NAME level_set/unit.mpirun=2
 set_tests_properties(level_set/unit.mpirun=2 PROPERTIES
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
   PROCESSORS 2)
+
+# the two-phase tests on two ranks (the rising bubble's scene included)
+add_test(NAME two_phase/unit.mpirun=2
+  COMMAND ${DEAL_II_MPIEXEC} -np 2 $<TARGET_FILE:meltdem_unit_tests> "[two_phase]")
+set_tests_properties(two_phase/unit.mpirun=2 PROPERTIES
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
+  PROCESSORS 2)

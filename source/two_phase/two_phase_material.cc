@@ -19,6 +19,7 @@ namespace MeltDEM::TwoPhase
     , phase_2(phase_2)
     , sigma(surface_tension)
     , gravity(gravity)
+    , mean_density(0.5 * (phase_1.density + phase_2.density))
   {
   }
 
@@ -138,9 +139,14 @@ namespace MeltDEM::TwoPhase
               kappa += shape(q, j) * kappa_local[j];
           }
         // inverse_jacobian = J^{-T}: grad phi = J^{-T} grad_unit phi
-        f[q] = material(phi).first * gravity;
-        if (sigma != 0)
-          f[q] += sigma * kappa * (inverse_jacobian[q] * unit_gradient);
+        const double rho = material(phi).first;
+        f[q]             = rho * gravity;
+        // density-scaled, and only inside the profile band: outside it
+        // the curvature of noise in phi is meaningless (and in a light gas
+        // would accelerate it without bound)
+        if (sigma != 0 && phi * (1. - phi) > band)
+          f[q] += sigma * kappa * rho / mean_density *
+                  (inverse_jacobian[q] * unit_gradient);
       }
   }
 

@@ -275,6 +275,43 @@ TEST_CASE("Continuum surface force through the material field: the static "
   const double dp_field = jump(true), dp_points = jump(false);
   INFO("pressure jump " << dp_field << " (field), " << dp_points
                         << " (points) vs sigma/R = " << sigma / R);
-  CHECK(std::abs(dp_field - dp_points) < 1e-7 * sigma / R);
+  // the field's force acts only where phi (1 - phi) > 1e-3: on this sharp
+  // profile (eps = h/2) that drops 0.9% of the point-wise jump (measured
+  // 4.253 vs 4.291; Young-Laplace 4)
+  CHECK(std::abs(dp_field - dp_points) < 0.015 * sigma / R);
   CHECK(std::abs(dp_field - sigma / R) < 0.08 * sigma / R);
+  CHECK(std::abs(dp_field - sigma / R) < std::abs(dp_points - sigma / R));
+}
+
+TEST_CASE("Rising bubble (Hysing et al. test case 1) on 16 x 32 cells: rise "
+          "velocity, centroid and volume against the reference",
+          "[two_phase]")
+{
+  TwoPhase::TwoPhaseSceneData data;          // the defaults are test case 1
+  data.refinements                      = 4; // 16 x 32 cells
+  data.level_set.degree                 = 2;
+  data.level_set.reinitialization_steps = 3;
+  // one directory per rank count: ctest may run both at once
+  data.directory =
+    "two_phase_rising_bubble_16x32_np" +
+    std::to_string(Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD));
+  data.timer_summary     = false;
+  data.progress_interval = 1e9;
+  std::ostringstream log;
+  TwoPhase::run_two_phase_scene<2>(data, log, MPI_COMM_WORLD);
+  const std::string result = data.directory + "/result.csv";
+  const double      rise   = csv_value(result, "max_rise_velocity");
+  const double      height = csv_value(result, "final_height");
+  const double      volume = csv_value(result, "relative_volume_change");
+  const double      round  = csv_value(result, "min_circularity");
+  INFO("max rise velocity " << rise << " (0.2417), centroid at t = 3 " << height
+                            << " (1.0813), volume change " << volume
+                            << ", min circularity " << round << " (0.9013)");
+  // measured at this resolution: 0.2102 (-13%), 1.0324 (-4.5%), -1.8%;
+  // 32 x 64 cells: see doc/two_phase.md
+  CHECK(std::abs(rise - 0.2417) < 0.15 * 0.2417);
+  CHECK(std::abs(height - 1.0813) < 0.06 * 1.0813);
+  CHECK(std::abs(volume) < 0.03);
+  CHECK(round > 0.6);
+  CHECK(round < 1.0);
 }

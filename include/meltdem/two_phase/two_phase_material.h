@@ -24,9 +24,15 @@ namespace MeltDEM::TwoPhase
    * phi = 1): with the smoothed Heaviside H = min(max(phi, 0), 1),
    *   rho = rho_2 + (rho_1 - rho_2) H,   mu = mu_2 + (mu_1 - mu_2) H,
    * and the force per volume
-   *   f = sigma kappa grad phi + rho g   [N/m^3]
+   *   f = sigma kappa grad phi rho / rho_m + rho g   [N/m^3]
    * (continuum surface force, Brackbill, Kothe and Zemach, JCP 100 (1992)
-   * 335, with the level set's projected curvature kappa; gravity g). phi
+   * 335, with the level set's projected curvature kappa; gravity g). The
+   * density scaling rho / rho_m, rho_m = (rho_1 + rho_2) / 2, keeps the
+   * jump sigma kappa across the profile (rho is linear in phi) but moves
+   * the force to the heavy side, so that a light gas is not accelerated by
+   * it (Brackbill et al., sec. 4; without it a metal pool under argon,
+   * ratio 2500, blew up). The force acts where phi (1 - phi) > 1e-3 (the
+   * profile to 6.9 eps from the interface, 99.9% of its weight). phi
    * and kappa are read at the flow solver's quadrature points from their
    * nodal values (the same mesh), on multigrid levels from
    * LevelSetSolver::level_solutions(). Call update() whenever the level set
@@ -84,6 +90,9 @@ namespace MeltDEM::TwoPhase
     PhaseProperties                              phase_1, phase_2;
     double                                       sigma;
     Tensor<1, dim>                               gravity;
+    double                                       mean_density;
+    /// phi (1 - phi) above which the surface tension acts.
+    static constexpr double band = 1e-3;
     /// shape(q, j), shape_gradient(q, j): basis j at unit point q.
     Table<2, double>         shape;
     Table<2, Tensor<1, dim>> shape_gradient;
