@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 namespace MeltDEM::LevelSet
 {
@@ -621,7 +622,7 @@ namespace MeltDEM::LevelSet
      * linearly along the subsquare edges): noise in the bulk, which
      * int |grad phi| dx would count, stays out.
      */
-    std::pair<double, double>
+    std::tuple<double, double, double, double>
     sharp_area_and_length() const
     {
       const unsigned int      m = 4 * degree;
@@ -636,6 +637,7 @@ namespace MeltDEM::LevelSet
                               update_values | update_quadrature_points);
       std::vector<double>   values(points.size());
       double                area = 0, length = 0;
+      double lowest = std::numeric_limits<double>::max(), highest = -lowest;
       for (const auto &cell : dof.active_cell_iterators())
         if (cell->is_locally_owned())
           {
@@ -668,6 +670,8 @@ namespace MeltDEM::LevelSet
                             (0.5 - values[a]) / (values[b] - values[a]);
                           crossing[k] = pa + w * (pb - pa);
                           polygon.push_back(crossing[k]);
+                          lowest  = std::min(lowest, crossing[k][dim - 1]);
+                          highest = std::max(highest, crossing[k][dim - 1]);
                         }
                     }
                   // shoelace
@@ -698,7 +702,9 @@ namespace MeltDEM::LevelSet
           }
       const MPI_Comm comm = mesh.get_communicator();
       return {Utilities::MPI::sum(area, comm),
-              Utilities::MPI::sum(length, comm)};
+              Utilities::MPI::sum(length, comm),
+              Utilities::MPI::min(lowest, comm),
+              Utilities::MPI::max(highest, comm)};
     }
 
     PhaseStatistics<dim>
@@ -750,7 +756,10 @@ namespace MeltDEM::LevelSet
         s.volume - numbers::PI * numbers::PI * epsilon() * epsilon() / 6. *
                      Utilities::MPI::sum(curvature_integral, comm);
       if constexpr (dim == 2)
-        std::tie(s.sharp_volume, s.interface_area) = sharp_area_and_length();
+        std::tie(s.sharp_volume,
+                 s.interface_area,
+                 s.interface_lowest,
+                 s.interface_highest) = sharp_area_and_length();
       for (int d = 0; d < dim; ++d)
         {
           s.centroid[d] = Utilities::MPI::sum(moment[d], comm) / s.volume;

@@ -419,7 +419,9 @@ namespace MeltDEM::TwoPhase
         columns.push_back(std::string("centroid_") + axes[d]);
       for (int d = 0; d < dim; ++d)
         columns.push_back(std::string("velocity_") + axes[d]);
-      for (const char *c : {"rise_velocity",
+      for (const char *c : {"interface_lowest",
+                            "interface_highest",
+                            "rise_velocity",
                             dim == 2 ? "circularity" : "sphericity",
                             "kinetic_energy",
                             "divergence_l2",
@@ -466,7 +468,9 @@ namespace MeltDEM::TwoPhase
           row.push_back(s.centroid[d]);
         for (int d = 0; d < dim; ++d)
           row.push_back(s.velocity[d]);
-        for (const double v : {rise,
+        for (const double v : {s.interface_lowest,
+                               s.interface_highest,
+                               rise,
                                c,
                                f.kinetic_energy,
                                f.divergence_l2,

@@ -315,3 +315,57 @@ TEST_CASE("Rising bubble (Hysing et al. test case 1) on 16 x 32 cells: rise "
   CHECK(round > 0.6);
   CHECK(round < 1.0);
 }
+
+TEST_CASE("An obstacle on the interface of two viscosities: its drag lies "
+          "between the drags in either fluid alone",
+          "[two_phase]")
+{
+  // a disk R = 0.1 dragged at 1 m/s along the interface y = 0.5 of a fluid
+  // with mu = 1 below and 10 above (steady Stokes, no-slip box): the
+  // penalty's loads see the local viscosity and density through the
+  // material field
+  parallel::distributed::Triangulation<2> mesh(
+    MPI_COMM_WORLD,
+    Triangulation<2>::limit_level_difference_at_vertices,
+    parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
+  GridGenerator::hyper_cube(mesh, 0, 1);
+  mesh.refine_global(5);
+  LevelSet::LevelSetData         ls_data;
+  LevelSet::LevelSetSolver<2, 2> ls(mesh, ls_data);
+  ls.setup();
+  ls.set_signed_distance(
+    ScalarFunctionFromFunctionObject<2>([](const Point<2> &x) {
+      return x[1] - 0.5; // phase 1 below
+    }));
+  Flow::ObstacleState<2> disk;
+  disk.centre      = Point<2>(0.5, 0.5);
+  disk.radius      = 0.1;
+  disk.velocity[0] = 1;
+  const auto drag  = [&](const double mu_below, const double mu_above) {
+    Flow::StokesData data;
+    data.symmetric_gradient = true;
+    Flow::StokesSolver<2, 2> flow(mesh, data);
+    flow.set_dirichlet(0, std::make_shared<Functions::ZeroFunction<2>>(2));
+    auto material =
+      std::make_shared<TwoPhaseMaterial<2, 2>>(ls,
+                                               PhaseProperties{1, mu_below},
+                                               PhaseProperties{1, mu_above},
+                                               0,
+                                               Tensor<1, 2>());
+    material->update();
+    flow.set_material_field(material);
+    flow.setup();
+    flow.set_obstacles({disk});
+    flow.solve();
+    return flow.obstacle_loads()[0].force[0];
+  };
+  const double f_1 = drag(1, 1), f_10 = drag(10, 10), f_two = drag(1, 10);
+  INFO("drag mu = 1: " << f_1 << ", mu = 10: " << f_10
+                       << ", interface: " << f_two);
+  // nearly linear in mu for one fluid (the penalty's error is not:
+  // measured -17.67 and -167.9), between the two on the interface (-74.1)
+  CHECK(f_10 / f_1 > 9);
+  CHECK(f_10 / f_1 < 10);
+  CHECK(std::abs(f_two) > 1.5 * std::abs(f_1));
+  CHECK(std::abs(f_two) < 0.9 * std::abs(f_10));
+}

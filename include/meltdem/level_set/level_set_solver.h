@@ -46,6 +46,10 @@ namespace MeltDEM::LevelSet
      * contour phi = 1/2 (marching squares on 4p x 4p subsquares per cell).
      */
     double sharp_volume = 0;
+    /// 2D: lowest and highest point of the contour phi = 1/2 along the
+    /// last coordinate [m] (the bottom and top of a bubble, the troughs and
+    /// crests of a wave); 3D: not computed (0).
+    double interface_lowest = 0, interface_highest = 0;
   };
 
   /**
