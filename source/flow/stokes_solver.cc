@@ -82,6 +82,8 @@ namespace MeltDEM::Flow
     {
       Table<2, VectorizedArray<Number>>                 rho, mu, sigma;
       Table<2, Tensor<1, dim, VectorizedArray<Number>>> source;
+      /// The material field's force alone (empty without one).
+      Table<2, Tensor<1, dim, VectorizedArray<Number>>> force;
 
       /// @p level_cells: @p mf is a multigrid level's (no source there).
       template <int degree>
@@ -103,11 +105,12 @@ namespace MeltDEM::Flow
         sigma.reinit(n_cells, n_q);
         if (with_source)
           source.reinit(n_cells, n_q);
+        force.reinit(with_force ? n_cells : 0, with_force ? n_q : 0);
         std::vector<unsigned int>   near;
         std::vector<Point<dim>>     x(n_q);
         std::vector<double>         density, viscosity;
         std::vector<Tensor<2, dim>> inverse_jacobian(n_q);
-        std::vector<Tensor<1, dim>> force;
+        std::vector<Tensor<1, dim>> field_force;
         for (unsigned int cell = 0; cell < n_cells; ++cell)
           {
             phi.reinit(cell);
@@ -132,7 +135,10 @@ namespace MeltDEM::Flow
                           for (int e = 0; e < dim; ++e)
                             inverse_jacobian[q][d][e] = jinv[d][e][v];
                       }
-                    material.force(mesh_cell, x, inverse_jacobian, force);
+                    material.force(mesh_cell, x, inverse_jacobian, field_force);
+                    for (unsigned int q = 0; q < n_q; ++q)
+                      for (int d = 0; d < dim; ++d)
+                        force(cell, q)[d][v] = field_force[q][d];
                   }
                 obstacles.candidates(lane_box<dim>(phi, v), near);
                 for (unsigned int q = 0; q < n_q; ++q)
@@ -147,7 +153,7 @@ namespace MeltDEM::Flow
                     if (with_source)
                       for (int d = 0; d < dim; ++d)
                         source(cell, q)[d][v] =
-                          s * us[d] + (with_force ? force[q][d] : 0.);
+                          s * us[d] + (with_force ? field_force[q][d] : 0.);
                   }
               }
           }
@@ -1634,6 +1640,9 @@ namespace MeltDEM::Flow
       UEval                     u(mf, u_plain);
       std::vector<unsigned int> near;
       const Vector<double>      velocity = plain_copy(solution.block(0));
+      dealii::Vector<double>    body_value(dim);
+      std::vector<HydrodynamicLoad<dim>> displaced(states.size());
+      std::vector<double>                indicator_volume(states.size());
       for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
         {
           u.reinit(cell);
@@ -1649,25 +1658,59 @@ namespace MeltDEM::Flow
                     const double     chi = obstacles.indicator(i, x);
                     if (chi == 0)
                       continue;
-                    Tensor<1, dim> uq;
+                    Tensor<1, dim> uq, body;
                     for (int d = 0; d < dim; ++d)
                       uq[d] = u.get_value(q)[d][v];
+                    // the body force on the fluid the obstacle displaces
+                    // (buoyancy; surface tension where it crosses an
+                    // interface), which the pressure there balances
+                    if (coefficients.force.size(0) > 0)
+                      for (int d = 0; d < dim; ++d)
+                        body[d] = coefficients.force(cell, q)[d][v];
+                    if (body_force)
+                      {
+                        body_force->vector_value(x, body_value);
+                        for (int d = 0; d < dim; ++d)
+                          body[d] += body_value[d];
+                      }
                     const Tensor<1, dim> f =
                       coefficients.rho(cell, q)[v] * chi / data.penalty *
                       (uq - states[i].velocity_at(x)) * u.JxW(q)[v];
+                    const Tensor<1, dim> b = chi * body * u.JxW(q)[v];
                     loads[i].force += f;
+                    displaced[i].force -= b;
+                    indicator_volume[i] += chi * u.JxW(q)[v];
                     const Tensor<1, dim> r = x - states[i].centre;
                     if constexpr (dim == 2)
-                      loads[i].torque[0] += r[0] * f[1] - r[1] * f[0];
+                      {
+                        loads[i].torque[0] += r[0] * f[1] - r[1] * f[0];
+                        displaced[i].torque[0] -= r[0] * b[1] - r[1] * b[0];
+                      }
                     else
-                      loads[i].torque += cross_product_3d(r, f);
+                      {
+                        loads[i].torque += cross_product_3d(r, f);
+                        displaced[i].torque -= cross_product_3d(r, b);
+                      }
                   }
             }
         }
-      for (auto &l : loads)
+      // the displaced fluid's body force: its chi-weighted mean times the
+      // obstacle's volume (the indicator's band lies inside the sphere, so
+      // int chi is the volume of radius R - w/2)
+      const MPI_Comm comm = mesh.get_communicator();
+      for (unsigned int i = 0; i < loads.size(); ++i)
         {
-          l.force  = Utilities::MPI::sum(l.force, mesh.get_communicator());
-          l.torque = Utilities::MPI::sum(l.torque, mesh.get_communicator());
+          const double v_chi = Utilities::MPI::sum(indicator_volume[i], comm);
+          const double r     = states[i].radius;
+          const double volume =
+            dim == 2 ? numbers::PI * r * r : 4. / 3. * numbers::PI * r * r * r;
+          const double scale = v_chi > 0 ? volume / v_chi : 0.;
+          loads[i].force =
+            Utilities::MPI::sum(loads[i].force, comm) +
+            scale * Utilities::MPI::sum(displaced[i].force, comm);
+          loads[i].torque =
+            Utilities::MPI::sum(loads[i].torque, comm) +
+            scale * Utilities::MPI::sum(displaced[i].torque, comm);
         }
       return loads;
     }

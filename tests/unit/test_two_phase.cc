@@ -369,3 +369,64 @@ TEST_CASE("An obstacle on the interface of two viscosities: its drag lies "
   CHECK(std::abs(f_two) > 1.5 * std::abs(f_1));
   CHECK(std::abs(f_two) < 0.9 * std::abs(f_10));
 }
+
+TEST_CASE("A disk at rest in a stratified fluid under gravity gets the "
+          "weight of the fluid it displaces (buoyancy)",
+          "[two_phase]")
+{
+  // rho = 10 below y = 0.5, 1 above, g = -9.81 e_y, steady Stokes in a
+  // closed box; disks R = 0.1 fully below, on, and fully above the
+  // interface: F = -g int chi rho dx = 9.81 rho pi R^2 (per unit depth)
+  parallel::distributed::Triangulation<2> mesh(
+    MPI_COMM_WORLD,
+    Triangulation<2>::limit_level_difference_at_vertices,
+    parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
+  GridGenerator::hyper_cube(mesh, 0, 1);
+  mesh.refine_global(5);
+  LevelSet::LevelSetData         ls_data;
+  LevelSet::LevelSetSolver<2, 2> ls(mesh, ls_data);
+  ls.setup();
+  ls.set_signed_distance(ScalarFunctionFromFunctionObject<2>(
+    [](const Point<2> &x) { return x[1] - 0.5; }));
+  const double R = 0.1, g = 9.81;
+  Tensor<1, 2> gravity;
+  gravity[1] = -g;
+  Flow::StokesData data;
+  data.symmetric_gradient = true;
+  // the buoyancy does not depend on the penalty; the closed box's
+  // hydrostatic pressure limits the attainable relative residual
+  data.penalty   = 1e-6;
+  data.tolerance = 1e-8;
+  Flow::StokesSolver<2, 2> flow(mesh, data);
+  flow.set_dirichlet(0, std::make_shared<Functions::ZeroFunction<2>>(2));
+  auto material =
+    std::make_shared<TwoPhaseMaterial<2, 2>>(ls,
+                                             PhaseProperties{10, 1},
+                                             PhaseProperties{1, 1},
+                                             0,
+                                             gravity);
+  material->update();
+  flow.set_material_field(material);
+  flow.setup();
+  std::vector<Flow::ObstacleState<2>> disks(3);
+  const double                        heights[3] = {0.25, 0.5, 0.75};
+  for (unsigned int i = 0; i < 3; ++i)
+    {
+      disks[i].centre = Point<2>(0.2 + 0.3 * i, heights[i]);
+      disks[i].radius = R;
+    }
+  flow.set_obstacles(disks);
+  flow.solve();
+  const auto   loads       = flow.obstacle_loads();
+  const double expected[3] = {10 * g * M_PI * R * R,
+                              5.5 * g * M_PI * R * R,
+                              1 * g * M_PI * R * R};
+  for (unsigned int i = 0; i < 3; ++i)
+    {
+      INFO("disk " << i << ": force " << loads[i].force << " vs (0, "
+                   << expected[i] << "), torque " << loads[i].torque[0]);
+      // measured to 1e-5 (the displaced volume is pi R^2, not int chi)
+      CHECK(std::abs(loads[i].force[1] - expected[i]) < 1e-3 * expected[i]);
+      CHECK(std::abs(loads[i].force[0]) < 1e-3 * expected[i]);
+    }
+}

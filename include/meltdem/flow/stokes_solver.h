@@ -53,8 +53,14 @@ namespace MeltDEM::Flow
    * Without an outflow the pressure is fixed by a zero mean.
    *
    * Loads: the force and torque on obstacle i are the momentum its penalty
-   * removes, F_i = int rho chi_i (u - u_i) / eta dx (the fluid pushes the
-   * obstacle along the relative velocity); on a body-fitted Dirichlet
+   * removes and the body force f on the fluid it displaces,
+   * F_i = int chi_i rho (u - u_i) / eta dx - V_i <f>_i with the obstacle's
+   * volume V_i and the chi_i-weighted mean <f>_i (the fluid pushes the
+   * obstacle along the relative velocity; -V_i <rho g> is the buoyancy,
+   * since the pressure balances rho g inside the obstacle too, and a
+   * material field's surface tension acts on an obstacle that crosses the
+   * interface; V_i rather than int chi_i, which is the volume of radius
+   * R - w/2); on a body-fitted Dirichlet
    * boundary, the force is the residual (volume) form
    * F . e = - R(u_h, p_h; v_e), v_e the velocity test functions of the
    * boundary's degrees of freedom in direction e.
