@@ -275,9 +275,10 @@ TEST_CASE("Continuum surface force through the material field: the static "
   const double dp_field = jump(true), dp_points = jump(false);
   INFO("pressure jump " << dp_field << " (field), " << dp_points
                         << " (points) vs sigma/R = " << sigma / R);
-  // the field's force acts only where phi (1 - phi) > 1e-3: on this sharp
-  // profile (eps = h/2) that drops 0.9% of the point-wise jump (measured
-  // 4.253 vs 4.291; Young-Laplace 4)
+  // the field's force acts only where phi (1 - phi) > 1e-3: that drops the
+  // point-wise force's noise in the bulk (up to 1.3 N/m^3 at phi = 0.9991
+  // near the drop's centre, where kappa has no meaning), 0.9% of the jump
+  // (measured 4.253 vs 4.291; Young-Laplace 4)
   CHECK(std::abs(dp_field - dp_points) < 0.015 * sigma / R);
   CHECK(std::abs(dp_field - sigma / R) < 0.08 * sigma / R);
   CHECK(std::abs(dp_field - sigma / R) < std::abs(dp_points - sigma / R));
