@@ -14,7 +14,8 @@ namespace MeltDEM::LevelSet
     explicit Fields(const LevelSetSolver<dim, degree> &ls)
       : phi(ls.dof_handler(), ls.solution(), ls.mapping())
       , kappa(ls.dof_handler(), ls.curvature(), ls.mapping())
-    {}
+    {
+    }
     FieldFunction phi, kappa;
   };
 
@@ -25,7 +26,8 @@ namespace MeltDEM::LevelSet
     : Function<dim>(dim)
     , sigma(surface_tension)
     , fields(std::make_unique<Fields>(level_set))
-  {}
+  {
+  }
 
   template <int dim, int degree>
   CapillaryForce<dim, degree>::~CapillaryForce() = default;

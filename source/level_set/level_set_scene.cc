@@ -267,25 +267,10 @@ namespace MeltDEM::LevelSet
     parallel::distributed::Triangulation<dim> mesh(comm);
     GridGenerator::subdivided_hyper_rectangle(mesh, cells, lower, upper);
     mesh.refine_global(data.refinements);
-    // initial refinement around the shape: the band |d| < cell diameter +
-    // 10 eps (phi = 1e-4 at 9.2 eps) of the finest level, eps = width h_fine /
-    // p
-    {
-      const double h_fine = GridTools::minimal_cell_diameter(mesh) /
-                            std::sqrt(double(dim)) /
-                            std::pow(2., data.interface_refinements);
-      const double eps =
-        data.level_set.interface_width * h_fine / data.level_set.degree;
-      for (unsigned int level = 0; level < data.interface_refinements; ++level)
-        {
-          for (const auto &cell : mesh.active_cell_iterators())
-            if (cell->is_locally_owned() &&
-                std::abs(shape->value(cell->center())) <
-                  cell->diameter() + 10 * eps)
-              cell->set_refine_flag();
-          mesh.execute_coarsening_and_refinement();
-        }
-    }
+    refine_near_interface(mesh,
+                          *shape,
+                          data.interface_refinements,
+                          data.level_set);
     // the degree is a template argument: 1 and 2 are built
     const auto run = [&](auto &solver) {
       solver.setup();

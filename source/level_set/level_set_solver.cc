@@ -1102,6 +1102,37 @@ namespace MeltDEM::LevelSet
     return impl->h_min;
   }
 
+  template <int dim>
+  void
+  refine_near_interface(parallel::distributed::Triangulation<dim> &mesh,
+                        const Function<dim>                       &d,
+                        const unsigned int                         levels,
+                        const LevelSetData                        &data)
+  {
+    const double h_fine = GridTools::minimal_cell_diameter(mesh) /
+                          std::sqrt(double(dim)) / std::pow(2., levels);
+    const double eps = data.interface_width * h_fine / data.degree;
+    for (unsigned int level = 0; level < levels; ++level)
+      {
+        for (const auto &cell : mesh.active_cell_iterators())
+          if (cell->is_locally_owned() &&
+              std::abs(d.value(cell->center())) < cell->diameter() + 10 * eps)
+            cell->set_refine_flag();
+        mesh.execute_coarsening_and_refinement();
+      }
+  }
+
+  template void
+  refine_near_interface<2>(parallel::distributed::Triangulation<2> &,
+                           const Function<2> &,
+                           const unsigned int,
+                           const LevelSetData &);
+  template void
+  refine_near_interface<3>(parallel::distributed::Triangulation<3> &,
+                           const Function<3> &,
+                           const unsigned int,
+                           const LevelSetData &);
+
   template class LevelSetSolver<2, 1>;
   template class LevelSetSolver<2, 2>;
   template class LevelSetSolver<3, 1>;

@@ -284,24 +284,10 @@ namespace MeltDEM::TwoPhase
       parallel::distributed::Triangulation<dim>::construct_multigrid_hierarchy);
     GridGenerator::subdivided_hyper_rectangle(mesh, cells, lower, upper, true);
     mesh.refine_global(data.refinements);
-    // the band |d| < cell diameter + 10 eps of the finest level (phi = 1e-4
-    // at 9.2 eps)
-    {
-      const double h_fine = GridTools::minimal_cell_diameter(mesh) /
-                            std::sqrt(double(dim)) /
-                            std::pow(2., data.interface_refinements);
-      const double eps =
-        data.level_set.interface_width * h_fine / data.level_set.degree;
-      for (unsigned int level = 0; level < data.interface_refinements; ++level)
-        {
-          for (const auto &cell : mesh.active_cell_iterators())
-            if (cell->is_locally_owned() &&
-                std::abs(shape->value(cell->center())) <
-                  cell->diameter() + 10 * eps)
-              cell->set_refine_flag();
-          mesh.execute_coarsening_and_refinement();
-        }
-    }
+    LevelSet::refine_near_interface(mesh,
+                                    *shape,
+                                    data.interface_refinements,
+                                    data.level_set);
     const PhaseProperties phase_1{data.density_1, data.viscosity_1};
     const PhaseProperties phase_2{data.density_2, data.viscosity_2};
 

@@ -29,20 +29,34 @@ using TwoPhase::TwoPhaseMaterial;
 
 namespace
 {
-  /// A mesh with a multigrid hierarchy, refined once more near (0.3, 0.3)
-  /// (hanging nodes).
-  void
-  make_mesh(parallel::distributed::Triangulation<2> &mesh,
-            const unsigned int                       refinements)
+  /// The unit square with a multigrid hierarchy, @p refinements times
+  /// refined, with @p local once more near (0.3, 0.3) (hanging nodes).
+  class UnitSquare : public parallel::distributed::Triangulation<2>
   {
-    GridGenerator::hyper_cube(mesh, 0, 1);
-    mesh.refine_global(refinements);
-    for (const auto &cell : mesh.active_cell_iterators())
-      if (cell->is_locally_owned() &&
-          cell->center().distance(Point<2>(0.3, 0.3)) < 0.25)
-        cell->set_refine_flag();
-    mesh.execute_coarsening_and_refinement();
-  }
+  public:
+    UnitSquare(const unsigned int refinements, const bool local = false)
+      : parallel::distributed::Triangulation<2>(
+          MPI_COMM_WORLD,
+          Triangulation<2>::limit_level_difference_at_vertices,
+          parallel::distributed::Triangulation<
+            2>::construct_multigrid_hierarchy)
+    {
+      GridGenerator::hyper_cube(*this, 0, 1);
+      refine_global(refinements);
+      if (!local)
+        return;
+      for (const auto &cell : active_cell_iterators())
+        if (cell->is_locally_owned() &&
+            cell->center().distance(Point<2>(0.3, 0.3)) < 0.25)
+          cell->set_refine_flag();
+      execute_coarsening_and_refinement();
+    }
+  };
+
+  /// Phase 1 below y = 0.5.
+  const ScalarFunctionFromFunctionObject<2> lower_half([](const Point<2> &x) {
+    return x[1] - 0.5;
+  });
 
   /// omega (1 + (t - t_n) / dt) e_z x (x - c): a rotation whose rate grows
   /// linearly over the step from t_n (set start).
@@ -90,11 +104,7 @@ TEST_CASE("Two-phase material: phi at the flow's quadrature points, on the "
           "mesh and on the multigrid levels",
           "[two_phase]")
 {
-  parallel::distributed::Triangulation<2> mesh(
-    MPI_COMM_WORLD,
-    Triangulation<2>::limit_level_difference_at_vertices,
-    parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
-  make_mesh(mesh, 3);
+  UnitSquare                     mesh(3, true);
   LevelSet::LevelSetData         ls_data;
   LevelSet::LevelSetSolver<2, 2> ls(mesh, ls_data);
   ls.setup();
@@ -172,11 +182,7 @@ TEST_CASE("The level set advected by the flow's velocity field equals the "
           "advection by the same field as a function",
           "[two_phase]")
 {
-  parallel::distributed::Triangulation<2> mesh(
-    MPI_COMM_WORLD,
-    Triangulation<2>::limit_level_difference_at_vertices,
-    parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
-  make_mesh(mesh, 4);
+  UnitSquare               mesh(4, true);
   Flow::StokesData         flow_data;
   Flow::StokesSolver<2, 2> flow(mesh, flow_data);
   flow.setup();
@@ -226,13 +232,8 @@ TEST_CASE("Continuum surface force through the material field: the static "
           "drop's pressure jump as with the point-wise force, sharp area",
           "[two_phase]")
 {
-  const double                            R = 0.25, sigma = 1;
-  parallel::distributed::Triangulation<2> mesh(
-    MPI_COMM_WORLD,
-    Triangulation<2>::limit_level_difference_at_vertices,
-    parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
-  GridGenerator::hyper_cube(mesh, 0, 1);
-  mesh.refine_global(4);
+  const double                   R = 0.25, sigma = 1;
+  UnitSquare                     mesh(4);
   LevelSet::LevelSetData         ls_data;
   LevelSet::LevelSetSolver<2, 2> ls(mesh, ls_data);
   ls.setup();
@@ -325,19 +326,11 @@ TEST_CASE("An obstacle on the interface of two viscosities: its drag lies "
   // with mu = 1 below and 10 above (steady Stokes, no-slip box): the
   // penalty's loads see the local viscosity and density through the
   // material field
-  parallel::distributed::Triangulation<2> mesh(
-    MPI_COMM_WORLD,
-    Triangulation<2>::limit_level_difference_at_vertices,
-    parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
-  GridGenerator::hyper_cube(mesh, 0, 1);
-  mesh.refine_global(5);
+  UnitSquare                     mesh(5);
   LevelSet::LevelSetData         ls_data;
   LevelSet::LevelSetSolver<2, 2> ls(mesh, ls_data);
   ls.setup();
-  ls.set_signed_distance(
-    ScalarFunctionFromFunctionObject<2>([](const Point<2> &x) {
-      return x[1] - 0.5; // phase 1 below
-    }));
+  ls.set_signed_distance(lower_half);
   Flow::ObstacleState<2> disk;
   disk.centre      = Point<2>(0.5, 0.5);
   disk.radius      = 0.1;
@@ -378,17 +371,11 @@ TEST_CASE("A disk at rest in a stratified fluid under gravity gets the "
   // rho = 10 below y = 0.5, 1 above, g = -9.81 e_y, steady Stokes in a
   // closed box; disks R = 0.1 fully below, on, and fully above the
   // interface: F = -g int chi rho dx = 9.81 rho pi R^2 (per unit depth)
-  parallel::distributed::Triangulation<2> mesh(
-    MPI_COMM_WORLD,
-    Triangulation<2>::limit_level_difference_at_vertices,
-    parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
-  GridGenerator::hyper_cube(mesh, 0, 1);
-  mesh.refine_global(5);
+  UnitSquare                     mesh(5);
   LevelSet::LevelSetData         ls_data;
   LevelSet::LevelSetSolver<2, 2> ls(mesh, ls_data);
   ls.setup();
-  ls.set_signed_distance(ScalarFunctionFromFunctionObject<2>(
-    [](const Point<2> &x) { return x[1] - 0.5; }));
+  ls.set_signed_distance(lower_half);
   const double R = 0.1, g = 9.81;
   Tensor<1, 2> gravity;
   gravity[1] = -g;

@@ -18,10 +18,11 @@ namespace MeltDEM::LevelSet
    * sphere, or Zalesak's slotted disk), a velocity field (LeVeque's single
    * vortex reversed at T/2, a rigid rotation, or a uniform velocity), run to
    * the end time. Outputs statistics.csv (time, step, dt, volume of each
-   * phase, the relative change of phase 1's, min and max of phi), result.csv (mesh, run time, volume change and L1
-   * shape error against the initial shape, which the reversed vortex after
-   * one period and the rotation after whole turns return to), VTU frames with
-   * a PVD series, a progress line and a timer summary.
+   * phase, the relative change of phase 1's, min and max of phi), result.csv
+   * (mesh, run time, volume change and L1 shape error against the initial
+   * shape, which the reversed vortex after one period and the rotation after
+   * whole turns return to), VTU frames with a PVD series, a progress line and a
+   * timer summary.
    */
   struct LevelSetSceneData
   {

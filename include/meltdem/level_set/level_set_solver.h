@@ -74,6 +74,19 @@ namespace MeltDEM::LevelSet
    * Normals and curvature: L2 projections of n = grad phi/|grad phi| (pointing
    * into phase 1) and of kappa = -div n (1/R > 0 for a disk of phase 1).
    */
+  /**
+   * Refine @p levels times the cells within a cell diameter + 10 eps of the
+   * zero level of the signed distance @p d, eps being the interface width of
+   * the finest cells (LevelSetData::interface_width h_fine / p; phi = 1e-4 at
+   * 9.2 eps): the initial mesh of a refinement that follows the interface.
+   */
+  template <int dim>
+  void
+  refine_near_interface(parallel::distributed::Triangulation<dim> &mesh,
+                        const Function<dim>                       &d,
+                        const unsigned int                         levels,
+                        const LevelSetData                        &data);
+
   template <int dim, int degree>
   class LevelSetSolver
   {
