@@ -16,6 +16,7 @@
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -417,4 +418,69 @@ TEST_CASE("A disk at rest in a stratified fluid under gravity gets the "
       CHECK(std::abs(loads[i].force[1] - expected[i]) < 1e-3 * expected[i]);
       CHECK(std::abs(loads[i].force[0]) < 1e-3 * expected[i]);
     }
+}
+
+TEST_CASE("A metal pool under gas (density ratio 2500): the standing "
+          "capillary-gravity wave returns after half its period",
+          "[two_phase]")
+{
+  // parameter_files/two_phase_melt_pool.prm to t = 0.45 ms
+  TwoPhase::TwoPhaseSceneData data;
+  data.lower                            = "0, 0";
+  data.upper                            = "1e-3, 0.5e-3";
+  data.subdivisions                     = "2, 1";
+  data.refinements                      = 4;
+  data.shape                            = "layer";
+  data.layer_height                     = 0.25e-3;
+  data.amplitude                        = 5e-5;
+  data.density_1                        = 4000;
+  data.viscosity_1                      = 4e-3;
+  data.density_2                        = 1.6;
+  data.viscosity_2                      = 2.3e-5;
+  data.surface_tension                  = 1.5;
+  data.gravity                          = "0, -9.81";
+  data.end_time                         = 0.45e-3;
+  data.level_set.degree                 = 2;
+  data.level_set.reinitialization_steps = 3;
+  data.directory =
+    "two_phase_melt_pool_np" +
+    std::to_string(Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD));
+  data.timer_summary     = false;
+  data.progress_interval = 1e9;
+  std::ostringstream log;
+  TwoPhase::run_two_phase_scene<2>(data, log, MPI_COMM_WORLD);
+  // crest height over time: down to the flat surface, back up to the crest
+  std::ifstream in(data.directory + "/statistics.csv");
+  std::string   line;
+  std::getline(in, line);
+  std::vector<std::string> names  = Utilities::split_string_list(line, ',');
+  const auto               column = [&](const std::string &name) {
+    return std::find(names.begin(), names.end(), name) - names.begin();
+  };
+  const auto i_t = column("time"), i_h = column("interface_highest"),
+             i_v = column("relative_volume_change");
+  std::vector<double> t, h;
+  double              volume = 0;
+  while (std::getline(in, line))
+    {
+      const auto v = Utilities::split_string_list(line, ',');
+      t.push_back(std::stod(v[i_t]));
+      h.push_back(std::stod(v[i_h]) - data.layer_height);
+      volume = std::stod(v[i_v]);
+    }
+  const auto   lowest = std::min_element(h.begin(), h.end());
+  const auto   crest  = std::max_element(lowest, h.end());
+  const double k = 2 * M_PI / 1e-3, depth = 0.25e-3;
+  const double omega = std::sqrt((1.5 * k * k * k + (4000 - 1.6) * 9.81 * k) /
+                                 ((4000 + 1.6) / std::tanh(k * depth)));
+  const double half_period = M_PI / omega;
+  INFO("crest " << *crest << " m at t = " << t[crest - h.begin()]
+                << " s, half period " << half_period << " s; flat at t = "
+                << t[lowest - h.begin()] << " s; volume change " << volume);
+  // measured (1 and 2 ranks alike): flat at 0.196 ms, the crest back at
+  // 0.344 ms (T/2 = 0.340 ms) with 0.58 of the amplitude, volume -0.49%
+  CHECK(std::abs(t[crest - h.begin()] - half_period) < 0.1 * half_period);
+  CHECK(*crest > 0.4 * data.amplitude);
+  CHECK(*lowest < 0.2 * data.amplitude);
+  CHECK(std::abs(volume) < 0.02);
 }
