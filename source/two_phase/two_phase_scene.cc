@@ -379,6 +379,10 @@ namespace MeltDEM::TwoPhase
                "are not resolved; raise 'Two phase scene/Geometry/"
                "refinements' or 'interface refinements'\n";
 
+      // phase 2: the rest of the box
+      double box_volume = 1;
+      for (int d = 0; d < dim; ++d)
+        box_volume *= upper[d] - lower[d];
       // rise direction: against gravity (else the last axis)
       Tensor<1, dim> up;
       if (gravity.norm() > 0)
@@ -399,7 +403,8 @@ namespace MeltDEM::TwoPhase
                                           "dt",
                                           "volume",
                                           "relative_volume_change",
-                                          "sharp_volume"};
+                                          "sharp_volume",
+                                          "volume_phase_2"};
       const char              *axes[3] = {"x", "y", "z"};
       for (int d = 0; d < dim; ++d)
         columns.push_back(std::string("centroid_") + axes[d]);
@@ -449,7 +454,8 @@ namespace MeltDEM::TwoPhase
                                    dt,
                                    s.volume,
                                    (s.volume - s0.volume) / s0.volume,
-                                   s.sharp_volume};
+                                   s.sharp_volume,
+                                   box_volume - s.volume};
         for (int d = 0; d < dim; ++d)
           row.push_back(s.centroid[d]);
         for (int d = 0; d < dim; ++d)

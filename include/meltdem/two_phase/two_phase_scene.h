@@ -27,11 +27,11 @@ namespace MeltDEM::TwoPhase
    * must not exceed the capillary limit).
    *
    * Outputs statistics.csv (time, step, dt, phase-1 volume and its relative
-   * change, centroid, mean velocity, circularity (2D) or sphericity (3D),
-   * kinetic energy, divergence, linear iterations), result.csv (extremes of
-   * circularity and rise velocity with their times, the final centroid),
-   * VTU frames (velocity, pressure, phi) with a PVD series, progress lines
-   * and a timer summary.
+   * change, its sharp volume, the volume of phase 2, centroid, mean velocity,
+   * circularity (2D) or sphericity (3D), kinetic energy, divergence, linear
+   * iterations), result.csv (extremes of circularity and rise velocity with
+   * their times, the final centroid), VTU frames (velocity, pressure, phi) with
+   * a PVD series, progress lines and a timer summary.
    */
   struct TwoPhaseSceneData
   {
