@@ -370,7 +370,10 @@ namespace MeltDEM::Flow
     BlockVector solution, lifting;
     /// Pseudo-time relaxation rho / dtau of the Picard steps (0: none).
     double reaction = 0;
-    using QField    = Table<2, Tensor<1, dim, VectorizedArray<double>>>;
+    /// update_material() was called: the coefficients are rebuilt once, by
+    /// the next solve (together with a new reaction rate).
+    bool material_changed = false;
+    using QField          = Table<2, Tensor<1, dim, VectorizedArray<double>>>;
     /// The advecting velocity at the quadrature points (Picard iterate or
     /// time extrapolation).
     QField advection;
@@ -524,7 +527,7 @@ namespace MeltDEM::Flow
     void
     set_reaction(const double value)
     {
-      if (value != reaction)
+      if (value != reaction || material_changed)
         {
           reaction = value;
           set_obstacles(obstacles.states());
@@ -1088,6 +1091,7 @@ namespace MeltDEM::Flow
           mg_operators[level].compute_diagonal();
         }
       compute_pressure_mass();
+      material_changed  = false;
       use_penalty_schur = !states.empty() || reaction > 0;
       if (use_penalty_schur)
         assemble_pressure_laplace();
@@ -1424,6 +1428,8 @@ namespace MeltDEM::Flow
     SolverInfo
     solve(const BlockVector *guess = nullptr)
     {
+      if (material_changed)
+        set_obstacles(obstacles.states());
       // lifting of the Dirichlet values (with hanging nodes)
       AffineConstraints<double> values;
       {
@@ -1794,7 +1800,7 @@ namespace MeltDEM::Flow
   StokesSolver<dim, degree>::update_material()
   {
     impl->material->reinit(QGauss<dim>(degree + 1));
-    impl->set_obstacles(impl->obstacles.states());
+    impl->material_changed = true;
   }
 
   template <int dim, int degree>

@@ -64,10 +64,9 @@ namespace MeltDEM::LevelSet
     Vector                  phi_inflow;
     std::array<Vector, dim> normals;
     /// The flow's velocity DoFs (set_velocity_dof_handler()), MatrixFree
-    /// index 1, and the velocity read through it (ghosted).
+    /// index 1.
     const DoFHandler<dim>    *velocity_dofs = nullptr;
     AffineConstraints<double> no_constraints;
-    mutable Vector            velocity;
     /// phi on the multigrid levels (meshes with a multigrid hierarchy).
     MGConstrainedDoFs                                  mg_constrained;
     std::unique_ptr<MGTransferMatrixFree<dim, double>> mg_transfer;
@@ -190,7 +189,6 @@ namespace MeltDEM::LevelSet
                                                            &no_constraints},
             std::vector<QGauss<1>>{QGauss<1>(degree + 1)},
             ad);
-          mf.initialize_dof_vector(velocity, 1);
         }
       else
         mf.reinit(mapping, dof, constraints, QGauss<1>(degree + 1), ad);
@@ -351,6 +349,9 @@ namespace MeltDEM::LevelSet
                   ExcMessage(
                     "LevelSetSolver: advection by a velocity field "
                     "needs set_velocity_dof_handler() before setup()"));
+      // in the ghost layout of this MatrixFree object's velocity index
+      Vector velocity;
+      mf.initialize_dof_vector(velocity, 1);
       AssertThrow(u_a.locally_owned_size() == velocity.locally_owned_size() &&
                     u_b.locally_owned_size() == velocity.locally_owned_size(),
                   ExcMessage("LevelSetSolver: the velocity vector does not "

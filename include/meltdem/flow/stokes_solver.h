@@ -99,7 +99,8 @@ namespace MeltDEM::Flow
     void
     set_material_field(const std::shared_ptr<MaterialField<dim>> &field);
 
-    /// Re-evaluate the material field (after setup()).
+    /// Re-evaluate the material field (after setup()); takes effect with
+    /// the next solve or step, which rebuilds the coefficients once.
     void
     update_material();
 
