@@ -1,11 +1,13 @@
 // Schaefer-Turek 2D-1 (Re = 20, steady): c_D, c_L and the pressure
 // difference of the body-fitted cylinder against the fine-grid reference,
 // with the wall time, for a range of global refinements of deal.II's
-// channel_with_cylinder mesh (Q2/Q1), by two methods: steady Navier-Stokes
-// by Picard iteration ("picard"), and BDF2 time stepping from rest at
-// Courant number 1 to t = 8 s, about one flow-through time ("bdf2"). CSV on
+// channel_with_cylinder mesh, Taylor-Hood Q_k/Q_(k-1) (k = 2 or 3), by two
+// methods: steady Navier-Stokes by damped inexact Newton ("newton",
+// residual reduced by 1e-6), and BDF2 time stepping from rest at Courant
+// number 1 to t = 8 s, about one flow-through time ("bdf2"). CSV on
 // standard output:
-//   schaefer_turek_2d1 [FIRST_REFINEMENT=0] [LAST_REFINEMENT=2]
+//   schaefer_turek_2d1 [FIRST_REFINEMENT=0] [LAST_REFINEMENT=2] [DEGREE=2]
+//                      [METHODS=newton,bdf2]
 #include <meltdem/flow/stokes_solver.h>
 
 #include <deal.II/base/function.h>
@@ -41,98 +43,120 @@ namespace
   };
 } // namespace
 
+template <int degree>
 int
-main(int argc, char **argv)
+run(const unsigned int first,
+    const unsigned int last,
+    const std::string &methods)
 {
-  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const unsigned int               first = argc > 1 ? std::atoi(argv[1]) : 0;
-  const unsigned int               last  = argc > 2 ? std::atoi(argv[2]) : 2;
   // fine-grid reference values (validation.md)
   const double c_D_ref = 5.57953523384, c_L_ref = 0.010618948146,
                dp_ref = 0.11752016697;
   const bool root     = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-  if (root)
-    std::printf("method,refinement,cells,c_D,c_L,dp,error_c_D,error_c_L,"
-                "error_dp,largest_error,nonlinear_or_time_steps,linear_"
-                "iterations,seconds\n");
   for (unsigned int refinement = first; refinement <= last; ++refinement)
-    for (const std::string method : {"picard", "bdf2"})
-      {
-        const auto start = std::chrono::steady_clock::now();
-        parallel::distributed::Triangulation<2> mesh(
-          MPI_COMM_WORLD,
-          Triangulation<2>::limit_level_difference_at_vertices,
-          parallel::distributed::Triangulation<
-            2>::construct_multigrid_hierarchy);
-        GridGenerator::channel_with_cylinder(mesh, 0.03, 2, 2.0, true);
-        mesh.refine_global(refinement);
-        StokesData data;
-        data.viscosity      = 1e-3;
-        data.density        = 1;
-        data.max_iterations = 3000;
-        StokesSolver<2, 2> solver(mesh, data);
-        solver.set_dirichlet(0, std::make_shared<Inflow>());
-        solver.set_dirichlet(2,
-                             std::make_shared<Functions::ZeroFunction<2>>(2));
-        solver.set_dirichlet(3,
-                             std::make_shared<Functions::ZeroFunction<2>>(2));
-        solver.setup();
-        SolverInfo info;
-        try
-          {
-            if (method == "picard")
-              info = solver.solve_navier_stokes(100, 1e-10);
-            else
-              {
-                const double h = solver.cell_size(), end = 8;
-                while (solver.time() < end * (1 - 1e-12))
-                  {
-                    double dt = solver.courant_time_step(1.);
-                    if (!std::isfinite(dt))
-                      dt = h / (2 * 0.3);
-                    const SolverInfo step =
-                      solver.advance(std::min(dt, end - solver.time()));
-                    info.iterations += step.iterations;
-                    ++info.nonlinear_steps;
-                  }
-              }
-          }
-        catch (const std::exception &e)
-          {
-            if (root)
-              std::fprintf(stderr,
-                           "schaefer_turek_2d1: refinement %u: %s\n",
-                           refinement,
-                           e.what());
-            return 3;
-          }
-        const Tensor<1, 2> F = solver.boundary_force(2);
-        const double       U = 0.2, D = 0.1;
-        const double c_D = 2 * F[0] / (U * U * D), c_L = 2 * F[1] / (U * U * D);
-        const double dp = solver.pressure_at(Point<2>(0.15, 0.2)) -
-                          solver.pressure_at(Point<2>(0.25, 0.2));
-        const double seconds = std::chrono::duration<double>(
-                                 std::chrono::steady_clock::now() - start)
-                                 .count();
-        const double e_D = std::abs(c_D / c_D_ref - 1),
-                     e_L = std::abs(c_L / c_L_ref - 1),
-                     e_p = std::abs(dp / dp_ref - 1);
-        if (root)
-          std::printf(
-            "%s,%u,%u,%.8f,%.8f,%.8f,%.3e,%.3e,%.3e,%.3e,%u,%u,%.2f\n",
-            method.c_str(),
-            refinement,
-            mesh.n_global_active_cells(),
-            c_D,
-            c_L,
-            dp,
-            e_D,
-            e_L,
-            e_p,
-            std::max({e_D, e_L, e_p}),
-            info.nonlinear_steps,
-            info.iterations,
-            seconds);
-      }
+    for (const std::string method : {"newton", "bdf2"})
+      if (methods.find(method) != std::string::npos)
+        {
+          const auto start = std::chrono::steady_clock::now();
+          parallel::distributed::Triangulation<2> mesh(
+            MPI_COMM_WORLD,
+            Triangulation<2>::limit_level_difference_at_vertices,
+            parallel::distributed::Triangulation<
+              2>::construct_multigrid_hierarchy);
+          GridGenerator::channel_with_cylinder(mesh, 0.03, 2, 2.0, true);
+          mesh.refine_global(refinement);
+          StokesData data;
+          data.viscosity       = 1e-3;
+          data.density         = 1;
+          data.max_iterations  = 3000;
+          data.velocity_degree = degree;
+          StokesSolver<2, degree> solver(mesh, data);
+          solver.set_dirichlet(0, std::make_shared<Inflow>());
+          solver.set_dirichlet(2,
+                               std::make_shared<Functions::ZeroFunction<2>>(2));
+          solver.set_dirichlet(3,
+                               std::make_shared<Functions::ZeroFunction<2>>(2));
+          solver.setup();
+          SolverInfo info;
+          try
+            {
+              if (method == "newton")
+                info = solver.solve_navier_stokes(200, 1e-6);
+              else
+                {
+                  const double h = solver.cell_size(), end = 8;
+                  while (solver.time() < end * (1 - 1e-12))
+                    {
+                      double dt = solver.courant_time_step(1.);
+                      if (!std::isfinite(dt))
+                        dt = h / (2 * 0.3);
+                      const SolverInfo step =
+                        solver.advance(std::min(dt, end - solver.time()));
+                      info.iterations += step.iterations;
+                      ++info.nonlinear_steps;
+                    }
+                }
+            }
+          catch (const std::exception &e)
+            {
+              if (root)
+                std::fprintf(stderr,
+                             "schaefer_turek_2d1: refinement %u: %s\n",
+                             refinement,
+                             e.what());
+              return 3;
+            }
+          const Tensor<1, 2> F = solver.boundary_force(2);
+          const double       U = 0.2, D = 0.1;
+          const double       c_D = 2 * F[0] / (U * U * D),
+                       c_L       = 2 * F[1] / (U * U * D);
+          const double dp        = solver.pressure_at(Point<2>(0.15, 0.2)) -
+                            solver.pressure_at(Point<2>(0.25, 0.2));
+          const double seconds = std::chrono::duration<double>(
+                                   std::chrono::steady_clock::now() - start)
+                                   .count();
+          const double e_D = std::abs(c_D / c_D_ref - 1),
+                       e_L = std::abs(c_L / c_L_ref - 1),
+                       e_p = std::abs(dp / dp_ref - 1);
+          if (root)
+            std::printf(
+              "%s,%d,%u,%u,%.8f,%.8f,%.8f,%.3e,%.3e,%.3e,%.3e,%u,%u,%.2f\n",
+              method.c_str(),
+              degree,
+              refinement,
+              mesh.n_global_active_cells(),
+              c_D,
+              c_L,
+              dp,
+              e_D,
+              e_L,
+              e_p,
+              std::max({e_D, e_L, e_p}),
+              info.nonlinear_steps,
+              info.iterations,
+              seconds);
+        }
   return 0;
+}
+
+
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const unsigned int               first  = argc > 1 ? std::atoi(argv[1]) : 0;
+  const unsigned int               last   = argc > 2 ? std::atoi(argv[2]) : 2;
+  const int                        degree = argc > 3 ? std::atoi(argv[3]) : 2;
+  if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+    std::printf("method,degree,refinement,cells,c_D,c_L,dp,error_c_D,"
+                "error_c_L,error_dp,largest_error,nonlinear_or_time_steps,"
+                "linear_iterations,seconds\n");
+  const std::string methods = argc > 4 ? argv[4] : "newton,bdf2";
+  if (degree == 2)
+    return run<2>(first, last, methods);
+  if (degree == 3)
+    return run<3>(first, last, methods);
+  std::fprintf(stderr, "schaefer_turek_2d1: degree must be 2 or 3\n");
+  return 2;
 }

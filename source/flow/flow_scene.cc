@@ -20,6 +20,7 @@
 #include <fstream>
 #include <limits>
 #include <set>
+#include <type_traits>
 
 namespace MeltDEM::Flow
 {
@@ -244,8 +245,9 @@ namespace MeltDEM::Flow
       {
       }
 
+      template <int degree>
       void
-      write(const StokesSolver<dim, 2> &solver, const double time)
+      write(const StokesSolver<dim, degree> &solver, const double time)
       {
         const auto &dof_u = solver.velocity_dof_handler();
         const auto &mesh  = dof_u.get_triangulation();
@@ -617,358 +619,367 @@ namespace MeltDEM::Flow
       if (flag_for_obstacles())
         mesh.execute_coarsening_and_refinement();
 
-    StokesSolver<dim, 2>           solver(mesh, data.flow);
-    std::shared_ptr<Function<dim>> inflow;
-    if (data.inflow == "parabolic")
-      inflow = std::make_shared<XVelocity<dim>>(
-        [U = data.velocity, H = 0.41](const double y) {
-          return 4 * U * y * (H - y) / (H * H);
-        });
-    else if (data.inflow == "uniform")
-      {
-        std::vector<double> u(dim, 0.);
-        u[0]   = data.velocity;
-        inflow = std::make_shared<Functions::ConstantFunction<dim>>(u);
-      }
-    else if (data.inflow == "jet")
-      inflow =
-        std::make_shared<XVelocity<dim>>([U   = data.velocity,
-                                          y_j = lower[1] + data.jet_height,
-                                          w = data.jet_width](const double y) {
-          return U * std::exp(-(y - y_j) * (y - y_j) / (w * w));
-        });
-    else if (data.inflow == "shear")
-      inflow = std::make_shared<XVelocity<dim>>(
-        [G = data.shear_rate, y_c = 0.5 * (lower[1] + upper[1])](
-          const double y) { return G * (y - y_c); });
-    else
-      inflow = std::make_shared<Functions::ZeroFunction<dim>>(dim);
-    for (const auto id : inflow_ids)
-      solver.set_dirichlet(id, inflow);
-    for (const auto id : walls)
-      solver.set_dirichlet(id,
-                           std::make_shared<Functions::ZeroFunction<dim>>(dim));
-    for (const auto id : free_slip)
-      solver.set_free_slip(id);
-    for (const auto d : periodic_directions)
-      solver.set_periodic(2 * d, 2 * d + 1, d);
-    // a static drop: its level set on the same mesh, the capillary force
-    std::unique_ptr<LevelSet::LevelSetSolver<dim, 2>> drop;
-    std::shared_ptr<Function<dim>>                    capillary;
-    if (data.drop_radius > 0)
-      {
-        LevelSet::LevelSetData interface;
-        interface.interface_width = data.interface_width;
-        interface.check(S + "Interface");
-        drop =
-          std::make_unique<LevelSet::LevelSetSolver<dim, 2>>(mesh, interface);
-        drop->setup();
-        drop->set_signed_distance(
-          LevelSet::BallDistance<dim>(drop_centre, data.drop_radius));
-        check_input(drop->epsilon() < 0.5 * data.drop_radius,
-                    "parameter '" + S + "Interface/drop radius'",
-                    to_string(data.drop_radius) +
-                      " m, less than two interface widths (eps = " +
-                      to_string(drop->epsilon()) + " m)",
-                    "a drop resolved by the mesh (refine)");
-        drop->compute_normal_and_curvature();
-        capillary = std::make_shared<LevelSet::CapillaryForce<dim, 2>>(
-          *drop,
-          data.surface_tension);
-      }
-    if (gravity.norm() > 0 || capillary)
-      {
-        std::vector<double> g(dim);
-        for (int d = 0; d < dim; ++d)
-          g[d] = data.flow.density * gravity[d];
-        // rho g plus the capillary force, one point lookup per point
-        class Forces : public Function<dim>
+    // the rest for the velocity degree of the prm file (checked above)
+    const auto solve_scene = [&](const auto degree_constant) {
+      constexpr int                  degree = decltype(degree_constant)::value;
+      StokesSolver<dim, degree>      solver(mesh, data.flow);
+      std::shared_ptr<Function<dim>> inflow;
+      if (data.inflow == "parabolic")
+        inflow = std::make_shared<XVelocity<dim>>(
+          [U = data.velocity, H = 0.41](const double y) {
+            return 4 * U * y * (H - y) / (H * H);
+          });
+      else if (data.inflow == "uniform")
         {
-        public:
-          Forces(const std::vector<double>            &g,
-                 const std::shared_ptr<Function<dim>> &capillary)
-            : Function<dim>(dim)
-            , g(g)
-            , capillary(capillary)
-          {
-          }
-          void
-          vector_value(const Point<dim> &x, Vector<double> &f) const override
-          {
-            if (capillary)
-              capillary->vector_value(x, f);
-            else
-              f = 0;
-            for (int d = 0; d < dim; ++d)
-              f[d] += g[d];
-          }
-          double
-          value(const Point<dim> &x, const unsigned int c) const override
-          {
-            Vector<double> f(dim);
-            vector_value(x, f);
-            return f[c];
-          }
-
-        private:
-          const std::vector<double>            g;
-          const std::shared_ptr<Function<dim>> capillary;
-        };
-        solver.set_body_force(std::make_shared<Forces>(g, capillary));
-      }
-    solver.setup();
-    solver.set_obstacles(obstacles);
-
-    // ------------------------------------------------ output
-    const bool root = Utilities::MPI::this_mpi_process(comm) == 0;
-    if (before_output)
-      before_output();
-    if (root)
-      create_directories(data.directory);
-    log << "Flow scene: " << data.geometry << " (" << dim << "D), "
-        << mesh.n_global_active_cells() << " cells, "
-        << solver.velocity_dof_handler().n_dofs() << " + "
-        << solver.pressure_dof_handler().n_dofs()
-        << " velocity + pressure DoFs (Q2/Q1), smallest cell "
-        << solver.cell_size() << " m, " << obstacles.size()
-        << " obstacles, mode " << data.mode << "\n"
-        << "  rho " << data.flow.density << " kg/m^3, mu "
-        << data.flow.viscosity << " Pa s, penalty eta " << data.flow.penalty
-        << " s\n";
-
-    if (drop)
-      log << "  static drop: radius " << data.drop_radius << " m, surface "
-          << "tension " << data.surface_tension << " N/m, interface width "
-          << drop->epsilon() << " m; Young-Laplace pressure jump "
-          << data.surface_tension * (dim - 1) / data.drop_radius << " Pa\n";
-    for (unsigned int i = 0; i < obstacles.size(); ++i)
-      if (obstacles[i].radius < 2 * data.flow.mask_width * solver.cell_size())
-        log << "  note: obstacle " << i << " (radius " << obstacles[i].radius
-            << " m) is less than two mask widths ("
-            << 2 * data.flow.mask_width * solver.cell_size()
-            << " m): its smoothed indicator stays below 1 over much of it, "
-               "so it acts smaller and more permeable; raise 'Flow scene/"
-               "Obstacles/refinements' to resolve it\n";
-
-    std::vector<std::string> force_columns = {"time"};
-    const auto add_body_columns = [&](const std::string &name, bool torque) {
-      const char *axes[] = {"x", "y", "z"};
-      for (int d = 0; d < dim; ++d)
-        force_columns.push_back(name + "_F" + axes[d]);
-      if (torque)
-        for (int d = 0; d < axial_dim<dim>; ++d)
-          force_columns.push_back(name + "_T" + axes[dim == 2 ? 2 : d]);
-      if (data.reference_length > 0 && data.reference_velocity > 0)
-        {
-          force_columns.push_back(name + "_c_D");
-          force_columns.push_back(name + "_c_L");
+          std::vector<double> u(dim, 0.);
+          u[0]   = data.velocity;
+          inflow = std::make_shared<Functions::ConstantFunction<dim>>(u);
         }
-    };
-    if (cylinder_id != numbers::invalid_boundary_id)
-      add_body_columns("cylinder", false);
-    for (unsigned int i = 0; i < obstacles.size(); ++i)
-      add_body_columns("obstacle" + std::to_string(i), true);
-    if (!pressure_points.empty())
-      force_columns.push_back("pressure_difference");
-    IO::CSVWriter forces, statistics;
-    if (root)
-      {
-        forces.open(data.directory + "/forces.csv", force_columns);
-        statistics.open(data.directory + "/statistics.csv",
-                        {"time",
-                         "step",
-                         "time_step",
-                         "courant_number",
-                         "kinetic_energy",
-                         "divergence_l2",
-                         "linear_iterations"});
-      }
-    const double coefficient_scale =
-      data.reference_length > 0 && data.reference_velocity > 0 ?
-        2. / (data.flow.density * data.reference_velocity *
-              data.reference_velocity * data.reference_length) :
-        0.;
-    const auto write_forces = [&](const double time) {
-      std::vector<double> row = {time};
-      const auto          add = [&](const Tensor<1, dim> &F) {
-        for (int d = 0; d < dim; ++d)
-          row.push_back(F[d]);
-      };
-      const auto add_coefficients = [&](const Tensor<1, dim> &F) {
-        if (coefficient_scale > 0)
+      else if (data.inflow == "jet")
+        inflow = std::make_shared<XVelocity<dim>>(
+          [U   = data.velocity,
+           y_j = lower[1] + data.jet_height,
+           w   = data.jet_width](const double y) {
+            return U * std::exp(-(y - y_j) * (y - y_j) / (w * w));
+          });
+      else if (data.inflow == "shear")
+        inflow = std::make_shared<XVelocity<dim>>(
+          [G = data.shear_rate, y_c = 0.5 * (lower[1] + upper[1])](
+            const double y) { return G * (y - y_c); });
+      else
+        inflow = std::make_shared<Functions::ZeroFunction<dim>>(dim);
+      for (const auto id : inflow_ids)
+        solver.set_dirichlet(id, inflow);
+      for (const auto id : walls)
+        solver.set_dirichlet(id,
+                             std::make_shared<Functions::ZeroFunction<dim>>(
+                               dim));
+      for (const auto id : free_slip)
+        solver.set_free_slip(id);
+      for (const auto d : periodic_directions)
+        solver.set_periodic(2 * d, 2 * d + 1, d);
+      // a static drop: its level set on the same mesh, the capillary force
+      std::unique_ptr<LevelSet::LevelSetSolver<dim, 2>> drop;
+      std::shared_ptr<Function<dim>>                    capillary;
+      if (data.drop_radius > 0)
+        {
+          LevelSet::LevelSetData interface;
+          interface.interface_width = data.interface_width;
+          interface.check(S + "Interface");
+          drop =
+            std::make_unique<LevelSet::LevelSetSolver<dim, 2>>(mesh, interface);
+          drop->setup();
+          drop->set_signed_distance(
+            LevelSet::BallDistance<dim>(drop_centre, data.drop_radius));
+          check_input(drop->epsilon() < 0.5 * data.drop_radius,
+                      "parameter '" + S + "Interface/drop radius'",
+                      to_string(data.drop_radius) +
+                        " m, less than two interface widths (eps = " +
+                        to_string(drop->epsilon()) + " m)",
+                      "a drop resolved by the mesh (refine)");
+          drop->compute_normal_and_curvature();
+          capillary = std::make_shared<LevelSet::CapillaryForce<dim, 2>>(
+            *drop,
+            data.surface_tension);
+        }
+      if (gravity.norm() > 0 || capillary)
+        {
+          std::vector<double> g(dim);
+          for (int d = 0; d < dim; ++d)
+            g[d] = data.flow.density * gravity[d];
+          // rho g plus the capillary force, one point lookup per point
+          class Forces : public Function<dim>
           {
-            row.push_back(coefficient_scale * F[0]);
-            row.push_back(coefficient_scale * F[1]);
+          public:
+            Forces(const std::vector<double>            &g,
+                   const std::shared_ptr<Function<dim>> &capillary)
+              : Function<dim>(dim)
+              , g(g)
+              , capillary(capillary)
+            {
+            }
+            void
+            vector_value(const Point<dim> &x, Vector<double> &f) const override
+            {
+              if (capillary)
+                capillary->vector_value(x, f);
+              else
+                f = 0;
+              for (int d = 0; d < dim; ++d)
+                f[d] += g[d];
+            }
+            double
+            value(const Point<dim> &x, const unsigned int c) const override
+            {
+              Vector<double> f(dim);
+              vector_value(x, f);
+              return f[c];
+            }
+
+          private:
+            const std::vector<double>            g;
+            const std::shared_ptr<Function<dim>> capillary;
+          };
+          solver.set_body_force(std::make_shared<Forces>(g, capillary));
+        }
+      solver.setup();
+      solver.set_obstacles(obstacles);
+
+      // ------------------------------------------------ output
+      const bool root = Utilities::MPI::this_mpi_process(comm) == 0;
+      if (before_output)
+        before_output();
+      if (root)
+        create_directories(data.directory);
+      log << "Flow scene: " << data.geometry << " (" << dim << "D), "
+          << mesh.n_global_active_cells() << " cells, "
+          << solver.velocity_dof_handler().n_dofs() << " + "
+          << solver.pressure_dof_handler().n_dofs()
+          << " velocity + pressure DoFs (Q2/Q1), smallest cell "
+          << solver.cell_size() << " m, " << obstacles.size()
+          << " obstacles, mode " << data.mode << "\n"
+          << "  rho " << data.flow.density << " kg/m^3, mu "
+          << data.flow.viscosity << " Pa s, penalty eta " << data.flow.penalty
+          << " s\n";
+
+      if (drop)
+        log << "  static drop: radius " << data.drop_radius << " m, surface "
+            << "tension " << data.surface_tension << " N/m, interface width "
+            << drop->epsilon() << " m; Young-Laplace pressure jump "
+            << data.surface_tension * (dim - 1) / data.drop_radius << " Pa\n";
+      for (unsigned int i = 0; i < obstacles.size(); ++i)
+        if (obstacles[i].radius < 2 * data.flow.mask_width * solver.cell_size())
+          log << "  note: obstacle " << i << " (radius " << obstacles[i].radius
+              << " m) is less than two mask widths ("
+              << 2 * data.flow.mask_width * solver.cell_size()
+              << " m): its smoothed indicator stays below 1 over much of it, "
+                 "so it acts smaller and more permeable; raise 'Flow scene/"
+                 "Obstacles/refinements' to resolve it\n";
+
+      std::vector<std::string> force_columns = {"time"};
+      const auto add_body_columns = [&](const std::string &name, bool torque) {
+        const char *axes[] = {"x", "y", "z"};
+        for (int d = 0; d < dim; ++d)
+          force_columns.push_back(name + "_F" + axes[d]);
+        if (torque)
+          for (int d = 0; d < axial_dim<dim>; ++d)
+            force_columns.push_back(name + "_T" + axes[dim == 2 ? 2 : d]);
+        if (data.reference_length > 0 && data.reference_velocity > 0)
+          {
+            force_columns.push_back(name + "_c_D");
+            force_columns.push_back(name + "_c_L");
           }
       };
       if (cylinder_id != numbers::invalid_boundary_id)
-        {
-          const Tensor<1, dim> F = solver.boundary_force(cylinder_id);
-          add(F);
-          add_coefficients(F);
-        }
-      for (const auto &load : solver.obstacle_loads())
-        {
-          add(load.force);
-          for (int d = 0; d < axial_dim<dim>; ++d)
-            row.push_back(load.torque[d]);
-          add_coefficients(load.force);
-        }
+        add_body_columns("cylinder", false);
+      for (unsigned int i = 0; i < obstacles.size(); ++i)
+        add_body_columns("obstacle" + std::to_string(i), true);
       if (!pressure_points.empty())
-        row.push_back(solver.pressure_at(pressure_points[0]) -
-                      solver.pressure_at(pressure_points[1]));
+        force_columns.push_back("pressure_difference");
+      IO::CSVWriter forces, statistics;
       if (root)
-        forces.add_row(row);
-    };
-    FlowFrames<dim> frames(data.directory);
-    SectionTimer    timer;
-
-    if (data.mode != "transient")
-      {
-        SolverInfo info;
         {
-          SectionTimer::Scope scope(&timer, "solve");
-          info = data.mode == "steady stokes" ?
-                   solver.solve() :
-                   solver.solve_navier_stokes(data.picard_steps, 1e-10);
+          forces.open(data.directory + "/forces.csv", force_columns);
+          statistics.open(data.directory + "/statistics.csv",
+                          {"time",
+                           "step",
+                           "time_step",
+                           "courant_number",
+                           "kinetic_energy",
+                           "divergence_l2",
+                           "linear_iterations"});
         }
-        const FlowStatistics s = solver.statistics();
+      const double coefficient_scale =
+        data.reference_length > 0 && data.reference_velocity > 0 ?
+          2. / (data.flow.density * data.reference_velocity *
+                data.reference_velocity * data.reference_length) :
+          0.;
+      const auto write_forces = [&](const double time) {
+        std::vector<double> row = {time};
+        const auto          add = [&](const Tensor<1, dim> &F) {
+          for (int d = 0; d < dim; ++d)
+            row.push_back(F[d]);
+        };
+        const auto add_coefficients = [&](const Tensor<1, dim> &F) {
+          if (coefficient_scale > 0)
+            {
+              row.push_back(coefficient_scale * F[0]);
+              row.push_back(coefficient_scale * F[1]);
+            }
+        };
+        if (cylinder_id != numbers::invalid_boundary_id)
+          {
+            const Tensor<1, dim> F = solver.boundary_force(cylinder_id);
+            add(F);
+            add_coefficients(F);
+          }
+        for (const auto &load : solver.obstacle_loads())
+          {
+            add(load.force);
+            for (int d = 0; d < axial_dim<dim>; ++d)
+              row.push_back(load.torque[d]);
+            add_coefficients(load.force);
+          }
+        if (!pressure_points.empty())
+          row.push_back(solver.pressure_at(pressure_points[0]) -
+                        solver.pressure_at(pressure_points[1]));
         if (root)
-          statistics.add_row({0,
-                              0,
-                              0,
-                              0,
-                              s.kinetic_energy,
-                              s.divergence_l2,
-                              double(info.iterations)});
+          forces.add_row(row);
+      };
+      FlowFrames<dim> frames(data.directory);
+      SectionTimer    timer;
+
+      if (data.mode != "transient")
         {
-          SectionTimer::Scope scope(&timer, "loads");
-          write_forces(0);
-        }
-        {
-          SectionTimer::Scope scope(&timer, "output");
-          frames.write(solver, 0);
-        }
-        log << "steady state: " << info.nonlinear_steps << " Picard steps, "
-            << info.iterations << " FGMRES iterations, kinetic energy "
-            << s.kinetic_energy << ", ||div u|| " << s.divergence_l2 << "\n";
-      }
-    else
-      {
-        // a characteristic speed for the first step (the fluid starts at
-        // rest): the boundary velocity
-        double U0 = std::abs(data.velocity);
-        if (data.inflow == "shear")
-          U0 = std::abs(data.shear_rate) * 0.5 * (upper[1] - lower[1]);
-        for (const auto &o : obstacles)
-          U0 =
-            std::max(U0,
-                     o.velocity.norm() + o.angular_velocity.norm() * o.radius);
-        const double h = solver.cell_size();
-        if (data.time_step > 0 && U0 > 0)
+          SolverInfo info;
           {
-            const double C = data.time_step * 2 * U0 / h;
-            log << "  time step " << data.time_step << " s: Courant number "
-                << C << " at the boundary speed " << U0 << " m/s";
-            if (C > 1)
-              log << " (above 1: the semi-implicit scheme stays stable, but "
-                     "expect more iterations and a first-order-like "
-                     "accuracy; lower 'Flow scene/Time/time step' for "
-                     "accuracy)";
-            log << "\n";
+            SectionTimer::Scope scope(&timer, "solve");
+            info = data.mode == "steady stokes" ?
+                     solver.solve() :
+                     solver.solve_navier_stokes(data.picard_steps, 1e-10);
           }
-        ProgressReporter progress(log,
-                                  0,
-                                  data.end_time,
-                                  data.progress_interval);
-        unsigned long    step = 0, mesh_changes = 0;
-        double           t = 0;
-        while (t < data.end_time * (1 - 1e-12))
+          const FlowStatistics s = solver.statistics();
+          if (root)
+            statistics.add_row({0,
+                                0,
+                                0,
+                                0,
+                                s.kinetic_energy,
+                                s.divergence_l2,
+                                double(info.iterations)});
           {
-            double dt = data.time_step;
-            if (dt == 0)
-              {
-                dt = solver.courant_time_step(data.courant_number);
-                if (!std::isfinite(dt))
-                  dt = U0 > 0 ? data.courant_number * h / (2 * U0) :
-                                data.end_time / 100;
-              }
-            dt = std::min(dt, data.end_time - t);
-            SolverInfo info;
-            {
-              SectionTimer::Scope scope(&timer, "time step");
-              info = solver.advance(dt);
-            }
-            t = solver.time();
-            ++step;
-            const FlowStatistics s = solver.statistics();
-            check_finite(s, t);
-            if (root)
-              statistics.add_row({t,
-                                  double(step),
-                                  dt,
-                                  dt * 2 * s.max_velocity / h,
-                                  s.kinetic_energy,
-                                  s.divergence_l2,
-                                  double(info.iterations)});
-            {
-              SectionTimer::Scope scope(&timer, "loads");
-              write_forces(t);
-            }
-            if (data.vtu_interval > 0 && step % data.vtu_interval == 0)
-              {
-                SectionTimer::Scope scope(&timer, "output");
-                frames.write(solver, t);
-              }
-            progress.update(step, t);
-            if (data.move_obstacles && !obstacles.empty())
-              {
-                SectionTimer::Scope scope(&timer, "obstacles");
-                for (unsigned int i = 0; i < obstacles.size(); ++i)
-                  {
-                    obstacles[i].centre += dt * obstacles[i].velocity;
-                    for (int d = 0; d < dim; ++d)
-                      if (!(obstacles[i].centre[d] > lower[d] &&
-                            obstacles[i].centre[d] < upper[d]))
-                        throw SimulationError(
-                          "at t = " + to_string(t) + " s obstacle " +
-                          std::to_string(i) +
-                          " left the domain (prescribed motion); shorten "
-                          "'Flow scene/Time/end time' or change its velocity.");
-                  }
-                solver.set_obstacles(obstacles);
-              }
-            if (data.move_obstacles && data.refinement_interval > 0 &&
-                data.obstacle_refinements > 0 &&
-                step % data.refinement_interval == 0)
-              {
-                SectionTimer::Scope scope(&timer, "mesh adaptation");
-                // a cell moves one level per pass: as many passes as levels
-                for (unsigned int pass = 0;
-                     pass < data.obstacle_refinements && flag_for_obstacles();
-                     ++pass)
-                  {
-                    solver.prepare_mesh_change();
-                    mesh.execute_coarsening_and_refinement();
-                    solver.finish_mesh_change();
-                    ++mesh_changes;
-                  }
-              }
+            SectionTimer::Scope scope(&timer, "loads");
+            write_forces(0);
           }
-        if (data.vtu_interval == 0 || step % data.vtu_interval != 0)
           {
             SectionTimer::Scope scope(&timer, "output");
-            frames.write(solver, t);
+            frames.write(solver, 0);
           }
-        progress.finish(step, t);
-        if (mesh_changes > 0)
-          log << mesh_changes << " mesh changes following the obstacles, "
-              << mesh.n_global_active_cells() << " cells at the end\n";
-      }
-    log << "wrote " << data.directory
-        << "/statistics.csv, forces.csv, flow.pvd (VTU frames)\n";
-    if (data.timer_summary)
-      timer.print_summary(log);
+          log << "steady state: " << info.nonlinear_steps << " Newton steps, "
+              << info.iterations << " FGMRES iterations, kinetic energy "
+              << s.kinetic_energy << ", ||div u|| " << s.divergence_l2 << "\n";
+        }
+      else
+        {
+          // a characteristic speed for the first step (the fluid starts at
+          // rest): the boundary velocity
+          double U0 = std::abs(data.velocity);
+          if (data.inflow == "shear")
+            U0 = std::abs(data.shear_rate) * 0.5 * (upper[1] - lower[1]);
+          for (const auto &o : obstacles)
+            U0 = std::max(U0,
+                          o.velocity.norm() +
+                            o.angular_velocity.norm() * o.radius);
+          const double h = solver.cell_size();
+          if (data.time_step > 0 && U0 > 0)
+            {
+              const double C = data.time_step * 2 * U0 / h;
+              log << "  time step " << data.time_step << " s: Courant number "
+                  << C << " at the boundary speed " << U0 << " m/s";
+              if (C > 1)
+                log << " (above 1: the semi-implicit scheme stays stable, but "
+                       "expect more iterations and a first-order-like "
+                       "accuracy; lower 'Flow scene/Time/time step' for "
+                       "accuracy)";
+              log << "\n";
+            }
+          ProgressReporter progress(log,
+                                    0,
+                                    data.end_time,
+                                    data.progress_interval);
+          unsigned long    step = 0, mesh_changes = 0;
+          double           t = 0;
+          while (t < data.end_time * (1 - 1e-12))
+            {
+              double dt = data.time_step;
+              if (dt == 0)
+                {
+                  dt = solver.courant_time_step(data.courant_number);
+                  if (!std::isfinite(dt))
+                    dt = U0 > 0 ? data.courant_number * h / (2 * U0) :
+                                  data.end_time / 100;
+                }
+              dt = std::min(dt, data.end_time - t);
+              SolverInfo info;
+              {
+                SectionTimer::Scope scope(&timer, "time step");
+                info = solver.advance(dt);
+              }
+              t = solver.time();
+              ++step;
+              const FlowStatistics s = solver.statistics();
+              check_finite(s, t);
+              if (root)
+                statistics.add_row({t,
+                                    double(step),
+                                    dt,
+                                    dt * 2 * s.max_velocity / h,
+                                    s.kinetic_energy,
+                                    s.divergence_l2,
+                                    double(info.iterations)});
+              {
+                SectionTimer::Scope scope(&timer, "loads");
+                write_forces(t);
+              }
+              if (data.vtu_interval > 0 && step % data.vtu_interval == 0)
+                {
+                  SectionTimer::Scope scope(&timer, "output");
+                  frames.write(solver, t);
+                }
+              progress.update(step, t);
+              if (data.move_obstacles && !obstacles.empty())
+                {
+                  SectionTimer::Scope scope(&timer, "obstacles");
+                  for (unsigned int i = 0; i < obstacles.size(); ++i)
+                    {
+                      obstacles[i].centre += dt * obstacles[i].velocity;
+                      for (int d = 0; d < dim; ++d)
+                        if (!(obstacles[i].centre[d] > lower[d] &&
+                              obstacles[i].centre[d] < upper[d]))
+                          throw SimulationError(
+                            "at t = " + to_string(t) + " s obstacle " +
+                            std::to_string(i) +
+                            " left the domain (prescribed motion); shorten "
+                            "'Flow scene/Time/end time' or change its velocity.");
+                    }
+                  solver.set_obstacles(obstacles);
+                }
+              if (data.move_obstacles && data.refinement_interval > 0 &&
+                  data.obstacle_refinements > 0 &&
+                  step % data.refinement_interval == 0)
+                {
+                  SectionTimer::Scope scope(&timer, "mesh adaptation");
+                  // a cell moves one level per pass: as many passes as levels
+                  for (unsigned int pass = 0;
+                       pass < data.obstacle_refinements && flag_for_obstacles();
+                       ++pass)
+                    {
+                      solver.prepare_mesh_change();
+                      mesh.execute_coarsening_and_refinement();
+                      solver.finish_mesh_change();
+                      ++mesh_changes;
+                    }
+                }
+            }
+          if (data.vtu_interval == 0 || step % data.vtu_interval != 0)
+            {
+              SectionTimer::Scope scope(&timer, "output");
+              frames.write(solver, t);
+            }
+          progress.finish(step, t);
+          if (mesh_changes > 0)
+            log << mesh_changes << " mesh changes following the obstacles, "
+                << mesh.n_global_active_cells() << " cells at the end\n";
+        }
+      log << "wrote " << data.directory
+          << "/statistics.csv, forces.csv, flow.pvd (VTU frames)\n";
+      if (data.timer_summary)
+        timer.print_summary(log);
+    };
+    if (data.flow.velocity_degree == 3)
+      solve_scene(std::integral_constant<int, 3>());
+    else
+      solve_scene(std::integral_constant<int, 2>());
   }
 
   template void

@@ -11,7 +11,7 @@ namespace MeltDEM::Flow
     prm.add_parameter("velocity degree",
                       velocity_degree,
                       "Degree k of the Taylor-Hood pair Q_k/Q_(k-1).",
-                      Patterns::Integer(2, 2));
+                      Patterns::Integer(2, 3));
     prm.add_parameter("viscosity", viscosity, "Dynamic viscosity mu [Pa s].");
     prm.add_parameter("density", density, "Density rho [kg/m^3].");
     prm.add_parameter("symmetric gradient",
@@ -35,6 +35,18 @@ namespace MeltDEM::Flow
     prm.add_parameter("smoother degree",
                       smoother_degree,
                       "Chebyshev degree of the multigrid smoother.");
+    prm.add_parameter("newton relaxation",
+                      newton_relaxation,
+                      "Steady Navier-Stokes: pseudo-time relaxation rate "
+                      "rho r (u - u_k) of the Newton steps, r in units of "
+                      "max|u| / L (domain extent L; 0: undamped Newton, few "
+                      "steps of many linear iterations).",
+                      Patterns::Double(0));
+    prm.add_parameter("newton linear reduction",
+                      newton_linear_reduction,
+                      "Steady Navier-Stokes: FGMRES reduces each Newton "
+                      "step's residual by this factor.",
+                      Patterns::Double(0, 1));
   }
 
 
@@ -52,6 +64,14 @@ namespace MeltDEM::Flow
     positive(density, "density");
     positive(penalty, "penalty");
     positive(tolerance, "tolerance");
+    check_input(newton_relaxation >= 0 && std::isfinite(newton_relaxation),
+                "parameter '" + section + "/newton relaxation'",
+                to_string(newton_relaxation),
+                "a number >= 0");
+    check_input(newton_linear_reduction > 0 && newton_linear_reduction < 1,
+                "parameter '" + section + "/newton linear reduction'",
+                to_string(newton_linear_reduction),
+                "a number in (0, 1)");
     check_input(mask_width >= 0 && std::isfinite(mask_width),
                 "parameter '" + section + "/mask width'",
                 to_string(mask_width),

@@ -378,6 +378,10 @@ namespace MeltDEM::Flow
     /// time extrapolation).
     QField advection;
     bool   with_advection = false;
+    /// grad u_k at the quadrature points: the Newton term rho (du . grad) u_k
+    /// of the linearised convection (steady solves).
+    Table<2, Tensor<2, dim, VectorizedArray<double>>> advection_gradient;
+    bool                                              with_newton = false;
     /// Momentum source of the earlier states [N/m^3]: rho/dtau u_k (Picard)
     /// or rho/dt (c1 u^n - c2 u^{n-1}) (BDF).
     QField history;
@@ -522,6 +526,40 @@ namespace MeltDEM::Flow
       with_advection = true;
     }
 
+    /**
+     * The Newton linearisation at the current state u_k: advection by u_k,
+     * the term rho (du . grad) u_k in the operator, and
+     * history = r u_k + (u_k . grad) u_k (the right-hand side's share of
+     * rho (u . grad) u, and of the relaxation rho r (u - u_k)).
+     */
+    void
+    set_newton_linearisation(const double relaxation)
+    {
+      UEval                eu(mf, u_plain);
+      const Vector<double> up = plain_copy(solution.block(0));
+      advection.reinit(mf.n_cell_batches(), eu.n_q_points);
+      history.reinit(mf.n_cell_batches(), eu.n_q_points);
+      advection_gradient.reinit(mf.n_cell_batches(), eu.n_q_points);
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        {
+          eu.reinit(cell);
+          eu.gather_evaluate(up,
+                             EvaluationFlags::values |
+                               EvaluationFlags::gradients);
+          for (unsigned int q = 0; q < eu.n_q_points; ++q)
+            {
+              const auto value            = eu.get_value(q);
+              const auto grad             = eu.get_gradient(q);
+              advection(cell, q)          = value;
+              advection_gradient(cell, q) = grad;
+              history(cell, q)            = relaxation * value + grad * value;
+            }
+        }
+      with_advection = true;
+      with_newton    = true;
+      with_history   = true;
+    }
+
     /// Set the relaxation or time-derivative rate r (c0 / dt; the reaction
     /// is rho r).
     void
@@ -659,52 +697,75 @@ namespace MeltDEM::Flow
       have_old     = false;
     }
 
+    /**
+     * Steady Navier-Stokes by Newton's method from the Stokes solution,
+     * damped by a constant pseudo-time relaxation rho r (u - u_k), r = c
+     * max|u_Stokes| / L (c: StokesData::newton_relaxation, L: the domain's
+     * extent): it keeps the Stokes multigrid and the Schur approximation
+     * good preconditioners (the convection rho U k of the smooth modes,
+     * which they do not see, is outweighed by rho r) and leaves the steady
+     * state unchanged. Measured on Schaefer-Turek 2D-1 (Q3, 432 cells):
+     * c = 4 converges in 31 steps of 16 FGMRES iterations, pure Newton
+     * (c -> 0) in 7 steps of 550. The linear solves are inexact (residual
+     * reduced by StokesData::newton_linear_reduction). Converged when the
+     * nonlinear residual at u_k (the step's initial residual) fell below
+     * @p tolerance times that of the Stokes solution, or the velocity change
+     * below @p tolerance ||u|| (a linear problem).
+     */
     SolverInfo
     solve_navier_stokes(const unsigned int max_steps, const double tolerance)
     {
-      with_advection  = false;
-      with_history    = false;
-      reaction        = 0;
-      SolverInfo info = solve();
-      // pseudo-time relaxation rho U / L: keeps the Stokes multigrid a good
-      // preconditioner for the smooth modes, where convection rho U k
-      // outweighs viscosity mu k^2 (Re_L > 1); the steady state is unchanged
-      {
-        const double extent = std::pow(GridTools::volume(mesh), 1. / dim);
-        reaction            = solution.block(0).linfty_norm() / extent;
-        set_obstacles(obstacles.states());
-      }
-      with_history = true;
+      with_advection = false;
+      with_history   = false;
+      with_newton    = false;
+      reaction       = 0;
+      // the Stokes start only needs the accuracy of a Newton step
+      SolverInfo   info   = solve(nullptr, data.newton_linear_reduction);
+      const double extent = std::pow(GridTools::volume(mesh), 1. / dim);
+      const double r =
+        data.newton_relaxation * solution.block(0).linfty_norm() / extent;
+      double     first_residual = 0;
+      const auto finish         = [&]() {
+        // the converged state: advection by itself, no relaxation (residual
+        // forces then see the steady Navier-Stokes operator)
+        with_newton  = false;
+        with_history = false;
+        set_advection_from_solution();
+        set_reaction(0);
+      };
       for (unsigned int k = 0; k < max_steps; ++k)
         {
-          const Vector<double> previous = solution.block(0);
-          set_advection_from_solution();
-          evaluate_velocity(history, reaction, solution.block(0));
-          const SolverInfo step = solve();
+          set_newton_linearisation(r);
+          set_reaction(r);
+          const BlockVector previous = solution;
+          const SolverInfo  step =
+            solve(&previous, data.newton_linear_reduction);
           info.iterations += step.iterations;
-          info.residual         = step.residual;
-          Vector<double> change = solution.block(0);
-          change -= previous;
+          info.residual = step.residual;
+          if (k == 0)
+            first_residual = step.initial_residual;
+          else if (step.initial_residual <= tolerance * first_residual)
+            {
+              // u_k was converged (the step made it only better)
+              finish();
+              return info;
+            }
           ++info.nonlinear_steps;
+          Vector<double> change = solution.block(0);
+          change -= previous.block(0);
           if (change.l2_norm() <= tolerance * solution.block(0).l2_norm())
             {
-              // the converged state: advection by itself, no relaxation
-              // (residual forces then see the steady Navier-Stokes operator)
-              set_advection_from_solution();
-              with_history = false;
-              reaction     = 0;
-              set_obstacles(obstacles.states());
+              finish();
               return info;
             }
         }
-      reaction     = 0;
-      with_history = false;
-      set_obstacles(obstacles.states());
+      finish();
       throw SimulationError(
-        "the Picard iteration for steady Navier-Stokes did not converge in " +
+        "Newton's method for steady Navier-Stokes did not converge in " +
         std::to_string(max_steps) +
-        " steps: the Reynolds number may be too high for a steady state; "
-        "run the time-dependent solver instead.");
+        " steps: the Reynolds number may be too high for a steady state "
+        "(run the time-dependent solver instead), or raise "
+        "'Flow/newton relaxation'.");
     }
 
     double
@@ -1027,6 +1088,7 @@ namespace MeltDEM::Flow
       for (const auto id : free_slip)
         mg_constrained.make_no_normal_flux_constraints(dof_u, id, 0);
       mg_data.resize(0, n_levels - 1);
+      velocity_mg.reset();
       mg_operators.resize(0, n_levels - 1);
       for (unsigned int level = 0; level < n_levels; ++level)
         {
@@ -1090,6 +1152,7 @@ namespace MeltDEM::Flow
                                                reaction);
           mg_operators[level].compute_diagonal();
         }
+      velocity_mg.reset(); // the level operators changed
       compute_pressure_mass();
       material_changed  = false;
       use_penalty_schur = !states.empty() || reaction > 0;
@@ -1273,6 +1336,9 @@ namespace MeltDEM::Flow
       if (with_advection)
         value +=
           coefficients.rho(cell, q) * convective(u, q, advection(cell, q));
+      if (with_newton)
+        value += coefficients.rho(cell, q) *
+                 (advection_gradient(cell, q) * u.get_value(q));
       return std::make_pair(flux, value);
     }
 
@@ -1408,6 +1474,9 @@ namespace MeltDEM::Flow
               if (with_advection)
                 value -= coefficients.rho(cell, q) *
                          convective(u, q, advection(cell, q));
+              if (with_newton)
+                value -= coefficients.rho(cell, q) *
+                         (advection_gradient(cell, q) * u.get_value(q));
               if (with_history)
                 value += coefficients.rho(cell, q) * history(cell, q);
               p.submit_value(u.get_divergence(q), q);
@@ -1424,9 +1493,86 @@ namespace MeltDEM::Flow
     }
 
     // ---------------------------------------------------------- solve
-    /// One linear solve; @p guess (the previous state) starts FGMRES.
+    using SmootherType = PreconditionChebyshev<LevelOperator, Vector<float>>;
+    using VelocityPreconditioner =
+      PreconditionMG<dim, Vector<float>, MGTransferMatrixFree<dim, float>>;
+    /**
+     * The velocity block's V-cycle, kept while the level operators stay the
+     * same (set_obstacles() drops it): the Chebyshev smoothers estimate
+     * their eigenvalues once, not in every solve (the coarse level's
+     * estimate runs up to as many CG iterations as the level has DoFs).
+     */
+    struct VelocityMultigrid
+    {
+      mg::SmootherRelaxation<SmootherType, Vector<float>> smoother;
+      MGCoarseGridApplySmoother<Vector<float>>            coarse;
+      mg::Matrix<Vector<float>>                           matrix;
+      MGLevelObject<MatrixFreeOperators::MGInterfaceOperator<LevelOperator>>
+                                                interface_operators;
+      mg::Matrix<Vector<float>>                 interface;
+      std::unique_ptr<Multigrid<Vector<float>>> multigrid;
+      std::unique_ptr<VelocityPreconditioner>   preconditioner;
+    };
+    std::unique_ptr<VelocityMultigrid> velocity_mg;
+
+    const VelocityPreconditioner &
+    velocity_multigrid()
+    {
+      if (velocity_mg)
+        return *velocity_mg->preconditioner;
+      velocity_mg = std::make_unique<VelocityMultigrid>();
+      VelocityMultigrid                                   &v = *velocity_mg;
+      MGLevelObject<typename SmootherType::AdditionalData> smoother_data(
+        mg_operators.min_level(),
+        mg_operators.max_level());
+      for (unsigned int level = mg_operators.min_level();
+           level <= mg_operators.max_level();
+           ++level)
+        {
+          if (level > 0)
+            {
+              smoother_data[level].smoothing_range     = 20.;
+              smoother_data[level].degree              = data.smoother_degree;
+              smoother_data[level].eig_cg_n_iterations = 12;
+            }
+          else
+            {
+              smoother_data[0].smoothing_range = 1e-3;
+              smoother_data[0].degree          = numbers::invalid_unsigned_int;
+              smoother_data[0].eig_cg_n_iterations = mg_operators[0].m();
+            }
+          smoother_data[level].preconditioner =
+            mg_operators[level].get_matrix_diagonal_inverse();
+        }
+      v.smoother.initialize(mg_operators, smoother_data);
+      v.coarse.initialize(v.smoother);
+      v.matrix.initialize(mg_operators);
+      v.interface_operators.resize(mg_operators.min_level(),
+                                   mg_operators.max_level());
+      for (unsigned int level = mg_operators.min_level();
+           level <= mg_operators.max_level();
+           ++level)
+        v.interface_operators[level].initialize(mg_operators[level]);
+      v.interface.initialize(v.interface_operators);
+      v.multigrid = std::make_unique<Multigrid<Vector<float>>>(v.matrix,
+                                                               v.coarse,
+                                                               *mg_transfer,
+                                                               v.smoother,
+                                                               v.smoother);
+      v.multigrid->set_edge_matrices(v.interface, v.interface);
+      v.preconditioner = std::make_unique<VelocityPreconditioner>(dof_u,
+                                                                  *v.multigrid,
+                                                                  *mg_transfer);
+      return *v.preconditioner;
+    }
+
+    /**
+     * One linear solve; @p guess (the previous state) starts FGMRES, which
+     * stops at data.tolerance ||rhs|| or, if @p reduction > 0, once the
+     * residual fell by that factor from its start (inexact Newton).
+     */
     SolverInfo
-    solve(const BlockVector *guess = nullptr)
+    solve(const BlockVector *guess = nullptr, const double reduction = 0)
     {
       if (material_changed)
         set_obstacles(obstacles.states());
@@ -1454,50 +1600,7 @@ namespace MeltDEM::Flow
       if (pressure_nullspace)
         remove_constant(rhs.block(1)); // consistent up to round-off
 
-      // preconditioner pieces
-      using SmootherType = PreconditionChebyshev<LevelOperator, Vector<float>>;
-      mg::SmootherRelaxation<SmootherType, Vector<float>>  smoother;
-      MGLevelObject<typename SmootherType::AdditionalData> smoother_data(
-        mg_operators.min_level(),
-        mg_operators.max_level());
-      for (unsigned int level = mg_operators.min_level();
-           level <= mg_operators.max_level();
-           ++level)
-        {
-          if (level > 0)
-            {
-              smoother_data[level].smoothing_range     = 20.;
-              smoother_data[level].degree              = data.smoother_degree;
-              smoother_data[level].eig_cg_n_iterations = 12;
-            }
-          else
-            {
-              smoother_data[0].smoothing_range = 1e-3;
-              smoother_data[0].degree          = numbers::invalid_unsigned_int;
-              smoother_data[0].eig_cg_n_iterations = mg_operators[0].m();
-            }
-          smoother_data[level].preconditioner =
-            mg_operators[level].get_matrix_diagonal_inverse();
-        }
-      smoother.initialize(mg_operators, smoother_data);
-      MGCoarseGridApplySmoother<Vector<float>> coarse;
-      coarse.initialize(smoother);
-      mg::Matrix<Vector<float>> mg_matrix(mg_operators);
-      MGLevelObject<MatrixFreeOperators::MGInterfaceOperator<LevelOperator>>
-        interface_operators(mg_operators.min_level(), mg_operators.max_level());
-      for (unsigned int level = mg_operators.min_level();
-           level <= mg_operators.max_level();
-           ++level)
-        interface_operators[level].initialize(mg_operators[level]);
-      mg::Matrix<Vector<float>> mg_interface(interface_operators);
-      Multigrid<Vector<float>>  mg(mg_matrix,
-                                  coarse,
-                                  *mg_transfer,
-                                  smoother,
-                                  smoother);
-      mg.set_edge_matrices(mg_interface, mg_interface);
-      PreconditionMG<dim, Vector<float>, MGTransferMatrixFree<dim, float>>
-        velocity_preconditioner(dof_u, mg, *mg_transfer);
+      const auto &velocity_preconditioner = velocity_multigrid();
 
       struct SystemMatrix
       {
@@ -1561,10 +1664,11 @@ namespace MeltDEM::Flow
           constraints_u.set_zero(x.block(0));
           x.block(1) = guess->block(1);
         }
-      SolverControl control(data.max_iterations,
-                            data.tolerance * rhs.l2_norm(),
-                            false,
-                            false);
+      ReductionControl control(data.max_iterations,
+                               data.tolerance * rhs.l2_norm(),
+                               reduction,
+                               false,
+                               false);
       typename SolverFGMRES<BlockVector>::AdditionalData gmres_data;
       gmres_data.max_basis_size = 100;
       SolverFGMRES<BlockVector> gmres(control, gmres_data);
@@ -1586,7 +1690,8 @@ namespace MeltDEM::Flow
             "'Flow/penalty' far below the mesh's diffusion time makes the "
             "system ill-conditioned: raise it.");
         }
-      info.iterations = control.last_step();
+      info.iterations       = control.last_step();
+      info.initial_residual = rhs.l2_norm() > 0 ? control.initial_value() : 0.;
       info.residual =
         rhs.l2_norm() > 0 ? control.last_value() / rhs.l2_norm() : 0.;
 
@@ -2001,5 +2106,7 @@ namespace MeltDEM::Flow
 
 
   template class StokesSolver<2, 2>;
+  template class StokesSolver<2, 3>;
   template class StokesSolver<3, 2>;
+  template class StokesSolver<3, 3>;
 } // namespace MeltDEM::Flow

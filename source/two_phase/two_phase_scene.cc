@@ -209,6 +209,10 @@ namespace MeltDEM::TwoPhase
     Flow::StokesData flow_data   = data.flow;
     flow_data.symmetric_gradient = true;
     flow_data.check("Flow");
+    check_input(flow_data.velocity_degree == 2,
+                "parameter 'Flow/velocity degree'",
+                std::to_string(flow_data.velocity_degree),
+                "2 (the two-phase scene is built for Q2/Q1)");
     data.level_set.check("Level set");
     const auto positive = [&](const double v, const std::string &name) {
       check_input(v > 0 && std::isfinite(v),

@@ -17,10 +17,10 @@ namespace MeltDEM::Testing
 {
   using namespace dealii;
 
-  /// ||v - reference||_L2 of a field of @p solver's mesh (QGauss(4)).
-  template <int dim>
+  /// ||v - reference||_L2 of a field of @p solver's mesh (QGauss(degree + 2)).
+  template <int dim, int degree>
   double
-  l2_error(const Flow::StokesSolver<dim, 2>                 &solver,
+  l2_error(const Flow::StokesSolver<dim, degree>            &solver,
            const DoFHandler<dim>                            &dofs,
            const LinearAlgebra::distributed::Vector<double> &v,
            const Function<dim>                              &reference,
@@ -32,7 +32,7 @@ namespace MeltDEM::Testing
                                       v,
                                       reference,
                                       cellwise,
-                                      QGauss<dim>(4),
+                                      QGauss<dim>(degree + 2),
                                       VectorTools::L2_norm);
     return VectorTools::compute_global_error(mesh,
                                              cellwise,

@@ -12,8 +12,8 @@ namespace MeltDEM::Flow
   /// Parameters of the incompressible flow solver (subsection "Flow").
   struct StokesData
   {
-    /// Velocity degree k of the Taylor-Hood pair Q_k / Q_{k-1} (k = 2 is
-    /// instantiated).
+    /// Velocity degree k of the Taylor-Hood pair Q_k / Q_{k-1} (k = 2, 3
+    /// are instantiated).
     unsigned int velocity_degree = 2;
     double       viscosity       = 1e-3; ///< dynamic viscosity mu [Pa s]
     /// Viscous term 2 mu eps(u) (true; variable viscosity, zero-traction
@@ -30,6 +30,12 @@ namespace MeltDEM::Flow
     unsigned int max_iterations = 500;
     /// Chebyshev degree of the multigrid smoother (velocity block).
     unsigned int smoother_degree = 5;
+    /// Steady Navier-Stokes: pseudo-time relaxation rate of the Newton steps
+    /// in units of max|u| / L (0: undamped Newton).
+    double newton_relaxation = 4;
+    /// Steady Navier-Stokes: FGMRES reduces each Newton step's residual by
+    /// this factor (inexact Newton).
+    double newton_linear_reduction = 0.1;
 
     void
     add_parameters(ParameterHandler &prm);

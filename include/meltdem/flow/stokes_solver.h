@@ -23,7 +23,10 @@ namespace MeltDEM::Flow
   {
     unsigned int iterations = 0;
     double       residual   = 0; ///< final residual relative to the initial
-    unsigned int nonlinear_steps = 0; ///< Picard steps (Navier-Stokes)
+    unsigned int nonlinear_steps = 0; ///< Newton steps (Navier-Stokes)
+    /// Residual norm of the start vector (the guess): in a Newton step the
+    /// nonlinear residual of the state it starts from.
+    double initial_residual = 0;
   };
 
   /// Integral quantities of the flow state.
