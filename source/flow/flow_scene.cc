@@ -154,7 +154,8 @@ namespace MeltDEM::Flow
         "mode",
         mode,
         "transient (BDF2 Navier-Stokes to the end time), steady "
-        "navier-stokes (Picard iteration) or steady stokes.",
+        "navier-stokes (damped Newton iteration, see Flow/newton "
+        "relaxation) or steady stokes.",
         Patterns::Selection("transient|steady navier-stokes|steady stokes"));
       prm.add_parameter("end time", end_time, "[s]");
       prm.add_parameter("time step",
@@ -163,9 +164,15 @@ namespace MeltDEM::Flow
       prm.add_parameter("Courant number",
                         courant_number,
                         "C = dt k max|u| / h of the automatic time step.");
-      prm.add_parameter("Picard steps",
-                        picard_steps,
+      prm.add_parameter("Newton steps",
+                        newton_steps,
                         "Steady Navier-Stokes: at most this many steps.");
+      prm.add_parameter("steady tolerance",
+                        steady_tolerance,
+                        "Steady Navier-Stokes: converged when the nonlinear "
+                        "residual fell by this factor from the Stokes "
+                        "state's.",
+                        Patterns::Double(0, 1));
       prm.leave_subsection();
 
       prm.enter_subsection("Output");
@@ -836,7 +843,8 @@ namespace MeltDEM::Flow
             SectionTimer::Scope scope(&timer, "solve");
             info = data.mode == "steady stokes" ?
                      solver.solve() :
-                     solver.solve_navier_stokes(data.picard_steps, 1e-10);
+                     solver.solve_navier_stokes(data.newton_steps,
+                                                data.steady_tolerance);
           }
           const FlowStatistics s = solver.statistics();
           if (root)

@@ -65,11 +65,12 @@ namespace MeltDEM::Flow
     /// Points whose pressure difference is written (empty: none).
     std::string pressure_points = "";
 
-    std::string  mode           = "transient";
-    double       end_time       = 1;
-    double       time_step      = 0;
-    double       courant_number = 0.5;
-    unsigned int picard_steps   = 100;
+    std::string  mode             = "transient";
+    double       end_time         = 1;
+    double       time_step        = 0;
+    double       courant_number   = 0.5;
+    unsigned int newton_steps     = 200;
+    double       steady_tolerance = 1e-8;
 
     /// A static drop of phase 1 (a level set, not advected) whose surface
     /// tension enters as the continuum surface force; radius 0: none.
