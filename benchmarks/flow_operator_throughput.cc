@@ -8,7 +8,9 @@
 // stokes_system (velocity and pressure), bdf2_step (one time step: FGMRES
 // iterations, seconds). dofs_per_second counts the DoFs of the operator's
 // space per application (per step for bdf2_step); ratio_to_laplacian is the
-// operator's DoF rate over the Laplacian's. Medians of REPEATS timings.
+// operator's DoF rate over the Laplacian's: the median over REPEATS pairs
+// of timings, the Laplacian and the operator timed back to back in each pair
+// (the machine is shared: a slow phase then hits both).
 #include <meltdem/flow/stokes_solver.h>
 
 #include <deal.II/base/function.h>
@@ -23,6 +25,7 @@
 #include <deal.II/matrix_free/operators.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -63,6 +66,28 @@ namespace
     return t[t.size() / 2];
   }
 
+  /// Seconds per call of @p reference and of @p f, timed alternately
+  /// @p repeats times (0.3 s each): the medians of both and the median of
+  /// the pairwise ratios t_reference / t_f.
+  std::array<double, 3>
+  paired_seconds(const std::function<void()> &reference,
+                 const std::function<void()> &f,
+                 const unsigned int           repeats)
+  {
+    std::vector<double> a, b, ratio;
+    for (unsigned int r = 0; r < repeats; ++r)
+      {
+        a.push_back(seconds_per_call(reference, 1));
+        b.push_back(seconds_per_call(f, 1));
+        ratio.push_back(a.back() / b.back());
+      }
+    const auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v[v.size() / 2];
+    };
+    return {median(a), median(b), median(ratio)};
+  }
+
   /// Lid velocity (1, 0, 0) on the face y = 1 (id 3 of a colorized cube).
   class Lid : public Function<3>
   {
@@ -97,34 +122,25 @@ main(int argc, char **argv)
       const unsigned int cells = mesh.n_global_active_cells();
 
       // the plain Laplacian: scalar Q2, same quadrature, same mapping degree
-      double laplace_rate = 0;
-      {
-        FE_Q<3>       fe(2);
-        DoFHandler<3> dofs(mesh);
-        MappingQ<3>   mapping(2);
-        dofs.distribute_dofs(fe);
-        AffineConstraints<double> constraints;
-        constraints.close();
-        auto mf = std::make_shared<MatrixFree<3, double>>();
-        typename MatrixFree<3, double>::AdditionalData ad;
-        ad.tasks_parallel_scheme = MatrixFree<3, double>::AdditionalData::none;
-        ad.mapping_update_flags  = update_gradients | update_JxW_values;
-        mf->reinit(mapping, dofs, constraints, QGauss<1>(3), ad);
-        MatrixFreeOperators::LaplaceOperator<3, 2, 3, 1, DoFVector> laplace;
-        laplace.initialize(mf);
-        DoFVector x, y;
-        mf->initialize_dof_vector(x);
-        mf->initialize_dof_vector(y);
-        x = 1.;
-        const double s =
-          seconds_per_call([&] { laplace.vmult(y, x); }, repeats);
-        laplace_rate = dofs.n_dofs() / s;
-        std::printf("3,%u,laplacian,%u,,%.4e,%.4e,1\n",
-                    cells,
-                    dofs.n_dofs(),
-                    s,
-                    laplace_rate);
-      }
+      FE_Q<3>       fe(2);
+      DoFHandler<3> dofs(mesh);
+      MappingQ<3>   mapping(2);
+      dofs.distribute_dofs(fe);
+      AffineConstraints<double> constraints;
+      constraints.close();
+      auto mf = std::make_shared<MatrixFree<3, double>>();
+      typename MatrixFree<3, double>::AdditionalData ad;
+      ad.tasks_parallel_scheme = MatrixFree<3, double>::AdditionalData::none;
+      ad.mapping_update_flags  = update_gradients | update_JxW_values;
+      mf->reinit(mapping, dofs, constraints, QGauss<1>(3), ad);
+      MatrixFreeOperators::LaplaceOperator<3, 2, 3, 1, DoFVector> laplace;
+      laplace.initialize(mf);
+      DoFVector x, y;
+      mf->initialize_dof_vector(x);
+      mf->initialize_dof_vector(y);
+      x                                = 1.;
+      const unsigned int n_laplace     = dofs.n_dofs();
+      const auto         apply_laplace = [&] { laplace.vmult(y, x); };
 
       StokesData data;
       data.density   = 1;
@@ -149,22 +165,31 @@ main(int argc, char **argv)
       solver.initialize_vector(Y);
       X                     = 1.;
       const unsigned int nu = X.block(0).size(), np = X.block(1).size();
-      const double       s_m =
-        seconds_per_call([&] { solver.vmult_momentum(Y.block(0), X.block(0)); },
-                         repeats);
+      const auto         m = paired_seconds(
+        apply_laplace,
+        [&] { solver.vmult_momentum(Y.block(0), X.block(0)); },
+        repeats);
+      const auto st = paired_seconds(
+        apply_laplace,
+        [&] { solver.vmult(Y, X); },
+        repeats);
+      std::printf("3,%u,laplacian,%u,,%.4e,%.4e,1\n",
+                  cells,
+                  n_laplace,
+                  m[0],
+                  n_laplace / m[0]);
       std::printf("3,%u,momentum_convective,%u,,%.4e,%.4e,%.3f\n",
                   cells,
                   nu,
-                  s_m,
-                  nu / s_m,
-                  nu / s_m / laplace_rate);
-      const double s_s = seconds_per_call([&] { solver.vmult(Y, X); }, repeats);
+                  m[1],
+                  nu / m[1],
+                  m[2] * nu / n_laplace);
       std::printf("3,%u,stokes_system,%u,,%.4e,%.4e,%.3f\n",
                   cells,
                   nu + np,
-                  s_s,
-                  (nu + np) / s_s,
-                  (nu + np) / s_s / laplace_rate);
+                  st[1],
+                  (nu + np) / st[1],
+                  st[2] * (nu + np) / n_laplace);
       std::vector<double> step_seconds;
       for (unsigned int r = 0; r < repeats; ++r)
         {

@@ -196,20 +196,37 @@ namespace MeltDEM::Flow
       return c;
     }
 
-    /// sigma u - div(viscous flux) on one cell: the velocity block A.
+    /// sigma u - div(viscous flux) on one cell: the velocity block A. The
+    /// form's branch sits outside the point loop and the gradient is read
+    /// once (measured: the point loop, not the sum factorisation, dominated).
     template <int dim, int degree, typename Number>
-    inline void
+    DEAL_II_ALWAYS_INLINE inline void
     velocity_kernel(FEEvaluation<dim, degree, degree + 1, dim, Number> &phi,
                     const CellCoefficients<dim, Number>                &c,
                     const unsigned int                                  cell,
                     const bool symmetric)
     {
-      for (unsigned int q = 0; q < phi.n_q_points; ++q)
-        {
-          phi.submit_gradient(viscous_flux(phi, q, c.mu(cell, q), symmetric),
-                              q);
-          phi.submit_value(c.sigma(cell, q) * phi.get_value(q), q);
-        }
+      const VectorizedArray<Number> *mu    = &c.mu(cell, 0);
+      const VectorizedArray<Number> *sigma = &c.sigma(cell, 0);
+      if (symmetric)
+        for (unsigned int q = 0; q < phi.n_q_points; ++q)
+          {
+            const auto g     = phi.get_gradient(q);
+            const auto value = sigma[q] * phi.get_value(q);
+            Tensor<2, dim, VectorizedArray<Number>> t;
+            for (int d = 0; d < dim; ++d)
+              for (int e = 0; e < dim; ++e)
+                t[d][e] = mu[q] * (g[d][e] + g[e][d]);
+            phi.submit_gradient(t, q);
+            phi.submit_value(value, q);
+          }
+      else
+        for (unsigned int q = 0; q < phi.n_q_points; ++q)
+          {
+            const auto value = sigma[q] * phi.get_value(q);
+            phi.submit_gradient(mu[q] * phi.get_gradient(q), q);
+            phi.submit_value(value, q);
+          }
     }
 
 
@@ -1325,20 +1342,31 @@ namespace MeltDEM::Flow
     /// The momentum terms at quadrature point q: the viscous flux and
     /// sigma u + rho (a . grad) u. Reads the evaluated data: call before
     /// submit_*.
-    auto
+    DEAL_II_ALWAYS_INLINE inline auto
     momentum_terms(const UEval       &u,
                    const unsigned int cell,
                    const unsigned int q) const
     {
-      const auto flux =
-        viscous_flux(u, q, coefficients.mu(cell, q), data.symmetric_gradient);
-      auto value = coefficients.sigma(cell, q) * u.get_value(q);
-      if (with_advection)
-        value +=
-          coefficients.rho(cell, q) * convective(u, q, advection(cell, q));
-      if (with_newton)
-        value += coefficients.rho(cell, q) *
-                 (advection_gradient(cell, q) * u.get_value(q));
+      const auto                              g  = u.get_gradient(q);
+      const auto                              mu = coefficients.mu(cell, q);
+      Tensor<2, dim, VectorizedArray<double>> flux;
+      if (data.symmetric_gradient)
+        for (int d = 0; d < dim; ++d)
+          for (int e = 0; e < dim; ++e)
+            flux[d][e] = mu * (g[d][e] + g[e][d]);
+      else
+        flux = mu * g;
+      const auto v     = u.get_value(q);
+      auto       value = coefficients.sigma(cell, q) * v;
+      if (with_advection || with_newton)
+        {
+          Tensor<1, dim, VectorizedArray<double>> c;
+          if (with_advection)
+            c = g * advection(cell, q);
+          if (with_newton)
+            c += advection_gradient(cell, q) * v;
+          value += coefficients.rho(cell, q) * c;
+        }
       return std::make_pair(flux, value);
     }
 
