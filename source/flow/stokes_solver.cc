@@ -385,13 +385,14 @@ namespace MeltDEM::Flow
     bool                              use_penalty_schur = false;
 
     BlockVector solution, lifting;
-    /// Pseudo-time relaxation rho / dtau of the Picard steps (0: none).
+    /// Rate r [1/s] of the reaction rho r: c0 / dt (BDF) or the pseudo-time
+    /// relaxation of the Newton steps (0: none).
     double reaction = 0;
     /// update_material() was called: the coefficients are rebuilt once, by
     /// the next solve (together with a new reaction rate).
     bool material_changed = false;
     using QField          = Table<2, Tensor<1, dim, VectorizedArray<double>>>;
-    /// The advecting velocity at the quadrature points (Picard iterate or
+    /// The advecting velocity at the quadrature points (Newton iterate u_k or
     /// time extrapolation).
     QField advection;
     bool   with_advection = false;
@@ -399,8 +400,8 @@ namespace MeltDEM::Flow
     /// of the linearised convection (steady solves).
     Table<2, Tensor<2, dim, VectorizedArray<double>>> advection_gradient;
     bool                                              with_newton = false;
-    /// Momentum source of the earlier states [N/m^3]: rho/dtau u_k (Picard)
-    /// or rho/dt (c1 u^n - c2 u^{n-1}) (BDF).
+    /// Momentum source of the earlier states per density: r u_k +
+    /// (u_k . grad) u_k (Newton) or (c1 u^n - c2 u^{n-1}) / dt (BDF).
     QField history;
     bool   with_history = false;
 

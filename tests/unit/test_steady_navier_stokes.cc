@@ -146,7 +146,8 @@ TEST_CASE("Undamped Newton converges quadratically (a check of its "
                   << "; undamped: " << newton.steps << " steps, error "
                   << newton.error);
   // residual 1e-10 of the Stokes state's: quadratic convergence needs about
-  // 4 steps (a Picard-type, linearly convergent step would need > 10)
+  // 5 steps (a wrong Jacobian converges linearly: the inexact steps above,
+  // linear at rate 0.1, needed 11)
   CHECK(newton.steps <= 6);
   CHECK(std::abs(newton.error / damped.error - 1) < 1e-6);
 }

@@ -140,11 +140,15 @@ namespace MeltDEM::Flow
     solve();
 
     /**
-     * Steady Navier-Stokes by Picard iteration from the Stokes solution:
-     * each step solves the Oseen problem with rho (u_k . grad) u, until the
-     * velocity changes by less than @p tolerance relative; throws
-     * SimulationError after @p max_steps. The velocity preconditioner stays
-     * the Stokes multigrid (adequate at moderate Reynolds numbers).
+     * Steady Navier-Stokes by Newton's method from the Stokes solution,
+     * damped by a pseudo-time relaxation rho r (u - u_k) with
+     * r = StokesData::newton_relaxation max|u| / L (it keeps the Stokes
+     * multigrid, which ignores convection, a good preconditioner and leaves
+     * the steady state unchanged), inexact linear solves
+     * (StokesData::newton_linear_reduction); converged when the nonlinear
+     * residual fell by @p tolerance from the Stokes state's (or the velocity
+     * changes by less than @p tolerance relative); throws SimulationError
+     * after @p max_steps.
      */
     SolverInfo
     solve_navier_stokes(const unsigned int max_steps = 50,
