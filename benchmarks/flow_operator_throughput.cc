@@ -3,8 +3,8 @@
 // the cost of one BDF2 time step (lid-driven cavity, Re = 100, Courant
 // number 1), for 3D meshes of 8^3 and 16^3 cells. CSV on standard output:
 //   flow_operator_throughput [REPEATS=5]
-// Rows: kind laplacian (scalar Q2), momentum (the velocity block: reaction
-// rho c0/dt and viscosity), momentum_convective (plus the Oseen convection),
+// Rows: kind laplacian (scalar Q2), momentum_convective (the velocity block
+// of a BDF2 step: reaction rho c0/dt, viscosity and the Oseen convection),
 // stokes_system (velocity and pressure), bdf2_step (one time step: FGMRES
 // iterations, seconds). dofs_per_second counts the DoFs of the operator's
 // space per application (per step for bdf2_step); ratio_to_laplacian is the

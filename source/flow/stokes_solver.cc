@@ -196,37 +196,168 @@ namespace MeltDEM::Flow
       return c;
     }
 
-    /// sigma u - div(viscous flux) on one cell: the velocity block A. The
-    /// form's branch sits outside the point loop and the gradient is read
-    /// once (measured: the point loop, not the sum factorisation, dominated).
-    template <int dim, int degree, typename Number>
+    /**
+     * Debug builds of deal.II check in integrate() that every point's data
+     * was submitted; the raw point loop below writes the arrays directly, so
+     * it sets those flags by one submission at point 0 whose entries it then
+     * restores. Nothing happens in release builds.
+     */
+    template <int dim, typename FEEval>
+    inline void
+    mark_raw_submission(FEEval &phi)
+    {
+#ifdef DEBUG
+      using VA = std::remove_reference_t<decltype(*phi.begin_values())>;
+      const unsigned int nq = phi.n_q_points;
+      VA *vals = phi.begin_values(), *grads = phi.begin_gradients();
+      VA  saved_v[dim], saved_g[dim * dim];
+      for (int c = 0; c < dim; ++c)
+        saved_v[c] = vals[c * nq];
+      for (int i = 0; i < dim * dim; ++i)
+        saved_g[i] = grads[i * nq];
+      phi.submit_value(typename FEEval::value_type(), 0);
+      phi.submit_gradient(typename FEEval::gradient_type(), 0);
+      for (int c = 0; c < dim; ++c)
+        vals[c * nq] = saved_v[c];
+      for (int i = 0; i < dim * dim; ++i)
+        grads[i * nq] = saved_g[i];
+#else
+      (void)phi;
+#endif
+    }
+
+    /**
+     * The point loop of a vector-valued (dim components) cell integral on
+     * FEEvaluation's raw arrays, for the geometry kind @p geometry (0:
+     * Cartesian, diagonal inverse Jacobian J; 1: affine, J constant; 2:
+     * general, J per point). At point q, kernel(q, v, g, value, flux) gets
+     * the values v[c] and the physical gradients g[c][d] = du_c/dx_d and
+     * returns the terms tested with the shape functions (value) and with
+     * their gradients (flux); they are scaled by JxW and mapped back with
+     * J^T in place, as submit_value() and submit_gradient() would do.
+     *
+     * Why not get_gradient()/submit_gradient(): with deal.II built without
+     * SIMD (one lane) the tensors they return and take went through the
+     * stack with mismatched load and store widths (store-forwarding stalls,
+     * measured with perf): the point loop took twice the sum factorisation.
+     */
+    template <int geometry, int dim, typename FEEval, typename Kernel>
     DEAL_II_ALWAYS_INLINE inline void
+    raw_point_loop(FEEval &phi, const Kernel &kernel)
+    {
+      using VA = std::remove_reference_t<decltype(*phi.begin_values())>;
+      const unsigned int nq    = phi.n_q_points;
+      VA *const          vals  = phi.begin_values();
+      VA *const          grads = phi.begin_gradients();
+      VA                 jac[dim][dim];
+      const auto         load_jacobian = [&](const unsigned int q) {
+        const auto j = phi.inverse_jacobian(q);
+        for (int d = 0; d < dim; ++d)
+          for (int e = 0; e < dim; ++e)
+            jac[d][e] = j[d][e];
+      };
+      if (geometry < 2)
+        load_jacobian(0);
+      for (unsigned int q = 0; q < nq; ++q)
+        {
+          if (geometry == 2)
+            load_jacobian(q);
+          const VA jxw = phi.JxW(q);
+          VA       v[dim], g[dim][dim], value[dim], flux[dim][dim];
+          for (int c = 0; c < dim; ++c)
+            {
+              v[c] = vals[c * nq + q];
+              for (int d = 0; d < dim; ++d)
+                if (geometry == 0)
+                  g[c][d] = jac[d][d] * grads[(c * dim + d) * nq + q];
+                else
+                  {
+                    g[c][d] = jac[d][0] * grads[(c * dim) * nq + q];
+                    for (int e = 1; e < dim; ++e)
+                      g[c][d] += jac[d][e] * grads[(c * dim + e) * nq + q];
+                  }
+            }
+          kernel(q, v, g, value, flux);
+          for (int c = 0; c < dim; ++c)
+            {
+              vals[c * nq + q] = value[c] * jxw;
+              for (int d = 0; d < dim; ++d)
+                if (geometry == 0)
+                  grads[(c * dim + d) * nq + q] =
+                    flux[c][d] * (jac[d][d] * jxw);
+                else
+                  {
+                    VA t = jac[0][d] * flux[c][0];
+                    for (int e = 1; e < dim; ++e)
+                      t += jac[e][d] * flux[c][e];
+                    grads[(c * dim + d) * nq + q] = t * jxw;
+                  }
+            }
+        }
+    }
+
+    /// raw_point_loop() with the geometry kind of @p phi's current cell.
+    template <int dim, typename FEEval, typename Kernel>
+    DEAL_II_ALWAYS_INLINE inline void
+    for_each_point(FEEval &phi, const Kernel &kernel)
+    {
+      mark_raw_submission<dim>(phi);
+      const auto type = phi.get_cell_type();
+      if (type == internal::MatrixFreeFunctions::cartesian)
+        raw_point_loop<0, dim>(phi, kernel);
+      else if (type == internal::MatrixFreeFunctions::affine)
+        raw_point_loop<1, dim>(phi, kernel);
+      else
+        raw_point_loop<2, dim>(phi, kernel);
+    }
+
+    /// Viscous flux at a point from the physical gradient g: 2 mu eps(u)
+    /// (symmetric form, needed for variable viscosity; natural condition:
+    /// zero traction) or mu grad u (Laplace form, constant viscosity; the
+    /// classical do-nothing outflow (mu grad u - p I) n = 0).
+    template <bool symmetric, int dim, typename VA>
+    DEAL_II_ALWAYS_INLINE inline void
+    point_viscous_flux(const VA mu,
+                       const VA (&g)[dim][dim],
+                       VA (&flux)[dim][dim])
+    {
+      for (int d = 0; d < dim; ++d)
+        for (int e = 0; e < dim; ++e)
+          flux[d][e] = symmetric ? mu * (g[d][e] + g[e][d]) : mu * g[d][e];
+    }
+
+    /// sigma u - div(viscous flux) on one cell: the velocity block A.
+    template <bool symmetric, int dim, int degree, typename Number>
+    inline void
+    velocity_kernel(FEEvaluation<dim, degree, degree + 1, dim, Number> &phi,
+                    const CellCoefficients<dim, Number>                &c,
+                    const unsigned int                                  cell)
+    {
+      using VA           = VectorizedArray<Number>;
+      const VA *const mu = &c.mu(cell, 0), *const sigma = &c.sigma(cell, 0);
+      for_each_point<dim>(phi,
+                          [&](const unsigned int q,
+                              const VA(&v)[dim],
+                              const VA(&g)[dim][dim],
+                              VA(&value)[dim],
+                              VA(&flux)[dim][dim]) {
+                            point_viscous_flux<symmetric>(mu[q], g, flux);
+                            for (int d = 0; d < dim; ++d)
+                              value[d] = sigma[q] * v[d];
+                          });
+    }
+
+    template <int dim, int degree, typename Number>
+    inline void
     velocity_kernel(FEEvaluation<dim, degree, degree + 1, dim, Number> &phi,
                     const CellCoefficients<dim, Number>                &c,
                     const unsigned int                                  cell,
                     const bool symmetric)
     {
-      const VectorizedArray<Number> *mu    = &c.mu(cell, 0);
-      const VectorizedArray<Number> *sigma = &c.sigma(cell, 0);
       if (symmetric)
-        for (unsigned int q = 0; q < phi.n_q_points; ++q)
-          {
-            const auto g     = phi.get_gradient(q);
-            const auto value = sigma[q] * phi.get_value(q);
-            Tensor<2, dim, VectorizedArray<Number>> t;
-            for (int d = 0; d < dim; ++d)
-              for (int e = 0; e < dim; ++e)
-                t[d][e] = mu[q] * (g[d][e] + g[e][d]);
-            phi.submit_gradient(t, q);
-            phi.submit_value(value, q);
-          }
+        velocity_kernel<true>(phi, c, cell);
       else
-        for (unsigned int q = 0; q < phi.n_q_points; ++q)
-          {
-            const auto value = sigma[q] * phi.get_value(q);
-            phi.submit_gradient(mu[q] * phi.get_gradient(q), q);
-            phi.submit_value(value, q);
-          }
+        velocity_kernel<false>(phi, c, cell);
     }
 
 
@@ -328,6 +459,7 @@ namespace MeltDEM::Flow
     using LevelOperator = VelocityOperator<dim, degree, float>;
     using UEval         = FEEvaluation<dim, degree, degree + 1, dim, double>;
     using PEval         = FEEvaluation<dim, degree - 1, degree + 1, 1, double>;
+    using VA            = VectorizedArray<double>;
     static constexpr unsigned int u_constrained = 0, u_plain = 1, p_index = 2;
     /// A cell loop kernel from one vector to another (deal.II 9.4's
     /// cell_loop() needs the std::function).
@@ -1319,18 +1451,25 @@ namespace MeltDEM::Flow
                                 EvaluationFlags::values |
                                   EvaluationFlags::gradients);
               p.gather_evaluate(in.block(1), EvaluationFlags::values);
-              for (unsigned int q = 0; q < u.n_q_points; ++q)
-                {
-                  // read everything before submitting: submit_* overwrite
-                  // the evaluated data at q
-                  const auto div     = u.get_divergence(q);
-                  auto [flux, value] = momentum_terms(u, cell, q);
-                  for (int d = 0; d < dim; ++d)
-                    flux[d][d] -= p.get_value(q);
-                  u.submit_gradient(flux, q);
-                  u.submit_value(value, q);
-                  p.submit_value(-div, q);
-                }
+              with_viscous_form([&](auto form) {
+                constexpr bool symmetric = decltype(form)::value;
+                for_each_point<dim>(
+                  u,
+                  [&](const unsigned int q,
+                      const VA(&v)[dim],
+                      const VA(&g)[dim][dim],
+                      VA(&value)[dim],
+                      VA(&flux)[dim][dim]) {
+                    const VA pressure = p.get_value(q);
+                    VA       div      = g[0][0];
+                    for (int d = 1; d < dim; ++d)
+                      div += g[d][d];
+                    momentum_terms<symmetric>(cell, q, v, g, value, flux);
+                    for (int d = 0; d < dim; ++d)
+                      flux[d][d] -= pressure;
+                    p.submit_value(-div, q);
+                  });
+              });
               u.integrate_scatter(EvaluationFlags::values |
                                     EvaluationFlags::gradients,
                                   out.block(0));
@@ -1340,35 +1479,63 @@ namespace MeltDEM::Flow
       mf.cell_loop(kernel, dst, src, true);
     }
 
-    /// The momentum terms at quadrature point q: the viscous flux and
-    /// sigma u + rho (a . grad) u. Reads the evaluated data: call before
-    /// submit_*.
-    DEAL_II_ALWAYS_INLINE inline auto
-    momentum_terms(const UEval       &u,
-                   const unsigned int cell,
-                   const unsigned int q) const
+    /// Calls f(std::true_type()) for the symmetric viscous form 2 mu eps(u),
+    /// f(std::false_type()) for the Laplace form mu grad u.
+    template <typename F>
+    void
+    with_viscous_form(const F &f) const
     {
-      const auto                              g  = u.get_gradient(q);
-      const auto                              mu = coefficients.mu(cell, q);
-      Tensor<2, dim, VectorizedArray<double>> flux;
       if (data.symmetric_gradient)
-        for (int d = 0; d < dim; ++d)
-          for (int e = 0; e < dim; ++e)
-            flux[d][e] = mu * (g[d][e] + g[e][d]);
+        f(std::true_type());
       else
-        flux = mu * g;
-      const auto v     = u.get_value(q);
-      auto       value = coefficients.sigma(cell, q) * v;
+        f(std::false_type());
+    }
+
+    /**
+     * The momentum terms at point q of @p cell from the values v and the
+     * physical gradients g: the viscous flux and
+     * sigma u + rho ((a . grad) u + (u . grad) u_k) (the advection and
+     * Newton terms when set).
+     */
+    template <bool symmetric>
+    DEAL_II_ALWAYS_INLINE inline void
+    momentum_terms(const unsigned int cell,
+                   const unsigned int q,
+                   const VA (&v)[dim],
+                   const VA (&g)[dim][dim],
+                   VA (&value)[dim],
+                   VA (&flux)[dim][dim]) const
+    {
+      point_viscous_flux<symmetric>(coefficients.mu(cell, q), g, flux);
+      const VA sigma = coefficients.sigma(cell, q);
+      for (int d = 0; d < dim; ++d)
+        value[d] = sigma * v[d];
       if (with_advection || with_newton)
         {
-          Tensor<1, dim, VectorizedArray<double>> c;
+          const VA rho = coefficients.rho(cell, q);
           if (with_advection)
-            c = g * advection(cell, q);
+            {
+              const auto &a = advection(cell, q);
+              for (int d = 0; d < dim; ++d)
+                {
+                  VA c = g[d][0] * a[0];
+                  for (int e = 1; e < dim; ++e)
+                    c += g[d][e] * a[e];
+                  value[d] += rho * c;
+                }
+            }
           if (with_newton)
-            c += advection_gradient(cell, q) * v;
-          value += coefficients.rho(cell, q) * c;
+            {
+              const auto &grad_k = advection_gradient(cell, q);
+              for (int d = 0; d < dim; ++d)
+                {
+                  VA c = grad_k[d][0] * v[0];
+                  for (int e = 1; e < dim; ++e)
+                    c += grad_k[d][e] * v[e];
+                  value[d] += rho * c;
+                }
+            }
         }
-      return std::make_pair(flux, value);
     }
 
     /// dst = A u: the momentum (velocity) block alone, constrained space.
@@ -1387,12 +1554,18 @@ namespace MeltDEM::Flow
               u.gather_evaluate(in,
                                 EvaluationFlags::values |
                                   EvaluationFlags::gradients);
-              for (unsigned int q = 0; q < u.n_q_points; ++q)
-                {
-                  const auto [flux, value] = momentum_terms(u, cell, q);
-                  u.submit_gradient(flux, q);
-                  u.submit_value(value, q);
-                }
+              with_viscous_form([&](auto form) {
+                constexpr bool symmetric = decltype(form)::value;
+                for_each_point<dim>(
+                  u,
+                  [&](const unsigned int q,
+                      const VA(&v)[dim],
+                      const VA(&g)[dim][dim],
+                      VA(&value)[dim],
+                      VA(&flux)[dim][dim]) {
+                    momentum_terms<symmetric>(cell, q, v, g, value, flux);
+                  });
+              });
               u.integrate_scatter(EvaluationFlags::values |
                                     EvaluationFlags::gradients,
                                   out);
