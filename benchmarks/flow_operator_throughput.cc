@@ -5,7 +5,8 @@
 //   flow_operator_throughput [REPEATS=5]
 // Rows: kind laplacian (scalar Q2), momentum_convective (the velocity block
 // of a BDF2 step: reaction rho c0/dt, viscosity and the Oseen convection),
-// stokes_system (velocity and pressure), bdf2_step (one time step: FGMRES
+// pressure_gradient (B^T p: the pressure coupled into the velocity space;
+// DoFs counted: its rows, the velocity), stokes_system (velocity and pressure), bdf2_step (one time step: FGMRES
 // iterations, seconds). dofs_per_second counts the DoFs of the operator's
 // space per application (per step for bdf2_step); ratio_to_laplacian is the
 // operator's DoF rate over the Laplacian's: the median over REPEATS pairs
@@ -85,7 +86,7 @@ namespace
       std::sort(v.begin(), v.end());
       return v[v.size() / 2];
     };
-    return {median(a), median(b), median(ratio)};
+    return {{median(a), median(b), median(ratio)}};
   }
 
   /// Lid velocity (1, 0, 0) on the face y = 1 (id 3 of a colorized cube).
@@ -173,6 +174,10 @@ main(int argc, char **argv)
         apply_laplace,
         [&] { solver.vmult(Y, X); },
         repeats);
+      const auto pg = paired_seconds(
+        apply_laplace,
+        [&] { solver.vmult_pressure_gradient(Y.block(0), X.block(1)); },
+        repeats);
       std::printf("3,%u,laplacian,%u,,%.4e,%.4e,1\n",
                   cells,
                   n_laplace,
@@ -184,6 +189,12 @@ main(int argc, char **argv)
                   m[1],
                   nu / m[1],
                   m[2] * nu / n_laplace);
+      std::printf("3,%u,pressure_gradient,%u,,%.4e,%.4e,%.3f\n",
+                  cells,
+                  nu,
+                  pg[1],
+                  nu / pg[1],
+                  pg[2] * nu / n_laplace);
       std::printf("3,%u,stokes_system,%u,,%.4e,%.4e,%.3f\n",
                   cells,
                   nu + np,

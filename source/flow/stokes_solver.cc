@@ -2220,6 +2220,15 @@ namespace MeltDEM::Flow
   }
 
   template <int dim, int degree>
+  void
+  StokesSolver<dim, degree>::vmult_pressure_gradient(
+    LinearAlgebra::distributed::Vector<double>       &dst,
+    const LinearAlgebra::distributed::Vector<double> &src) const
+  {
+    impl->apply_gradient(dst, src);
+  }
+
+  template <int dim, int degree>
   double
   StokesSolver<dim, degree>::time() const
   {

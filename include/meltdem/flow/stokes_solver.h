@@ -211,6 +211,13 @@ namespace MeltDEM::Flow
     vmult_momentum(LinearAlgebra::distributed::Vector<double>       &dst,
                    const LinearAlgebra::distributed::Vector<double> &src) const;
 
+    /// dst = B^T src: the pressure (block 1 layout) coupled into the
+    /// velocity space (block 0 layout), -int p div v; for benchmarks.
+    void
+    vmult_pressure_gradient(
+      LinearAlgebra::distributed::Vector<double>       &dst,
+      const LinearAlgebra::distributed::Vector<double> &src) const;
+
     /// Time of the current state [s].
     double
     time() const;
