@@ -1451,25 +1451,19 @@ namespace MeltDEM::Flow
                                 EvaluationFlags::values |
                                   EvaluationFlags::gradients);
               p.gather_evaluate(in.block(1), EvaluationFlags::values);
-              with_viscous_form([&](auto form) {
-                constexpr bool symmetric = decltype(form)::value;
-                for_each_point<dim>(
-                  u,
-                  [&](const unsigned int q,
-                      const VA(&v)[dim],
-                      const VA(&g)[dim][dim],
-                      VA(&value)[dim],
-                      VA(&flux)[dim][dim]) {
-                    const VA pressure = p.get_value(q);
-                    VA       div      = g[0][0];
-                    for (int d = 1; d < dim; ++d)
-                      div += g[d][d];
-                    momentum_terms<symmetric>(cell, q, v, g, value, flux);
-                    for (int d = 0; d < dim; ++d)
-                      flux[d][d] -= pressure;
-                    p.submit_value(-div, q);
-                  });
-              });
+              momentum_points(u,
+                              cell,
+                              [&](const unsigned int q,
+                                  const VA(&g)[dim][dim],
+                                  VA(&flux)[dim][dim]) {
+                                VA div = g[0][0];
+                                for (int d = 1; d < dim; ++d)
+                                  div += g[d][d];
+                                const VA pressure = p.get_value(q);
+                                for (int d = 0; d < dim; ++d)
+                                  flux[d][d] -= pressure;
+                                p.submit_value(-div, q);
+                              });
               u.integrate_scatter(EvaluationFlags::values |
                                     EvaluationFlags::gradients,
                                   out.block(0));
@@ -1477,6 +1471,28 @@ namespace MeltDEM::Flow
             }
         };
       mf.cell_loop(kernel, dst, src, true);
+    }
+
+    /// The momentum terms at every point of the evaluated @p u on @p cell,
+    /// then extra(q, g, flux) (g: the physical velocity gradient; e.g. the
+    /// pressure coupling), submitted in place.
+    template <typename Extra>
+    DEAL_II_ALWAYS_INLINE inline void
+    momentum_points(UEval &u, const unsigned int cell, const Extra &extra) const
+    {
+      with_viscous_form([&](auto form) {
+        constexpr bool symmetric = decltype(form)::value;
+        for_each_point<dim>(
+          u,
+          [&](const unsigned int q,
+              const VA(&v)[dim],
+              const VA(&g)[dim][dim],
+              VA(&value)[dim],
+              VA(&flux)[dim][dim]) {
+            momentum_terms<symmetric>(cell, q, v, g, value, flux);
+            extra(q, g, flux);
+          });
+      });
     }
 
     /// Calls f(std::true_type()) for the symmetric viscous form 2 mu eps(u),
@@ -1554,18 +1570,7 @@ namespace MeltDEM::Flow
               u.gather_evaluate(in,
                                 EvaluationFlags::values |
                                   EvaluationFlags::gradients);
-              with_viscous_form([&](auto form) {
-                constexpr bool symmetric = decltype(form)::value;
-                for_each_point<dim>(
-                  u,
-                  [&](const unsigned int q,
-                      const VA(&v)[dim],
-                      const VA(&g)[dim][dim],
-                      VA(&value)[dim],
-                      VA(&flux)[dim][dim]) {
-                    momentum_terms<symmetric>(cell, q, v, g, value, flux);
-                  });
-              });
+              momentum_points(u, cell, [](auto &&...) {});
               u.integrate_scatter(EvaluationFlags::values |
                                     EvaluationFlags::gradients,
                                   out);
