@@ -15,7 +15,10 @@
 // the parent reads the child's loop time and its peak resident memory.
 // bytes_per_particle = (peak RSS - peak RSS of the same program on a
 // handful of particles) / particles, for both codes. Medians of R repeats,
-// the two codes alternating. CSV on standard output.
+// the two codes alternating, every size measured once per repeat. CSV on
+// standard output; on standard error the cost per particle-step of the
+// largest bed over the smallest's (median of the per-repeat ratios) and the
+// parallel efficiency.
 #include <meltdem/dem/brute_force_contacts.h>
 #include <meltdem/dem/contact_batch.h>
 #include <meltdem/dem/dem_solver.h>
@@ -25,6 +28,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -403,24 +407,29 @@ main(int argc, char **argv)
     << "workload,particles,steps,seconds,particle_steps_per_second,contacts_per_particle,"
        "bytes_per_particle,peer_particle_steps_per_second,peer_bytes_per_particle,ratio"
     << std::endl;
-  double serial_seconds_60 = -1;
-  for (const unsigned int n : sizes)
+  // repeats outside, sizes inside: each repeat measures every size within a
+  // few minutes, so the cost ratio of the largest to the smallest bed is
+  // taken per repeat (a slow phase of the shared machine hits both)
+  const auto sc_steps = [](const unsigned int n) {
+    return n <= 20 ? 2000u : (n <= 40 ? 1000u : (n <= 60 ? 300u : 100u));
+  };
+  std::map<unsigned int, std::vector<double>> sc_seconds, sc_peer_seconds,
+    sc_rss, sc_peer_rss;
+  std::map<unsigned int, double> sc_contacts;
+  std::vector<double>            cost_ratio;
+  for (unsigned int r = 0; r < repeats; ++r)
     {
-      const unsigned int steps =
-        n <= 20 ? 2000 : (n <= 40 ? 1000 : (n <= 60 ? 300 : 100));
-      const double        N = double(n) * n * n;
-      std::vector<double> seconds, peer_seconds, rss, peer_rss;
-      double              contacts = 0;
-      for (unsigned int r = 0; r < repeats; ++r)
+      for (const unsigned int n : sizes)
         {
-          const auto child = run_child(
+          const unsigned int steps = sc_steps(n);
+          const auto         child = run_child(
             {self, "--run", "sc", std::to_string(n), std::to_string(steps)});
           const auto v = result_numbers(child);
           if (v.size() == 2)
             {
-              seconds.push_back(v[0]);
-              contacts = v[1];
-              rss.push_back(child.peak_rss_bytes);
+              sc_seconds[n].push_back(v[0]);
+              sc_contacts[n] = v[1];
+              sc_rss[n].push_back(child.peak_rss_bytes);
             }
           if (peer)
             {
@@ -430,21 +439,46 @@ main(int argc, char **argv)
               const auto t = loop_times(p.output);
               if (t.size() >= 2)
                 {
-                  peer_seconds.push_back(t.back());
-                  peer_rss.push_back(p.peak_rss_bytes);
+                  sc_peer_seconds[n].push_back(t.back());
+                  sc_peer_rss[n].push_back(p.peak_rss_bytes);
                 }
             }
         }
+      const unsigned int small = sizes.front(), large = sizes.back();
+      if (large != small && sc_seconds[small].size() == r + 1 &&
+          sc_seconds[large].size() == r + 1)
+        {
+          const auto cost = [&](const unsigned int n) {
+            return sc_seconds[n].back() / (double(n) * n * n * sc_steps(n));
+          };
+          cost_ratio.push_back(cost(large) / cost(small));
+        }
+    }
+  double serial_seconds_60 = -1;
+  for (const unsigned int n : sizes)
+    {
+      const double N = double(n) * n * n;
       if (n == 60)
-        serial_seconds_60 = median(seconds);
+        serial_seconds_60 = median(sc_seconds[n]);
       print_row("sc_bed",
                 N,
-                steps,
-                median(seconds),
-                contacts,
-                (median(rss) - meltdem_baseline) / N,
-                peer ? N * steps / median(peer_seconds) : -1,
-                peer ? (median(peer_rss) - peer_baseline) / N : -1);
+                sc_steps(n),
+                median(sc_seconds[n]),
+                sc_contacts[n],
+                (median(sc_rss[n]) - meltdem_baseline) / N,
+                peer ? N * sc_steps(n) / median(sc_peer_seconds[n]) : -1,
+                peer ? (median(sc_peer_rss[n]) - peer_baseline) / N : -1);
+    }
+  if (!cost_ratio.empty())
+    {
+      std::vector<double> sorted = cost_ratio;
+      std::sort(sorted.begin(), sorted.end());
+      std::cerr << "dem_throughput: cost per particle-step at "
+                << std::pow(double(sizes.back()), 3) << " / at "
+                << std::pow(double(sizes.front()), 3)
+                << " particles = " << median(cost_ratio) << " (median of "
+                << cost_ratio.size() << " repeats, range " << sorted.front()
+                << " - " << sorted.back() << ")\n";
     }
 
   if (std::find(sizes.begin(), sizes.end(), 20u) != sizes.end())
