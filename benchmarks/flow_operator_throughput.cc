@@ -6,12 +6,13 @@
 // Rows: kind laplacian (scalar Q2), momentum_convective (the velocity block
 // of a BDF2 step: reaction rho c0/dt, viscosity and the Oseen convection),
 // pressure_gradient (B^T p: the pressure coupled into the velocity space;
-// DoFs counted: its rows, the velocity), stokes_system (velocity and pressure), bdf2_step (one time step: FGMRES
-// iterations, seconds). dofs_per_second counts the DoFs of the operator's
-// space per application (per step for bdf2_step); ratio_to_laplacian is the
-// operator's DoF rate over the Laplacian's: the median over REPEATS pairs
-// of timings, the Laplacian and the operator timed back to back in each pair
-// (the machine is shared: a slow phase then hits both).
+// DoFs counted: its rows, the velocity), stokes_system (velocity and pressure),
+// bdf2_step (one time step: FGMRES iterations, seconds). dofs_per_second counts
+// the DoFs of the operator's space per application (per step for bdf2_step);
+// ratio_to_laplacian is the operator's DoF rate over the Laplacian's: the
+// median over REPEATS pairs of timings, the Laplacian and the operator timed
+// back to back in each pair (the machine is shared: a slow phase then hits
+// both).
 #include <meltdem/flow/stokes_solver.h>
 
 #include <deal.II/base/function.h>
