@@ -1529,28 +1529,20 @@ namespace MeltDEM::Flow
       if (with_advection || with_newton)
         {
           const VA rho = coefficients.rho(cell, q);
+          // value += rho m x (m: dim x dim, x: dim; arrays or tensors)
+          const auto add_product = [&](const auto &m, const auto &x) {
+            for (int d = 0; d < dim; ++d)
+              {
+                VA c = m[d][0] * x[0];
+                for (int e = 1; e < dim; ++e)
+                  c += m[d][e] * x[e];
+                value[d] += rho * c;
+              }
+          };
           if (with_advection)
-            {
-              const auto &a = advection(cell, q);
-              for (int d = 0; d < dim; ++d)
-                {
-                  VA c = g[d][0] * a[0];
-                  for (int e = 1; e < dim; ++e)
-                    c += g[d][e] * a[e];
-                  value[d] += rho * c;
-                }
-            }
+            add_product(g, advection(cell, q));
           if (with_newton)
-            {
-              const auto &grad_k = advection_gradient(cell, q);
-              for (int d = 0; d < dim; ++d)
-                {
-                  VA c = grad_k[d][0] * v[0];
-                  for (int e = 1; e < dim; ++e)
-                    c += grad_k[d][e] * v[e];
-                  value[d] += rho * c;
-                }
-            }
+            add_product(advection_gradient(cell, q), v);
         }
     }
 
