@@ -8,6 +8,7 @@
 // standard output:
 //   schaefer_turek_2d1 [FIRST_REFINEMENT=0] [LAST_REFINEMENT=2] [DEGREE=2]
 //                      [METHODS=newton,bdf2]
+#include <meltdem/flow/schaefer_turek_2d1.h>
 #include <meltdem/flow/stokes_solver.h>
 
 #include <deal.II/base/function.h>
@@ -24,24 +25,7 @@
 using namespace dealii;
 using namespace MeltDEM::Flow;
 
-namespace
-{
-  /// Inflow 4 U_m y (H - y) / H^2, U_m = 0.3, H = 0.41.
-  class Inflow : public Function<2>
-  {
-  public:
-    Inflow()
-      : Function<2>(2)
-    {
-    }
-    double
-    value(const Point<2> &x, const unsigned int c) const override
-    {
-      const double H = 0.41;
-      return c == 0 ? 4 * 0.3 * x[1] * (H - x[1]) / (H * H) : 0.;
-    }
-  };
-} // namespace
+namespace ST = MeltDEM::Flow::SchaeferTurek2D1;
 
 template <int degree>
 int
@@ -49,10 +33,7 @@ run(const unsigned int first,
     const unsigned int last,
     const std::string &methods)
 {
-  // fine-grid reference values (validation.md)
-  const double c_D_ref = 5.57953523384, c_L_ref = 0.010618948146,
-               dp_ref = 0.11752016697;
-  const bool root     = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+  const bool root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
   for (unsigned int refinement = first; refinement <= last; ++refinement)
     for (const std::string method : {"newton", "bdf2"})
       if (methods.find(method) != std::string::npos)
@@ -71,11 +52,7 @@ run(const unsigned int first,
           data.max_iterations  = 3000;
           data.velocity_degree = degree;
           StokesSolver<2, degree> solver(mesh, data);
-          solver.set_dirichlet(0, std::make_shared<Inflow>());
-          solver.set_dirichlet(2,
-                               std::make_shared<Functions::ZeroFunction<2>>(2));
-          solver.set_dirichlet(3,
-                               std::make_shared<Functions::ZeroFunction<2>>(2));
+          ST::set_boundary_conditions(solver);
           solver.setup();
           SolverInfo info;
           try
@@ -89,7 +66,7 @@ run(const unsigned int first,
                     {
                       double dt = solver.courant_time_step(1.);
                       if (!std::isfinite(dt))
-                        dt = h / (2 * 0.3);
+                        dt = h / (2 * ST::peak_velocity);
                       const SolverInfo step =
                         solver.advance(std::min(dt, end - solver.time()));
                       info.iterations += step.iterations;
@@ -106,18 +83,16 @@ run(const unsigned int first,
                              e.what());
               return 3;
             }
-          const Tensor<1, 2> F = solver.boundary_force(2);
-          const double       U = 0.2, D = 0.1;
-          const double       c_D = 2 * F[0] / (U * U * D),
-                       c_L       = 2 * F[1] / (U * U * D);
-          const double dp        = solver.pressure_at(Point<2>(0.15, 0.2)) -
-                            solver.pressure_at(Point<2>(0.25, 0.2));
+          const auto   result = ST::coefficients(solver);
+          const double c_D = result.drag, c_L = result.lift,
+                       dp      = result.pressure_difference;
           const double seconds = std::chrono::duration<double>(
                                    std::chrono::steady_clock::now() - start)
                                    .count();
-          const double e_D = std::abs(c_D / c_D_ref - 1),
-                       e_L = std::abs(c_L / c_L_ref - 1),
-                       e_p = std::abs(dp / dp_ref - 1);
+          const double e_D = std::abs(c_D / ST::reference_drag - 1),
+                       e_L = std::abs(c_L / ST::reference_lift - 1),
+                       e_p =
+                         std::abs(dp / ST::reference_pressure_difference - 1);
           if (root)
             std::printf(
               "%s,%d,%u,%u,%.8f,%.8f,%.8f,%.3e,%.3e,%.3e,%.3e,%u,%u,%.2f\n",

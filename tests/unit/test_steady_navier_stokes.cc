@@ -3,6 +3,7 @@
 // Q2/Q1 and Q3/Q2, undamped Newton's quadratic convergence (a check of the
 // Jacobian), and Schaefer-Turek 2D-1 (Re = 20) inside the accepted
 // intervals.
+#include <meltdem/flow/schaefer_turek_2d1.h>
 #include <meltdem/flow/stokes_solver.h>
 
 #include <deal.II/base/function.h>
@@ -87,21 +88,6 @@ namespace
             info.nonlinear_steps};
   }
 
-  /// Inflow 4 U_m y (H - y) / H^2, U_m = 0.3, H = 0.41.
-  class ChannelInflow : public Function<2>
-  {
-  public:
-    ChannelInflow()
-      : Function<2>(2)
-    {
-    }
-    double
-    value(const Point<2> &x, const unsigned int c) const override
-    {
-      const double H = 0.41;
-      return c == 0 ? 4 * 0.3 * x[1] * (H - x[1]) / (H * H) : 0.;
-    }
-  };
 } // namespace
 
 TEST_CASE("Steady Navier-Stokes by Newton: Kovasznay flow (Re = 40) at "
@@ -169,16 +155,13 @@ TEST_CASE("Schaefer-Turek 2D-1 (Re = 20), steady Newton, Q3/Q2 on "
   data.density         = 1;
   data.max_iterations  = 3000;
   StokesSolver<2, 3> solver(mesh, data);
-  solver.set_dirichlet(0, std::make_shared<ChannelInflow>());
-  solver.set_dirichlet(2, std::make_shared<Functions::ZeroFunction<2>>(2));
-  solver.set_dirichlet(3, std::make_shared<Functions::ZeroFunction<2>>(2));
+  namespace ST = SchaeferTurek2D1;
+  ST::set_boundary_conditions(solver);
   solver.setup();
   solver.solve_navier_stokes(200, 1e-6);
-  const Tensor<1, 2> F = solver.boundary_force(2);
-  const double       U = 0.2, D = 0.1;
-  const double       c_D = 2 * F[0] / (U * U * D), c_L = 2 * F[1] / (U * U * D);
-  const double       dp = solver.pressure_at(Point<2>(0.15, 0.2)) -
-                    solver.pressure_at(Point<2>(0.25, 0.2));
+  const auto   result = ST::coefficients(solver);
+  const double c_D = result.drag, c_L = result.lift,
+               dp = result.pressure_difference;
   INFO("c_D " << c_D << ", c_L " << c_L << ", dp " << dp);
   // accepted intervals (Schaefer & Turek 1996; validation.md)
   CHECK(c_D > 5.57);
@@ -188,7 +171,7 @@ TEST_CASE("Schaefer-Turek 2D-1 (Re = 20), steady Newton, Q3/Q2 on "
   CHECK(dp > 0.1172);
   CHECK(dp < 0.1176);
   // and the fine-grid reference within 0.05%
-  CHECK(std::abs(c_D / 5.57953523384 - 1) < 5e-4);
-  CHECK(std::abs(c_L / 0.010618948146 - 1) < 5e-4);
-  CHECK(std::abs(dp / 0.11752016697 - 1) < 5e-4);
+  CHECK(std::abs(c_D / ST::reference_drag - 1) < 5e-4);
+  CHECK(std::abs(c_L / ST::reference_lift - 1) < 5e-4);
+  CHECK(std::abs(dp / ST::reference_pressure_difference - 1) < 5e-4);
 }
