@@ -30,10 +30,13 @@ namespace MeltDEM
   ProgressReporter::ProgressReporter(std::ostream &out,
                                      const double  start_time,
                                      const double  end_time,
-                                     const double  interval_seconds)
+                                     const double  interval_seconds,
+                                     const double  simulation_start)
     : out(out)
     , start_time(start_time)
     , end_time(end_time)
+    , simulation_start(std::isnan(simulation_start) ? start_time :
+                                                      simulation_start)
     , interval(interval_seconds)
     , wall_start(std::chrono::steady_clock::now())
     , last_print(wall_start)
@@ -83,13 +86,15 @@ namespace MeltDEM
     const double elapsed  = elapsed_seconds();
     const double left =
       fraction > 0 ? elapsed * std::max(1. - fraction, 0.) / fraction : -1.;
-    char buffer[256];
+    const double total = end_time - simulation_start;
+    const double done  = total > 0 ? (time - simulation_start) / total : 1.;
+    char         buffer[256];
     std::snprintf(buffer,
                   sizeof(buffer),
                   "step %9lu | t = %.4e s | %5.1f%% | elapsed %s | left %s",
                   step,
                   time,
-                  100. * fraction,
+                  100. * done,
                   format_duration(elapsed).c_str(),
                   format_duration(left).c_str());
     out << buffer << std::endl;

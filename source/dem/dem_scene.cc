@@ -436,10 +436,12 @@ namespace MeltDEM::DEM
       static_cast<unsigned long>(std::ceil((end - start) / dt - 1e-9));
     log << "  " << n_steps << " steps to t = " << end << " s on "
         << dem->decomposition().n_ranks() << " rank(s)\n";
+    // percent of the whole simulation, also after a restart
     ProgressReporter progress(log,
                               restart_time,
                               start + n_steps * dt,
-                              data.output.progress_interval);
+                              data.output.progress_interval,
+                              start);
     OutputClock      waves(start + data.insertion.wave_interval,
                       data.insertion.wave_interval);
     OutputClock      checkpoint_clock(start + data.checkpoint.interval,

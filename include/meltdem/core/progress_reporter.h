@@ -2,6 +2,7 @@
 #define meltdem_core_progress_reporter_h
 
 #include <chrono>
+#include <limits>
 #include <ostream>
 
 namespace MeltDEM
@@ -15,10 +16,15 @@ namespace MeltDEM
   class ProgressReporter
   {
   public:
-    ProgressReporter(std::ostream &out,
-                     const double  start_time,
-                     const double  end_time,
-                     const double  interval_seconds);
+    /// The run covers simulated times [start_time, end_time]; percent done
+    /// counts from @p simulation_start (a restarted run: the original start,
+    /// default start_time), the time left from the rate since start_time.
+    ProgressReporter(
+      std::ostream &out,
+      const double  start_time,
+      const double  end_time,
+      const double  interval_seconds,
+      const double simulation_start = std::numeric_limits<double>::quiet_NaN());
 
     /// Report if the interval has passed since the last line.
     void
@@ -39,6 +45,7 @@ namespace MeltDEM
     std::ostream                         &out;
     const double                          start_time;
     const double                          end_time;
+    const double                          simulation_start;
     const double                          interval;
     std::chrono::steady_clock::time_point wall_start;
     std::chrono::steady_clock::time_point last_print;
