@@ -12,6 +12,8 @@
 #include <iostream>
 #include <sstream>
 
+#include <unistd.h>
+
 namespace MeltDEM::Core
 {
   void
@@ -188,6 +190,33 @@ namespace MeltDEM::Core
 
 
 
+  namespace
+  {
+    /**
+     * Whether every rank of @p comm reached this call within @p timeout
+     * seconds: a non-blocking barrier on @p comm, a communicator used for
+     * nothing else, so it cannot be matched against a collective call that
+     * the other ranks are waiting in.
+     */
+    bool
+    every_rank_arrives(const MPI_Comm comm, const double timeout)
+    {
+      MPI_Request request;
+      MPI_Ibarrier(comm, &request);
+      const double start = MPI_Wtime();
+      int          done  = 0;
+      while (true)
+        {
+          MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+          if (done != 0 || MPI_Wtime() - start > timeout)
+            return done != 0;
+          usleep(1000);
+        }
+    }
+  } // namespace
+
+
+
   int
   run_application(int           argc,
                   char        **argv,
@@ -195,19 +224,46 @@ namespace MeltDEM::Core
                   std::ostream &err_root)
   {
     // every rank runs the same code; only rank 0 speaks
-    std::ostream  discard(nullptr);
-    const bool    root = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-    std::ostream &out  = root ? out_root : discard;
-    std::ostream &err  = root ? err_root : discard;
+    std::ostream   discard(nullptr);
+    const unsigned rank    = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
+    const unsigned n_ranks = Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+    const bool     root    = rank == 0;
+    std::ostream  &out     = root ? out_root : discard;
+    MPI_Comm       error_comm;
+    MPI_Comm_dup(MPI_COMM_WORLD, &error_comm);
+
+    // An error found by every rank alike (input, a collective check) is
+    // reported once by rank 0 with its exit code. One found by some ranks
+    // only would leave the others waiting in a collective call: that rank
+    // reports it under its number and aborts the run.
+    const auto fail = [&](const std::string &title,
+                          const std::string &message,
+                          const std::string &epilogue,
+                          const int          code) {
+      if (n_ranks > 1 && !every_rank_arrives(error_comm, 20.))
+        {
+          err_root << "\nMeltDEM: " << title << " on rank " << rank << " of "
+                   << n_ranks << " (the other ranks did not fail)\n  "
+                   << message << epilogue << std::endl;
+          MPI_Abort(MPI_COMM_WORLD, code);
+        }
+      if (root)
+        err_root << "\nMeltDEM: " << title << "\n  " << message << epilogue
+                 << std::endl;
+      MPI_Comm_free(&error_comm);
+      return code;
+    };
     try
       {
         const std::vector<std::string> args(argv + 1, argv + argc);
+        std::ostream                  &err = root ? err_root : discard;
+        int                            code;
         if (args.empty() || args[0] == "--help" || args[0] == "-h")
           {
             print_usage(args.empty() ? err : out);
-            return args.empty() ? 1 : 0;
+            code = args.empty() ? 1 : 0;
           }
-        if (args[0] == "--print-parameters")
+        else if (args[0] == "--print-parameters")
           {
             ListSizes sizes;
             sizes.n_walls = 1;
@@ -219,44 +275,35 @@ namespace MeltDEM::Core
             if (args.size() > 1)
               parse_parameter_file(prm, args[1]);
             print_documented_parameters(prm, out);
-            return 0;
+            code = 0;
           }
-        if (args.size() != 1 || args[0].rfind("-", 0) == 0)
+        else if (args.size() != 1 || args[0].rfind("-", 0) == 0)
           {
             print_usage(err);
-            return 1;
+            code = 1;
           }
-        return run_scene(args[0], out);
+        else
+          code = run_scene(args[0], out);
+        MPI_Comm_free(&error_comm);
+        return code;
       }
     catch (const InputError &e)
       {
-        err << "\nMeltDEM: input error\n  " << e.what() << "\nNothing was run."
-            << std::endl;
-        return 2;
+        return fail("input error", e.what(), "\nNothing was run.", 2);
       }
     catch (const SimulationError &e)
       {
-        err << "\nMeltDEM: the simulation stopped\n  " << e.what() << std::endl;
-        return 3;
+        return fail("the simulation stopped", e.what(), "", 3);
       }
-    // Input and simulation errors are found by every rank alike; anything
-    // else may have hit one rank only, which must not leave the others
-    // waiting in a collective call.
     catch (const ExceptionBase &e)
       {
         std::ostringstream info;
         e.print_info(info);
-        err_root << "\nMeltDEM: error\n  " << info.str() << std::endl;
-        if (Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1)
-          MPI_Abort(MPI_COMM_WORLD, 1);
-        return 1;
+        return fail("error", info.str(), "", 1);
       }
     catch (const std::exception &e)
       {
-        err_root << "\nMeltDEM: error\n  " << e.what() << std::endl;
-        if (Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1)
-          MPI_Abort(MPI_COMM_WORLD, 1);
-        return 1;
+        return fail("error", e.what(), "", 1);
       }
   }
 } // namespace MeltDEM::Core

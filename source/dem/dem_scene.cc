@@ -315,6 +315,7 @@ namespace MeltDEM::DEM
             std::max(wall_speed,
                      wall->get_motion().velocity.norm() +
                        wall->get_motion().angular_velocity.norm() * diagonal);
+        particle_speed = Utilities::MPI::max(particle_speed, comm);
         speed = std::max(2 * particle_speed, particle_speed + wall_speed);
         const double g = settings.gravity.norm();
         if (g > 0)
@@ -330,7 +331,8 @@ namespace MeltDEM::DEM
                                       dem->particles(),
                                       properties,
                                       dem->walls(),
-                                      speed);
+                                      speed,
+                                      comm);
 
     for (const auto &entry : split_list(data.output.history_ids))
       history_ids.push_back(std::stoull(entry));

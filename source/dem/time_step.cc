@@ -1,6 +1,8 @@
 #include <meltdem/core/exceptions.h>
 #include <meltdem/dem/time_step.h>
 
+#include <deal.II/base/mpi.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,7 +14,8 @@ namespace MeltDEM::DEM
   template <int dim>
   double
   rayleigh_time_step(const ParticleStore<dim> &particles,
-                     const ContactProperties  &properties)
+                     const ContactProperties  &properties,
+                     const MPI_Comm            comm)
   {
     double dt = std::numeric_limits<double>::infinity();
     for (unsigned int i = 0; i < particles.n_owned(); ++i)
@@ -24,7 +27,7 @@ namespace MeltDEM::DEM
                         std::sqrt(particles.density(i) / m.shear_modulus()) /
                         (0.1631 * nu + 0.8766));
       }
-    return dt;
+    return Utilities::MPI::min(dt, comm);
   }
 
 
@@ -48,37 +51,51 @@ namespace MeltDEM::DEM
   hertz_contact_time(const ParticleStore<dim>                      &particles,
                      const ContactProperties                       &properties,
                      const std::vector<std::unique_ptr<Wall<dim>>> &walls,
-                     const double                                   speed)
+                     const double                                   speed,
+                     const MPI_Comm                                 comm)
   {
     if (!(speed > 0))
       return std::numeric_limits<double>::infinity();
-    // smallest particle of each material
-    std::map<unsigned int, unsigned int> smallest;
+    // smallest particle of each material on any rank: (radius, inverse
+    // mass), the lighter one of equal radii (the shorter contact)
+    std::map<unsigned int, std::pair<double, double>> smallest;
+    const auto consider = [&](const unsigned int material,
+                              const double       radius,
+                              const double       inverse_mass) {
+      const auto it = smallest.find(material);
+      if (it == smallest.end() || radius < it->second.first ||
+          (radius == it->second.first && inverse_mass > it->second.second))
+        smallest[material] = {radius, inverse_mass};
+    };
     for (unsigned int i = 0; i < particles.n_owned(); ++i)
-      {
-        const auto it = smallest.find(particles.material[i]);
-        if (it == smallest.end() ||
-            particles.radius[i] < particles.radius[it->second])
-          smallest[particles.material[i]] = i;
-      }
+      consider(particles.material[i],
+               particles.radius[i],
+               particles.inverse_mass[i]);
+    std::vector<double> local;
+    for (const auto &[m, s] : smallest)
+      local.insert(local.end(), {double(m), s.first, s.second});
+    for (const auto &from_rank : Utilities::MPI::all_gather(comm, local))
+      for (std::size_t k = 0; k + 2 < from_rank.size(); k += 3)
+        consider(static_cast<unsigned int>(from_rank[k]),
+                 from_rank[k + 1],
+                 from_rank[k + 2]);
+
     double t = std::numeric_limits<double>::infinity();
     for (const auto &[ma, a] : smallest)
       {
         for (const auto &[mb, b] : smallest)
           {
-            const double r_e = particles.radius[a] * particles.radius[b] /
-                               (particles.radius[a] + particles.radius[b]);
-            const double m_e =
-              1. / (particles.inverse_mass[a] + particles.inverse_mass[b]);
-            t = std::min(
+            const double r_e = a.first * b.first / (a.first + b.first);
+            const double m_e = 1. / (a.second + b.second);
+            t                = std::min(
               t,
               contact_time(m_e, r_e, properties(ma, mb).youngs_modulus, speed));
           }
         for (const auto &wall : walls)
           t = std::min(
             t,
-            contact_time(particles.mass(a),
-                         particles.radius[a],
+            contact_time(1. / a.second,
+                         a.first,
                          properties(ma, wall->material()).youngs_modulus,
                          speed));
       }
@@ -193,13 +210,14 @@ namespace MeltDEM::DEM
                    const ParticleStore<dim>                      &particles,
                    const ContactProperties                       &properties,
                    const std::vector<std::unique_ptr<Wall<dim>>> &walls,
-                   const double expected_speed)
+                   const double   expected_speed,
+                   const MPI_Comm comm)
   {
     TimeStepChoice c;
     c.expected_speed     = expected_speed;
-    c.rayleigh_time_step = rayleigh_time_step(particles, properties);
+    c.rayleigh_time_step = rayleigh_time_step(particles, properties, comm);
     c.contact_time =
-      hertz_contact_time(particles, properties, walls, expected_speed);
+      hertz_contact_time(particles, properties, walls, expected_speed, comm);
     c.stable_limit = std::min(c.rayleigh_time_step, c.contact_time / 3.);
     if (data.time_step > 0)
       {
@@ -235,29 +253,37 @@ namespace MeltDEM::DEM
 
 
   template double
-  rayleigh_time_step<2>(const ParticleStore<2> &, const ContactProperties &);
+  rayleigh_time_step<2>(const ParticleStore<2> &,
+                        const ContactProperties &,
+                        const MPI_Comm);
   template double
-  rayleigh_time_step<3>(const ParticleStore<3> &, const ContactProperties &);
+  rayleigh_time_step<3>(const ParticleStore<3> &,
+                        const ContactProperties &,
+                        const MPI_Comm);
   template double
   hertz_contact_time<2>(const ParticleStore<2> &,
                         const ContactProperties &,
                         const std::vector<std::unique_ptr<Wall<2>>> &,
-                        const double);
+                        const double,
+                        const MPI_Comm);
   template double
   hertz_contact_time<3>(const ParticleStore<3> &,
                         const ContactProperties &,
                         const std::vector<std::unique_ptr<Wall<3>>> &,
-                        const double);
+                        const double,
+                        const MPI_Comm);
   template TimeStepChoice
   choose_time_step<2>(const TimeStepData &,
                       const ParticleStore<2> &,
                       const ContactProperties &,
                       const std::vector<std::unique_ptr<Wall<2>>> &,
-                      const double);
+                      const double,
+                      const MPI_Comm);
   template TimeStepChoice
   choose_time_step<3>(const TimeStepData &,
                       const ParticleStore<3> &,
                       const ContactProperties &,
                       const std::vector<std::unique_ptr<Wall<3>>> &,
-                      const double);
+                      const double,
+                      const MPI_Comm);
 } // namespace MeltDEM::DEM

@@ -48,7 +48,8 @@ namespace
                                         solver.particles(),
                                         properties,
                                         solver.walls(),
-                                        v)
+                                        v,
+                                        MPI_COMM_SELF)
                       .time_step;
     solver.initialize();
     Outcome out;

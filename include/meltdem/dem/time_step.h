@@ -9,30 +9,36 @@
 #include <string>
 #include <vector>
 
+#include <mpi.h>
+
 namespace MeltDEM::DEM
 {
   /**
    * Rayleigh time step of the smallest-rate particle [s]:
    * dt_R = pi R sqrt(rho/G) / (0.1631 nu + 0.8766), minimised over the
-   * particles (smallest radius with its own density and material).
+   * particles (smallest radius with its own density and material); over the
+   * owned particles of every rank of @p comm.
    */
   template <int dim>
   double
   rayleigh_time_step(const ParticleStore<dim> &particles,
-                     const ContactProperties  &properties);
+                     const ContactProperties  &properties,
+                     const MPI_Comm            comm = MPI_COMM_SELF);
 
   /**
    * Hertz contact duration t_c = 2.868 (m_e^2 / (R_e Y_e^2 v))^{1/5} [s] at
    * impact speed @p speed, minimised over the contacts that can occur: the
    * smallest particle of each material with the smallest of every other (and
-   * itself), and with each wall. Infinite for speed 0.
+   * itself), and with each wall; the smallest particles are those of every
+   * rank of @p comm. Infinite for speed 0.
    */
   template <int dim>
   double
   hertz_contact_time(const ParticleStore<dim>                      &particles,
                      const ContactProperties                       &properties,
                      const std::vector<std::unique_ptr<Wall<dim>>> &walls,
-                     const double                                   speed);
+                     const double                                   speed,
+                     const MPI_Comm comm = MPI_COMM_SELF);
 
   /// Analytic elastic Hertz impact (contact_model.md).
   struct HertzImpact
@@ -89,7 +95,8 @@ namespace MeltDEM::DEM
   /**
    * Choose (or check) the time step: automatic dt = min(f_R dt_R, t_c / N_c);
    * a given dt above the stable limit is refused with InputError unless
-   * forced.
+   * forced. Every rank of @p comm gets the same choice, made from the
+   * particles of all of them.
    */
   template <int dim>
   TimeStepChoice
@@ -97,7 +104,8 @@ namespace MeltDEM::DEM
                    const ParticleStore<dim>                      &particles,
                    const ContactProperties                       &properties,
                    const std::vector<std::unique_ptr<Wall<dim>>> &walls,
-                   const double expected_speed);
+                   const double   expected_speed,
+                   const MPI_Comm comm);
 } // namespace MeltDEM::DEM
 
 #endif
