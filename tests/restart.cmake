@@ -37,3 +37,13 @@ foreach(f statistics.csv history.csv)
     message(FATAL_ERROR "${f} of the restarted run differs:\n${d}")
   endif()
 endforeach()
+
+## A damaged checkpoint (a part cut short) is refused with a message naming
+## the checkpoint and the part, and a nonzero exit.
+execute_process(COMMAND truncate -s 4000 ${WORKDIR}/out/checkpoints/checkpoint_400/part_0)
+file(WRITE ${WORKDIR}/out/checkpoints/latest "checkpoint_400\n")
+execute_process(COMMAND ${MELTDEM} ${WORKDIR}/restart.prm WORKING_DIRECTORY ${WORKDIR}
+  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(status EQUAL 0 OR NOT err MATCHES "checkpoint_400': part 0: checkpoint: truncated particle data")
+  message(FATAL_ERROR "a truncated checkpoint part was not refused (status ${status}):\n${err}")
+endif()

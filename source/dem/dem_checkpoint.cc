@@ -200,19 +200,33 @@ namespace MeltDEM::DEM
                 "written by a " + std::to_string(header.dim) + "D run",
                 "a checkpoint of a " + std::to_string(dim) + "D scene");
     const bool same_ranks = header.n_ranks == solver.decomposition().n_ranks();
-    const auto read_part  = [&](const unsigned int r) {
+    // A part that is missing or damaged is found by the rank reading it
+    // only: every rank learns of it and stops with the same message.
+    std::string problem;
+    const auto  read_part = [&](const unsigned int r) {
       std::ifstream in(path + "/" + part_name(r), std::ios::binary);
-      check_input(static_cast<bool>(in),
-                  "checkpoint '" + path + "'",
-                  "part " + std::to_string(r) + " is missing",
-                  "a complete checkpoint");
-      solver.read_particles(in);
+      if (!in)
+        problem = "part " + std::to_string(r) + " is missing";
+      else
+        try
+          {
+            solver.read_particles(in);
+          }
+        catch (const std::exception &e)
+          {
+            problem = "part " + std::to_string(r) + ": " + e.what();
+          }
     };
     if (same_ranks)
       read_part(rank);
     else if (rank == 0)
-      for (unsigned int r = 0; r < header.n_ranks; ++r)
+      for (unsigned int r = 0; r < header.n_ranks && problem.empty(); ++r)
         read_part(r);
+    for (const std::string &found : Utilities::MPI::all_gather(comm, problem))
+      check_input(found.empty(),
+                  "checkpoint '" + path + "'",
+                  found,
+                  "a complete checkpoint written by MeltDEM");
     std::array<std::vector<double>, dim> cuts;
     for (int d = 0; d < dim; ++d)
       cuts[d] = header.cuts[d];

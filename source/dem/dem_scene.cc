@@ -231,6 +231,8 @@ namespace MeltDEM::DEM
         "the upper corner is not above the lower corner in direction " +
           std::to_string(d),
         "lower[d] < upper[d] for every d");
+    data.layer.check("Layer analysis",
+                     dim == 3 ? settings.domain.length(1) : 0.);
     for (const auto &axis : split_list(data.periodic_directions))
       {
         const int d = axis == "x" ? 0 : (axis == "y" ? 1 : 2);
@@ -353,7 +355,8 @@ namespace MeltDEM::DEM
   DEMScene<dim>::run()
   {
     const ContactProperties &properties = dem->contact_properties();
-    log << "MeltDEM DEM scene, " << dim << "D, " << dem->particles().n_owned()
+    log << "MeltDEM DEM scene, " << dim << "D, "
+        << Utilities::MPI::sum(dem->particles().n_owned(), comm)
         << " particles, " << dem->walls().size() << " walls\n";
     for (unsigned int m = 0; m < properties.size(); ++m)
       {

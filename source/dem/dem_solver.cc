@@ -4,6 +4,7 @@
 #include <meltdem/dem/dem_solver.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -546,13 +547,31 @@ namespace MeltDEM::DEM
         worst    = Utilities::MPI::max(worst, comm);
         touching = Utilities::MPI::max(touching, comm);
       }
+    // In a failure (every rank takes the branch): the ids as known on the
+    // rank with the largest 'value', for rank 0's message.
+    const auto ids_from_rank_with_max =
+      [this](const double value, const ParticleId *ids, const int n_ids) {
+        std::array<ParticleId, 2> result{{ids[0], n_ids > 1 ? ids[1] : 0}};
+        if (domain->n_ranks() > 1)
+          {
+            struct
+            {
+              double value;
+              int    rank;
+            } mine{value,
+                   static_cast<int>(Utilities::MPI::this_mpi_process(comm))},
+              owner;
+            MPI_Allreduce(&mine, &owner, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm);
+            MPI_Bcast(result.data(), 2, MPI_UINT64_T, owner.rank, comm);
+          }
+        return result;
+      };
     if (touching > 0)
       {
+        const auto ids =
+          ids_from_rank_with_max(coincident ? 1. : 0., coincident_ids, 2);
         std::ostringstream message;
-        message << "two particles";
-        if (coincident)
-          message << " (" << coincident_ids[0] << " and " << coincident_ids[1]
-                  << ")";
+        message << "two particles (" << ids[0] << " and " << ids[1] << ")";
         message
           << " have coincident centres at t = " << current_time
           << " s: the contact normal is undefined. Insert particles without overlap "
@@ -561,13 +580,12 @@ namespace MeltDEM::DEM
       }
     if (worst > settings.overlap_limit)
       {
+        const auto id =
+          ids_from_rank_with_max(max_overlap_ratio, &max_overlap_particle, 1);
         std::ostringstream message;
-        message << "at t = " << current_time << " s (step " << steps << ") ";
-        if (max_overlap_ratio == worst)
-          message << "particle " << max_overlap_particle;
-        else
-          message << "a particle";
-        message << " overlaps a contact partner by " << 100. * worst
+        message << "at t = " << current_time << " s (step " << steps
+                << ") particle " << id[0] << " overlaps a contact partner by "
+                << 100. * worst
                 << "% of the smaller radius, more than the limit of "
                 << 100. * settings.overlap_limit
                 << "% (Contact detection/overlap limit). The contacts are "

@@ -40,6 +40,39 @@ namespace MeltDEM::DEM
 
 
 
+  void
+  LayerAnalysisData::check(const std::string &section, const double width) const
+  {
+    if (!enabled)
+      return;
+    check_input(std::isfinite(x_min) && std::isfinite(x_max) && x_min < x_max,
+                "parameters '" + section + "/x min' and 'x max'",
+                "x min = " + to_string(x_min) + ", x max = " + to_string(x_max),
+                "finite values with x min < x max [m]");
+    const std::pair<const char *, double> lengths[] = {
+      {"layer height", layer_height},
+      {"bin width", bin_width},
+      {"resolution", resolution}};
+    for (const auto &[name, value] : lengths)
+      check_input(std::isfinite(value) && value > 0,
+                  "parameter '" + section + "/" + name + "'",
+                  to_string(value),
+                  "a finite length > 0 [m]");
+    const double points =
+      std::max(1., std::round((x_max - x_min) / resolution)) *
+      std::max(1., std::round(width / resolution)) *
+      std::max(1., std::round(layer_height / resolution));
+    check_input(points <= 2147483648.,
+                "parameter '" + section + "/resolution'",
+                to_string(resolution) + " m samples the layer (" +
+                  to_string(x_max - x_min) + " x " + to_string(width) + " x " +
+                  to_string(layer_height) + " m) with " + to_string(points) +
+                  " points",
+                "a spacing that gives at most 2^31 points (one byte each)");
+  }
+
+
+
   template <int dim>
   LayerMetrics
   analyze_layer(const ParticleStore<dim> &p,

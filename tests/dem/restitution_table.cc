@@ -34,8 +34,9 @@ table(std::ostream &out, const NormalForceModel model)
         ParticleStore<dim>      store;
         store.add(0, Point<dim>(), 1e-3, m.density, 0);
         store.add(1, Point<dim>(), 1e-3, m.density, 0);
-        const double dt = hertz_contact_time(store, properties, {}, 1.0) / 100;
-        const auto   impact =
+        const double dt =
+          hertz_contact_time(store, properties, {}, 1.0, MPI_COMM_SELF) / 100;
+        const auto impact =
           measure_binary_impact<dim>(properties, 1e-3, r1, 1.0, dt);
         char line[128];
         std::snprintf(line,

@@ -53,7 +53,8 @@ TEST_CASE("Two cohesive spheres attract across a gap and rest at the overlap "
   const double gap = 0.5 * properties(0, 0).cohesion_outer_gap;
   solver.particles().add(0, Point<3>(-R - 0.5 * gap, 0, 0), R, 4400, 0);
   solver.particles().add(1, Point<3>(R + 0.5 * gap, 0, 0), R, 4400, 0);
-  const double dt = 0.1 * rayleigh_time_step(solver.particles(), properties);
+  const double dt =
+    0.1 * rayleigh_time_step(solver.particles(), properties, MPI_COMM_SELF);
   solver.initialize();
   for (int step = 0; step < 200000; ++step)
     solver.step(dt);
@@ -155,7 +156,8 @@ TEST_CASE("A moving wall pushes a particle to its own speed", "[dem][walls]")
                                                  0,
                                                  motion));
   solver.particles().add(0, Point<3>(3 * R, 0, 0), R, 2500, 0);
-  const double dt = 0.1 * rayleigh_time_step(solver.particles(), properties);
+  const double dt =
+    0.1 * rayleigh_time_step(solver.particles(), properties, MPI_COMM_SELF);
   solver.initialize();
   while (solver.time() < 0.05)
     solver.step(dt);

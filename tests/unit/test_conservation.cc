@@ -29,7 +29,8 @@ namespace
                          dim == 3 ? 0.012 : 0.02,
                          0.5,
                          2500);
-    const double dt = 0.1 * rayleigh_time_step(solver.particles(), properties);
+    const double dt =
+      0.1 * rayleigh_time_step(solver.particles(), properties, MPI_COMM_SELF);
     solver.initialize();
     const auto   before   = solver.statistics();
     unsigned int contacts = 0;
@@ -77,9 +78,12 @@ namespace
                          0.5,
                          2500,
                          3);
-    const double t_c =
-      hertz_contact_time(solver.particles(), properties, solver.walls(), 1.0);
-    const double dt = t_c / steps_per_contact;
+    const double t_c = hertz_contact_time(solver.particles(),
+                                          properties,
+                                          solver.walls(),
+                                          1.0,
+                                          MPI_COMM_SELF);
+    const double dt  = t_c / steps_per_contact;
     solver.initialize();
     const auto energy = [&]() {
       const auto s = solver.statistics();

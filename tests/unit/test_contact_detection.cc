@@ -80,7 +80,8 @@ namespace
     solver.add_wall(std::make_unique<PlaneWall<dim>>(Point<dim>(),
                                                      normal,
                                                      0)); // a slanted floor
-    const double dt = 0.15 * rayleigh_time_step(solver.particles(), properties);
+    const double dt =
+      0.15 * rayleigh_time_step(solver.particles(), properties, MPI_COMM_SELF);
     solver.initialize();
     unsigned int checked = 0, compared = 0;
     for (int step = 1; step <= 4000; ++step)

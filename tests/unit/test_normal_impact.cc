@@ -30,7 +30,8 @@ namespace
         Point<dim>(),
         Tensor<1, dim>(Point<dim>::unit_vector(0)),
         0));
-    const double t_c = hertz_contact_time(store, properties, walls, v);
+    const double t_c =
+      hertz_contact_time(store, properties, walls, v, MPI_COMM_SELF);
     return measure_binary_impact<dim>(properties,
                                       r0,
                                       r1,

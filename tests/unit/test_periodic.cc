@@ -81,7 +81,8 @@ namespace
                          0.5,
                          2500,
                          21);
-    const double dt = 0.1 * rayleigh_time_step(solver.particles(), properties);
+    const double dt =
+      0.1 * rayleigh_time_step(solver.particles(), properties, MPI_COMM_SELF);
     solver.initialize();
     const auto   before   = solver.statistics();
     unsigned int compared = 0, across = 0;

@@ -42,9 +42,12 @@ namespace
     solver.particles().add(0, Point<3>(0, 0, R * 1.0001), R, rho, 0, velocity);
     solver.add_wall(
       std::make_unique<PlaneWall<3>>(Point<3>(), Tensor<1, 3>({0, 0, 1}), 0));
-    const double t_c =
-      hertz_contact_time(solver.particles(), properties, solver.walls(), v);
-    const double dt = t_c / 400;
+    const double t_c = hertz_contact_time(solver.particles(),
+                                          properties,
+                                          solver.walls(),
+                                          v,
+                                          MPI_COMM_SELF);
+    const double dt  = t_c / 400;
     solver.initialize();
     bool touched = false;
     for (int step = 0; step < 100000; ++step)
@@ -152,7 +155,8 @@ TEST_CASE("A rolling sphere keeps zero slip and constant speed without "
   const auto properties = single_material(E, nu, rho, pair_data(0.5, 0.5));
   auto       solver     = rolling_sphere(properties, 0.1);
   solver.initialize();
-  const double dt = 0.1 * rayleigh_time_step(solver.particles(), properties);
+  const double dt =
+    0.1 * rayleigh_time_step(solver.particles(), properties, MPI_COMM_SELF);
   for (int step = 0; step < 20000; ++step)
     solver.step(dt);
   const auto  &p       = solver.particles();
@@ -181,8 +185,9 @@ TEST_CASE("Rolling resistance decelerates a rolling sphere as the model says",
                                  RollingResistanceModel::viscous));
     auto solver = rolling_sphere(properties, v0);
     solver.initialize();
-    const double dt = 0.1 * rayleigh_time_step(solver.particles(), properties);
-    const double T  = 0.05;
+    const double dt =
+      0.1 * rayleigh_time_step(solver.particles(), properties, MPI_COMM_SELF);
+    const double T = 0.05;
     while (solver.time() < T)
       solver.step(dt);
     const double expected =
@@ -203,8 +208,9 @@ TEST_CASE("Rolling resistance decelerates a rolling sphere as the model says",
                                  RollingResistanceModel::constant_torque));
     auto solver = rolling_sphere(properties, v0);
     solver.initialize();
-    const double dt = 0.1 * rayleigh_time_step(solver.particles(), properties);
-    const double a  = 5. / 7. * mu_r * g;
+    const double dt =
+      0.1 * rayleigh_time_step(solver.particles(), properties, MPI_COMM_SELF);
+    const double a      = 5. / 7. * mu_r * g;
     const double t_stop = v0 / a;
     while (solver.time() < 0.5 * t_stop)
       solver.step(dt);
@@ -244,7 +250,7 @@ TEST_CASE("A sphere on an incline rolls or slides as friction decides",
       solver.add_wall(std::make_unique<PlaneWall<3>>(Point<3>(), n, 0));
       solver.initialize();
       const double dt =
-        0.1 * rayleigh_time_step(solver.particles(), properties);
+        0.1 * rayleigh_time_step(solver.particles(), properties, MPI_COMM_SELF);
       const auto downslope_speed = [&]() {
         return -(solver.particles().velocity[0] * s);
       };

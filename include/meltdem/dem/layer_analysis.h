@@ -25,6 +25,16 @@ namespace MeltDEM::DEM
 
     void
     add_parameters(ParameterHandler &prm);
+
+    /**
+     * With the analysis enabled: throw InputError naming the parameter of
+     * @p section unless x_min < x_max, the layer height, bin width and
+     * resolution are finite and > 0, and the sampling grid over the track
+     * and the @p width across it (0 in 2D) has at most 2^31 points (one byte
+     * each).
+     */
+    void
+    check(const std::string &section, const double width) const;
   };
 
   /// Measures of a spread layer.

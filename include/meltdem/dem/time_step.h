@@ -23,7 +23,7 @@ namespace MeltDEM::DEM
   double
   rayleigh_time_step(const ParticleStore<dim> &particles,
                      const ContactProperties  &properties,
-                     const MPI_Comm            comm = MPI_COMM_SELF);
+                     const MPI_Comm            comm);
 
   /**
    * Hertz contact duration t_c = 2.868 (m_e^2 / (R_e Y_e^2 v))^{1/5} [s] at
@@ -38,7 +38,7 @@ namespace MeltDEM::DEM
                      const ContactProperties                       &properties,
                      const std::vector<std::unique_ptr<Wall<dim>>> &walls,
                      const double                                   speed,
-                     const MPI_Comm comm = MPI_COMM_SELF);
+                     const MPI_Comm comm);
 
   /// Analytic elastic Hertz impact (contact_model.md).
   struct HertzImpact
