@@ -35,7 +35,7 @@ namespace MeltDEM::DEM
   };
 
   /**
-   * The contact law of contact_load() (without cohesion) for the list
+   * The contact law of contact_load() (cohesion included) for the list
    * entries entries[0 ... count), count <= PairBatchLoads::capacity (the
    * loads in the same order), four entries at a time in SIMD lanes (AVX2
    * and FMA when the CPU has them, SSE2 otherwise). Entries that do not

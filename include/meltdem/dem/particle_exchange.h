@@ -67,11 +67,14 @@ namespace MeltDEM::DEM
   /**
    * Send byte buffers to other ranks (send[r] to rank r, send[self] ignored)
    * and return what every rank sent here (received[r] from rank r).
-   * Collective.
+   * Collective. Any size: the buffers go in rounds of at most
+   * @p round_bytes per pair of ranks (0: the largest size whose counts and
+   * displacements fit MPI's int), as many rounds as the longest needs.
    */
   std::vector<std::vector<char>>
   exchange_buffers(const MPI_Comm                        comm,
-                   const std::vector<std::vector<char>> &send);
+                   const std::vector<std::vector<char>> &send,
+                   const std::size_t                     round_bytes = 0);
 } // namespace MeltDEM::DEM
 
 #endif
