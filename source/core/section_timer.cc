@@ -1,5 +1,7 @@
 #include <meltdem/core/section_timer.h>
 
+#include <deal.II/base/mpi.h>
+
 #include <cstdio>
 
 namespace MeltDEM
@@ -33,52 +35,93 @@ namespace MeltDEM
 
 
   void
-  SectionTimer::print_summary(std::ostream &out) const
+  SectionTimer::print_summary(std::ostream &out, const MPI_Comm comm) const
   {
     const double total = elapsed();
-    char         line[160];
-    out
-      << "\n+----------------------------------+-----------+------------+--------+\n";
+    // per-rank spread: only if every rank has the same sections
+    std::vector<double> times;
+    for (const auto &s : sections)
+      times.push_back(s.seconds);
+    times.push_back(total);
+    bool spread = dealii::Utilities::MPI::n_mpi_processes(comm) > 1;
+    if (spread)
+      spread =
+        dealii::Utilities::MPI::min(static_cast<unsigned int>(sections.size()),
+                                    comm) ==
+        dealii::Utilities::MPI::max(static_cast<unsigned int>(sections.size()),
+                                    comm);
+    std::vector<double> least(times.size()), most(times.size());
+    if (spread)
+      {
+        dealii::Utilities::MPI::min(times, comm, least);
+        dealii::Utilities::MPI::max(times, comm, most);
+      }
+
+    const std::string rule =
+      "+----------------------------------+-----------+------------+--------+" +
+      std::string(spread ? "-----------------------+\n" : "\n");
+    char line[200];
+    // one row; share < 0: none; k: index into least/most, < 0: no spread
+    const auto print = [&](const char        *name,
+                           const std::string &calls,
+                           const double       seconds,
+                           const double       share,
+                           const int          k) {
+      const int n = share >= 0 ?
+                      std::snprintf(line,
+                                    sizeof(line),
+                                    "| %-32s | %9s | %8.3g s | %5.1f%% |",
+                                    name,
+                                    calls.c_str(),
+                                    seconds,
+                                    share) :
+                      std::snprintf(line,
+                                    sizeof(line),
+                                    "| %-32s | %9s | %8.3g s | %6s |",
+                                    name,
+                                    calls.c_str(),
+                                    seconds,
+                                    "");
+      if (spread && k >= 0)
+        std::snprintf(line + n,
+                      sizeof(line) - n,
+                      " %8.3g - %8.3g s |",
+                      least[k],
+                      most[k]);
+      else if (spread)
+        std::snprintf(line + n, sizeof(line) - n, " %21s |", "");
+      out << line << "\n";
+    };
+
+    out << "\n" << rule;
     std::snprintf(line,
                   sizeof(line),
-                  "| %-32s | %9s | %10s | %6s |\n",
+                  "| %-32s | %9s | %10s | %6s |",
                   "section",
                   "calls",
                   "wall time",
                   "share");
     out << line;
-    out
-      << "+----------------------------------+-----------+------------+--------+\n";
+    if (spread)
+      out << " " << std::string(21 - 20, ' ') << "min - max over ranks |";
+    out << "\n" << rule;
     double accounted = 0;
-    for (const auto &s : sections)
+    for (unsigned int k = 0; k < sections.size(); ++k)
       {
-        std::snprintf(line,
-                      sizeof(line),
-                      "| %-32s | %9lu | %8.3g s | %5.1f%% |\n",
-                      s.name,
-                      s.calls,
-                      s.seconds,
-                      total > 0 ? 100. * s.seconds / total : 0.);
-        out << line;
+        const auto &s = sections[k];
+        print(s.name,
+              std::to_string(s.calls),
+              s.seconds,
+              total > 0 ? 100. * s.seconds / total : 0.,
+              k);
         accounted += s.seconds;
       }
-    std::snprintf(line,
-                  sizeof(line),
-                  "| %-32s | %9s | %8.3g s | %5.1f%% |\n",
-                  "other (setup, logging)",
-                  "",
-                  total - accounted,
-                  total > 0 ? 100. * (total - accounted) / total : 0.);
-    out << line;
-    std::snprintf(line,
-                  sizeof(line),
-                  "| %-32s | %9s | %8.3g s | %6s |\n",
-                  "total wall time",
-                  "",
-                  total,
-                  "");
-    out << line;
-    out
-      << "+----------------------------------+-----------+------------+--------+\n";
+    print("other (setup, logging)",
+          "",
+          total - accounted,
+          total > 0 ? 100. * (total - accounted) / total : 0.,
+          -1);
+    print("total wall time", "", total, -1., int(sections.size()));
+    out << rule;
   }
 } // namespace MeltDEM

@@ -493,7 +493,7 @@ namespace MeltDEM::DEM
     log << "  neighbour list builds: " << dem->contact_detection().n_builds()
         << ", particles lost: " << dem->n_lost() << "\n";
     if (data.output.timer_summary)
-      timer.print_summary(log);
+      timer.print_summary(log, comm);
   }
 
 

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <mpi.h>
+
 namespace MeltDEM
 {
   /**
@@ -62,9 +64,14 @@ namespace MeltDEM
     double
     seconds(const std::string &name) const;
 
-    /// Table of the sections: calls, wall time, share of the total.
+    /**
+     * Table of the sections: calls, wall time, share of the total (of this
+     * rank). On more than one rank of @p comm (collective then: every rank
+     * must call it, with the same sections) also the least and the most
+     * wall time any rank spent in each section.
+     */
     void
-    print_summary(std::ostream &out) const;
+    print_summary(std::ostream &out, const MPI_Comm comm = MPI_COMM_SELF) const;
 
   private:
     struct Section
