@@ -103,7 +103,7 @@ namespace MeltDEM
                   "share");
     out << line;
     if (spread)
-      out << " " << std::string(21 - 20, ' ') << "min - max over ranks |";
+      out << "  min - max over ranks |";
     out << "\n" << rule;
     double accounted = 0;
     for (unsigned int k = 0; k < sections.size(); ++k)
