@@ -11,7 +11,10 @@
 ## Each <name>.prm with a line "# expect-error: REGEX" and no .output is an
 ## input-error test: the run must exit with a nonzero status, its error
 ## output must match every expect-error regex, and every path named in a
-## "# must-not-exist: PATH" line must be absent afterwards.
+## "# must-not-exist: PATH" line must be absent afterwards. A line
+## "# expect-error-mpirun: N" adds the same test under mpirun -np N
+## (<name>.mpirun=N): every rank must find the error, so that it is reported
+## once and not by one rank aborting the others.
 
 set(MELTDEM_TEST_RUNNER ${CMAKE_SOURCE_DIR}/cmake/run_test.cmake)
 find_program(NUMDIFF_EXECUTABLE numdiff REQUIRED)
@@ -90,16 +93,26 @@ function(meltdem_pickup_tests directory group)
       continue()
     endif()
     _meltdem_read_directive(${_prm} "must-not-exist" _absent)
-    set(_test ${group}/${_name})
-    add_test(NAME ${_test}
-      COMMAND ${CMAKE_COMMAND}
-        -DMODE=fail
-        "-DCOMMAND=$<TARGET_FILE:meltdem_app>;${_prm}"
-        -DNPROC=0
-        -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/${group}/${_name}
-        "-DREGEXES=${_regexes}"
-        "-DABSENT=${_absent}"
-        -P ${MELTDEM_TEST_RUNNER})
-    set_tests_properties(${_test} PROPERTIES ENVIRONMENT "${_mpi_env}" TIMEOUT 120)
+    _meltdem_read_directive(${_prm} "expect-error-mpirun" _ranks)
+    foreach(_nproc 0 ${_ranks})
+      set(_test ${group}/${_name})
+      if(_nproc GREATER 0)
+        set(_test ${_test}.mpirun=${_nproc})
+      endif()
+      add_test(NAME ${_test}
+        COMMAND ${CMAKE_COMMAND}
+          -DMODE=fail
+          "-DCOMMAND=$<TARGET_FILE:meltdem_app>;${_prm}"
+          -DNPROC=${_nproc}
+          -DMPIEXEC=${DEAL_II_MPIEXEC}
+          -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/${_test}
+          "-DREGEXES=${_regexes}"
+          "-DABSENT=${_absent}"
+          -P ${MELTDEM_TEST_RUNNER})
+      set_tests_properties(${_test} PROPERTIES ENVIRONMENT "${_mpi_env}" TIMEOUT 120)
+      if(_nproc GREATER 1)
+        set_tests_properties(${_test} PROPERTIES PROCESSORS ${_nproc})
+      endif()
+    endforeach()
   endforeach()
 endfunction()

@@ -120,10 +120,18 @@ namespace MeltDEM::Core
                                     level_set ? parameters.level_set.directory :
                                     two_phase ? parameters.two_phase.directory :
                                                 parameters.dem.output.directory;
-      const auto        save_parameters = [&]() {
+      const std::string directory_parameter =
+        std::string(flow      ? "Flow scene/" :
+                    level_set ? "Level set scene/" :
+                    two_phase ? "Two phase scene/" :
+                                "") +
+        "Output/directory";
+      const auto save_parameters = [&]() {
+        prepare_output_directory(directory,
+                                 directory_parameter,
+                                 MPI_COMM_WORLD);
         if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
           return;
-        create_directories(directory);
         write_file_atomically(
           directory + "/parameters.prm",
           [&](std::ostream &o) {

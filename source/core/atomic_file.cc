@@ -1,4 +1,7 @@
 #include <meltdem/core/atomic_file.h>
+#include <meltdem/core/exceptions.h>
+
+#include <deal.II/base/mpi.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -43,5 +46,40 @@ namespace MeltDEM
     if (error)
       throw std::runtime_error("cannot create directory '" + directory +
                                "': " + error.message());
+  }
+
+
+
+  void
+  prepare_output_directory(const std::string &directory,
+                           const std::string &parameter,
+                           const MPI_Comm     comm)
+  {
+    std::string problem;
+    if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+      try
+        {
+          create_directories(directory);
+          const std::string probe =
+            (directory.empty() ? std::string(".") : directory) +
+            "/.meltdem_write_probe";
+          {
+            std::ofstream out(probe);
+            if (!(out << "probe\n") || !out.flush())
+              throw std::runtime_error("cannot write a file in directory '" +
+                                       directory + "'");
+          }
+          std::filesystem::remove(probe);
+        }
+      catch (const std::exception &e)
+        {
+          problem = e.what();
+        }
+    problem = dealii::Utilities::MPI::broadcast(comm, problem, 0);
+    if (!problem.empty())
+      throw InputError(
+        input_error_message("parameter '" + parameter + "'",
+                            problem,
+                            "a directory that can be created and written"));
   }
 } // namespace MeltDEM

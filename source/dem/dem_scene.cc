@@ -406,11 +406,19 @@ namespace MeltDEM::DEM
     // Outputs are opened only now: bad input has been refused before.
     SectionTimer timer;
     dem->set_timer(timer);
-    const std::string checkpoints  = data.checkpoint.directory.empty() ?
-                                       data.output.directory + "/checkpoints" :
-                                       data.checkpoint.directory;
-    unsigned int      waves_done   = 1;
-    double            restart_time = start;
+    const std::string checkpoints = data.checkpoint.directory.empty() ?
+                                      data.output.directory + "/checkpoints" :
+                                      data.checkpoint.directory;
+    // a checkpoint directory that cannot be written would otherwise stop
+    // rank 0 alone at the first checkpoint, long after the start
+    if (data.checkpoint.interval > 0)
+      prepare_output_directory(checkpoints,
+                               data.checkpoint.directory.empty() ?
+                                 "Output/directory" :
+                                 "Checkpoint/directory",
+                               comm);
+    unsigned int waves_done   = 1;
+    double       restart_time = start;
     if (data.checkpoint.restart)
       {
         // the scene's own particles only fixed the time step; the

@@ -982,7 +982,7 @@ namespace MeltDEM::Flow
       log << "wrote " << data.directory
           << "/statistics.csv, forces.csv, flow.pvd (VTU frames)\n";
       if (data.timer_summary)
-        timer.print_summary(log);
+        timer.print_summary(log, comm);
     };
     if (data.flow.velocity_degree == 3)
       solve_scene(std::integral_constant<int, 3>());

@@ -457,7 +457,7 @@ namespace MeltDEM::LevelSet
           << "wrote " << data.directory
           << "/statistics.csv, result.csv, level_set.pvd (VTU frames)\n";
       if (data.timer_summary)
-        timer.print_summary(log);
+        timer.print_summary(log, comm);
     };
     if (data.level_set.degree == 1)
       {

@@ -630,7 +630,7 @@ namespace MeltDEM::TwoPhase
           << data.directory
           << "/statistics.csv, result.csv, two_phase.pvd (VTU frames)\n";
       if (data.timer_summary)
-        timer.print_summary(log);
+        timer.print_summary(log, comm);
     };
     if (data.level_set.degree == 1)
       {

@@ -5,6 +5,8 @@
 #include <ostream>
 #include <string>
 
+#include <mpi.h>
+
 namespace MeltDEM
 {
   /**
@@ -21,6 +23,18 @@ namespace MeltDEM
   /// Create @p directory and its parents if they do not exist.
   void
   create_directories(const std::string &directory);
+
+  /**
+   * Make sure @p directory exists and can be written, before a run writes
+   * anything into it; collective on @p comm. Rank 0 creates it and writes
+   * and removes a probe file; if that fails, every rank throws the same
+   * InputError naming @p parameter (the parameter that gave the directory),
+   * so that the run stops with one message instead of one rank alone.
+   */
+  void
+  prepare_output_directory(const std::string &directory,
+                           const std::string &parameter,
+                           const MPI_Comm     comm);
 } // namespace MeltDEM
 
 #endif
