@@ -163,40 +163,6 @@ namespace MeltDEM::Flow
 
 
     /**
-     * Viscous flux at a quadrature point: 2 mu eps(u) (symmetric form, needed
-     * for variable viscosity; its natural condition is zero traction) or
-     * mu grad u (Laplace form, constant viscosity; the classical do-nothing
-     * outflow (mu grad u - p I) n = 0).
-     */
-    template <typename FEEval, typename Value>
-    inline typename FEEval::gradient_type
-    viscous_flux(const FEEval      &phi,
-                 const unsigned int q,
-                 const Value        mu,
-                 const bool         symmetric)
-    {
-      const auto                     g = phi.get_gradient(q);
-      typename FEEval::gradient_type t;
-      for (unsigned int d = 0; d < g.dimension; ++d)
-        for (unsigned int e = 0; e < g.dimension; ++e)
-          t[d][e] = symmetric ? mu * (g[d][e] + g[e][d]) : mu * g[d][e];
-      return t;
-    }
-
-    /// (a . grad) u at a quadrature point.
-    template <typename FEEval, typename Value>
-    inline Value
-    convective(const FEEval &phi, const unsigned int q, const Value &a)
-    {
-      const auto g = phi.get_gradient(q);
-      Value      c;
-      for (unsigned int d = 0; d < a.dimension; ++d)
-        for (unsigned int e = 0; e < a.dimension; ++e)
-          c[d] += g[d][e] * a[e];
-      return c;
-    }
-
-    /**
      * Debug builds of deal.II check in integrate() that every point's data
      * was submitted; the raw point loop below writes the arrays directly, so
      * it sets those flags by one submission at point 0 whose entries it then
@@ -1455,6 +1421,7 @@ namespace MeltDEM::Flow
                               cell,
                               [&](const unsigned int q,
                                   const VA(&g)[dim][dim],
+                                  VA(&)[dim],
                                   VA(&flux)[dim][dim]) {
                                 VA div = g[0][0];
                                 for (int d = 1; d < dim; ++d)
@@ -1474,8 +1441,8 @@ namespace MeltDEM::Flow
     }
 
     /// The momentum terms at every point of the evaluated @p u on @p cell,
-    /// then extra(q, g, flux) (g: the physical velocity gradient; e.g. the
-    /// pressure coupling), submitted in place.
+    /// then extra(q, g, value, flux) (g: the physical velocity gradient;
+    /// e.g. the pressure coupling), submitted in place.
     template <typename Extra>
     DEAL_II_ALWAYS_INLINE inline void
     momentum_points(UEval &u, const unsigned int cell, const Extra &extra) const
@@ -1490,7 +1457,7 @@ namespace MeltDEM::Flow
               VA(&value)[dim],
               VA(&flux)[dim][dim]) {
             momentum_terms<symmetric>(cell, q, v, g, value, flux);
-            extra(q, g, flux);
+            extra(q, g, value, flux);
           });
       });
     }
@@ -1661,27 +1628,27 @@ namespace MeltDEM::Flow
           p.reinit(cell);
           u.read_dof_values_plain(lift.block(0));
           u.evaluate(EvaluationFlags::values | EvaluationFlags::gradients);
-          for (unsigned int q = 0; q < u.n_q_points; ++q)
-            {
-              const auto f = load(u, cell, q);
-              // read everything before submitting (submit_* overwrite)
-              const auto flux = viscous_flux(u,
-                                             q,
-                                             coefficients.mu(cell, q),
-                                             data.symmetric_gradient);
-              auto value = f - coefficients.sigma(cell, q) * u.get_value(q);
-              if (with_advection)
-                value -= coefficients.rho(cell, q) *
-                         convective(u, q, advection(cell, q));
-              if (with_newton)
-                value -= coefficients.rho(cell, q) *
-                         (advection_gradient(cell, q) * u.get_value(q));
-              if (with_history)
-                value += coefficients.rho(cell, q) * history(cell, q);
-              p.submit_value(u.get_divergence(q), q);
-              u.submit_gradient(-flux, q);
-              u.submit_value(value, q);
-            }
+          // the operator's own momentum terms of u_D, negated
+          momentum_points(u,
+                          cell,
+                          [&](const unsigned int q,
+                              const VA(&g)[dim][dim],
+                              VA(&value)[dim],
+                              VA(&flux)[dim][dim]) {
+                            auto f = load(u, cell, q);
+                            if (with_history)
+                              f += coefficients.rho(cell, q) * history(cell, q);
+                            for (int d = 0; d < dim; ++d)
+                              {
+                                value[d] = f[d] - value[d];
+                                for (int e = 0; e < dim; ++e)
+                                  flux[d][e] = -flux[d][e];
+                              }
+                            VA div = g[0][0];
+                            for (int d = 1; d < dim; ++d)
+                              div += g[d][d];
+                            p.submit_value(div, q);
+                          });
           u.integrate_scatter(EvaluationFlags::values |
                                 EvaluationFlags::gradients,
                               rhs.block(0));
