@@ -30,9 +30,17 @@ function(_meltdem_read_directive file key result)
   set(${result} "${_values}" PARENT_SCOPE)
 endfunction()
 
+# MPI environment, time limit and (under mpirun) processor count of a test
+function(_meltdem_test_properties test nproc timeout)
+  set_tests_properties(${test} PROPERTIES
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
+    TIMEOUT ${timeout})
+  if(nproc GREATER 1)
+    set_tests_properties(${test} PROPERTIES PROCESSORS ${nproc})
+  endif()
+endfunction()
+
 function(meltdem_pickup_tests directory group)
-  set(_mpi_env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-               OMPI_MCA_rmaps_base_oversubscribe=1)
   file(GLOB _outputs ${directory}/*.output)
   foreach(_output ${_outputs})
     get_filename_component(_file ${_output} NAME)
@@ -78,10 +86,7 @@ function(meltdem_pickup_tests directory group)
         "-DNUMDIFF=${NUMDIFF_EXECUTABLE}"
         "-DNUMDIFF_ARGS=${_numdiff}"
         -P ${MELTDEM_TEST_RUNNER})
-    set_tests_properties(${_test} PROPERTIES ENVIRONMENT "${_mpi_env}" TIMEOUT 900)
-    if(_nproc GREATER 1)
-      set_tests_properties(${_test} PROPERTIES PROCESSORS ${_nproc})
-    endif()
+    _meltdem_test_properties(${_test} ${_nproc} 900)
   endforeach()
 
   file(GLOB _prms ${directory}/*.prm)
@@ -109,10 +114,7 @@ function(meltdem_pickup_tests directory group)
           "-DREGEXES=${_regexes}"
           "-DABSENT=${_absent}"
           -P ${MELTDEM_TEST_RUNNER})
-      set_tests_properties(${_test} PROPERTIES ENVIRONMENT "${_mpi_env}" TIMEOUT 120)
-      if(_nproc GREATER 1)
-        set_tests_properties(${_test} PROPERTIES PROCESSORS ${_nproc})
-      endif()
+      _meltdem_test_properties(${_test} ${_nproc} 120)
     endforeach()
   endforeach()
 endfunction()
