@@ -38,6 +38,32 @@ foreach(f statistics.csv history.csv)
   endif()
 endforeach()
 
+## A restart with another time step (2e-5 s instead of 1e-5 s) still ends at
+## the end time, 0.008 s: the steps left are counted from the checkpoint's
+## time, not from the interrupted run's step count (which ended such a run at
+## the wrong time). The last statistics row must be at t = 0.008 s, the
+## particle count unchanged.
+file(WRITE ${WORKDIR}/out/checkpoints/latest "checkpoint_400\n")
+string(REPLACE "set time step = 1e-5" "set time step = 2e-5" text "${text}")
+file(WRITE ${WORKDIR}/restart_dt.prm "${text}")
+execute_process(COMMAND ${MELTDEM} ${WORKDIR}/restart_dt.prm WORKING_DIRECTORY ${WORKDIR}
+  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0 OR NOT out MATCHES "the time step differs from the interrupted run's")
+  message(FATAL_ERROR "the restart with another time step failed or did not say so:\n${out}\n${err}")
+endif()
+file(STRINGS ${WORKDIR}/out/statistics.csv rows)
+list(GET rows -1 last)
+string(REPLACE "," ";" last "${last}")
+list(GET last 0 t_last)
+list(GET last 2 dt_last)
+list(GET last 3 n_last)
+if(NOT (t_last GREATER 0.0079999 AND t_last LESS 0.0080001))
+  message(FATAL_ERROR "the restart with another time step ended at t = ${t_last} s, not 0.008 s")
+endif()
+if(NOT dt_last MATCHES "^2e-05$" OR NOT n_last EQUAL 600)
+  message(FATAL_ERROR "last statistics row: dt ${dt_last} (expected 2e-05), ${n_last} particles (expected 600)")
+endif()
+
 ## A damaged checkpoint (a part cut short) is refused with a message naming
 ## the checkpoint and the part, and a nonzero exit.
 execute_process(COMMAND truncate -s 4000 ${WORKDIR}/out/checkpoints/checkpoint_400/part_0)

@@ -445,14 +445,31 @@ namespace MeltDEM::DEM
     if (!data.checkpoint.restart)
       output.write(*dem, dt, false, &timer);
 
+    // The run ends after step n_steps. A restart with the time step of the
+    // interrupted run keeps its count (exact continuation); one with another
+    // time step (its checkpoint's time is not start + steps dt) counts the
+    // steps left from the checkpoint's time.
+    const unsigned long first_step = dem->n_steps();
+    const bool          same_time_step =
+      std::abs(restart_time - (start + first_step * dt)) < 0.01 * dt;
     const unsigned long n_steps =
-      static_cast<unsigned long>(std::ceil((end - start) / dt - 1e-9));
-    log << "  " << n_steps << " steps to t = " << end << " s on "
-        << dem->decomposition().n_ranks() << " rank(s)\n";
+      same_time_step ?
+        static_cast<unsigned long>(std::ceil((end - start) / dt - 1e-9)) :
+        first_step + static_cast<unsigned long>(
+                       std::ceil((end - restart_time) / dt - 1e-9));
+    if (!same_time_step)
+      log << "  the time step differs from the interrupted run's (its mean: "
+          << (restart_time - start) / first_step
+          << " s); the steps left are counted from t = " << restart_time
+          << " s\n";
+    log << "  " << n_steps - std::min(first_step, n_steps)
+        << " steps to t = " << end << " s on " << dem->decomposition().n_ranks()
+        << " rank(s)\n";
     // percent of the whole simulation, also after a restart
     ProgressReporter progress(log,
                               restart_time,
-                              start + n_steps * dt,
+                              restart_time +
+                                (n_steps - std::min(first_step, n_steps)) * dt,
                               data.output.progress_interval,
                               start);
     OutputClock      waves(start + data.insertion.wave_interval,
