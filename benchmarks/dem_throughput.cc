@@ -369,6 +369,15 @@ main(int argc, char **argv)
         pour = false;
       else if (args[k] == "--skip-mpi")
         mpi = false;
+      else
+        {
+          std::cerr
+            << "dem_throughput: unknown argument '" << args[k]
+            << "'. Allowed: --repeats N, --sizes E1,E2,... (lattice edges), "
+               "--liggghts EXE, --inputs DIR, --no-peer, --skip-pour, "
+               "--skip-mpi\n";
+          return 1;
+        }
     }
   char          exe[4096];
   const ssize_t length = readlink("/proc/self/exe", exe, sizeof(exe) - 1);
