@@ -462,14 +462,13 @@ namespace MeltDEM::DEM
           << (restart_time - start) / first_step
           << " s); the steps left are counted from t = " << restart_time
           << " s\n";
-    log << "  " << n_steps - std::min(first_step, n_steps)
-        << " steps to t = " << end << " s on " << dem->decomposition().n_ranks()
-        << " rank(s)\n";
+    const unsigned long steps_left = n_steps - std::min(first_step, n_steps);
+    log << "  " << steps_left << " steps to t = " << end << " s on "
+        << dem->decomposition().n_ranks() << " rank(s)\n";
     // percent of the whole simulation, also after a restart
     ProgressReporter progress(log,
                               restart_time,
-                              restart_time +
-                                (n_steps - std::min(first_step, n_steps)) * dt,
+                              restart_time + steps_left * dt,
                               data.output.progress_interval,
                               start);
     OutputClock      waves(start + data.insertion.wave_interval,
