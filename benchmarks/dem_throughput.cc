@@ -425,7 +425,7 @@ main(int argc, char **argv)
   std::map<unsigned int, std::vector<double>> sc_seconds, sc_peer_seconds,
     sc_rss, sc_peer_rss;
   std::map<unsigned int, double> sc_contacts;
-  std::vector<double>            cost_ratio;
+  std::vector<double>            cost_ratio, peer_cost_ratio;
   for (unsigned int r = 0; r < repeats; ++r)
     {
       for (const unsigned int n : sizes)
@@ -453,15 +453,21 @@ main(int argc, char **argv)
                 }
             }
         }
-      const unsigned int small = sizes.front(), large = sizes.back();
-      if (large != small && sc_seconds[small].size() == r + 1 &&
-          sc_seconds[large].size() == r + 1)
-        {
+      // this repeat's cost per particle-step, largest over smallest bed
+      const auto add_cost_ratio =
+        [&](std::map<unsigned int, std::vector<double>> &seconds,
+            std::vector<double>                         &ratios) {
+          const unsigned int small = sizes.front(), large = sizes.back();
+          if (large == small || seconds[small].size() != r + 1 ||
+              seconds[large].size() != r + 1)
+            return;
           const auto cost = [&](const unsigned int n) {
-            return sc_seconds[n].back() / (double(n) * n * n * sc_steps(n));
+            return seconds[n].back() / (double(n) * n * n * sc_steps(n));
           };
-          cost_ratio.push_back(cost(large) / cost(small));
-        }
+          ratios.push_back(cost(large) / cost(small));
+        };
+      add_cost_ratio(sc_seconds, cost_ratio);
+      add_cost_ratio(sc_peer_seconds, peer_cost_ratio);
     }
   double serial_seconds_60 = -1;
   for (const unsigned int n : sizes)
@@ -478,17 +484,19 @@ main(int argc, char **argv)
                 peer ? N * sc_steps(n) / median(sc_peer_seconds[n]) : -1,
                 peer ? (median(sc_peer_rss[n]) - peer_baseline) / N : -1);
     }
-  if (!cost_ratio.empty())
-    {
-      std::vector<double> sorted = cost_ratio;
-      std::sort(sorted.begin(), sorted.end());
-      std::cerr << "dem_throughput: cost per particle-step at "
-                << std::pow(double(sizes.back()), 3) << " / at "
-                << std::pow(double(sizes.front()), 3)
-                << " particles = " << median(cost_ratio) << " (median of "
-                << cost_ratio.size() << " repeats, range " << sorted.front()
-                << " - " << sorted.back() << ")\n";
-    }
+  for (const auto &[code, ratios] : {std::pair("MeltDEM", &cost_ratio),
+                                     std::pair("LIGGGHTS", &peer_cost_ratio)})
+    if (!ratios->empty())
+      {
+        std::vector<double> sorted = *ratios;
+        std::sort(sorted.begin(), sorted.end());
+        std::cerr << "dem_throughput: " << code << " cost per particle-step at "
+                  << std::pow(double(sizes.back()), 3) << " / at "
+                  << std::pow(double(sizes.front()), 3)
+                  << " particles = " << median(*ratios) << " (median of "
+                  << ratios->size() << " repeats, range " << sorted.front()
+                  << " - " << sorted.back() << ")\n";
+      }
 
   if (std::find(sizes.begin(), sizes.end(), 20u) != sizes.end())
     {

@@ -48,7 +48,7 @@ string(REPLACE "set time step = 1e-5" "set time step = 2e-5" text "${text}")
 file(WRITE ${WORKDIR}/restart_dt.prm "${text}")
 execute_process(COMMAND ${MELTDEM} ${WORKDIR}/restart_dt.prm WORKING_DIRECTORY ${WORKDIR}
   RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT status EQUAL 0 OR NOT out MATCHES "the time step differs from the interrupted run's")
+if(NOT status EQUAL 0 OR NOT out MATCHES "the time step differs from the interrupted run's \\(1e-05 s\\)")
   message(FATAL_ERROR "the restart with another time step failed or did not say so:\n${out}\n${err}")
 endif()
 file(STRINGS ${WORKDIR}/out/statistics.csv rows)

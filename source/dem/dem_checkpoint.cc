@@ -52,7 +52,8 @@ namespace MeltDEM::DEM
           << "lost " << h.lost << "\n"
           << "ranks " << h.n_ranks << "\n"
           << "next_id " << h.next_id << "\n"
-          << "waves_done " << h.waves_done << "\n";
+          << "waves_done " << h.waves_done << "\n"
+          << "time_step " << h.time_step << "\n";
       for (unsigned int d = 0; d < h.dim; ++d)
         {
           out << "cuts " << d << " " << h.cuts[d].size();
@@ -97,6 +98,8 @@ namespace MeltDEM::DEM
             in >> h.next_id;
           else if (key == "waves_done")
             in >> h.waves_done;
+          else if (key == "time_step")
+            in >> h.time_step;
           else if (key == "cuts")
             {
               unsigned int d, n;

@@ -419,6 +419,7 @@ namespace MeltDEM::DEM
                                comm);
     unsigned int waves_done   = 1;
     double       restart_time = start;
+    double       previous_dt  = 0; // the interrupted run's, if stored
     if (data.checkpoint.restart)
       {
         // the scene's own particles only fixed the time step; the
@@ -434,6 +435,7 @@ namespace MeltDEM::DEM
             state >> inserter->random_engine();
           }
         restart_time = header.time;
+        previous_dt  = header.time_step;
         log << "  restarted from " << checkpoints << " at t = " << header.time
             << " s, step " << header.step << ", "
             << dem->statistics().n_particles << " particles\n";
@@ -458,10 +460,19 @@ namespace MeltDEM::DEM
         first_step + static_cast<unsigned long>(
                        std::ceil((end - restart_time) / dt - 1e-9));
     if (!same_time_step)
-      log << "  the time step differs from the interrupted run's (its mean: "
-          << (restart_time - start) / first_step
-          << " s); the steps left are counted from t = " << restart_time
-          << " s\n";
+      {
+        log << "  the steps left are counted from t = " << restart_time
+            << " s: ";
+        if (previous_dt == 0)
+          log << "the time step differs from the interrupted run's (its "
+                 "mean: "
+              << (restart_time - start) / first_step << " s)\n";
+        else if (previous_dt != dt)
+          log << "the time step differs from the interrupted run's ("
+              << previous_dt << " s)\n";
+        else
+          log << "an earlier part of the run had another time step\n";
+      }
     const unsigned long steps_left = n_steps - std::min(first_step, n_steps);
     log << "  " << steps_left << " steps to t = " << end << " s on "
         << dem->decomposition().n_ranks() << " rank(s)\n";
@@ -485,6 +496,7 @@ namespace MeltDEM::DEM
       CheckpointHeader    header;
       header.next_id    = next_id;
       header.waves_done = waves_done;
+      header.time_step  = dt;
       if (inserter)
         {
           std::ostringstream state;

@@ -37,6 +37,9 @@ namespace MeltDEM::DEM
     unsigned long long next_id    = 0;
     unsigned int       waves_done = 0;
     std::string        random_state; ///< the insertion generator, as text
+    /// the time step of the run that wrote it [s]; 0: not stored (written
+    /// before MeltDEM stored it, or outside a scene)
+    double time_step = 0;
   };
 
   /**
