@@ -27,7 +27,10 @@ endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  # base_dir: paths inside the source tree enter the hash relative to the
+  # build directory, so that clones in other places share the cache
+  set(CMAKE_CXX_COMPILER_LAUNCHER
+      env "CCACHE_BASEDIR=${CMAKE_CURRENT_SOURCE_DIR}" "${CCACHE_PROGRAM}")
   message(STATUS "MeltDEM: using ccache (${CCACHE_PROGRAM})")
 endif()
 
