@@ -13,6 +13,19 @@ namespace MeltDEM::DEM
 {
   using OptionalScope = SectionTimer::Scope;
 
+  /**
+   * How many pair-list entries ahead the screening loop of
+   * compute_contact_forces() requests the partner's state. The hardware
+   * prefetchers follow the particle-order streams, not the jumps to the
+   * partners one bin layer ahead, which at 1e6 particles come from memory.
+   * 32 entries are about a microsecond of work, longer than a miss to memory
+   * takes; their lines (at most 12 per entry, 24 KiB) still fit in L1.
+   * Measured on the periodic simple-cubic bed (benchmarks/README.md): 1e6
+   * particles 28% faster, 8e3 unchanged within the noise; 16 and 64 entries
+   * do about as well.
+   */
+  constexpr unsigned int partner_prefetch_distance = 32;
+
 
 
   template <int dim>
@@ -623,6 +636,7 @@ namespace MeltDEM::DEM
     const unsigned int       *partners = list.partners.data();
     Tensor<1, dim> *springs = with_tangential ? list.springs.data() : nullptr;
     const double    gap = with_cohesion ? properties.max_interaction_gap() : 0.;
+    const bool      one_material = properties.size() == 1;
 
     coincident = false;
     double contacts =
@@ -651,6 +665,33 @@ namespace MeltDEM::DEM
             {
               while (offsets[i + 1] <= k)
                 ++i;
+              if (k + partner_prefetch_distance < size)
+                {
+                  // the lines that the kernel (contact_batch.templates.h)
+                  // and the accumulation below touch for entry kp, other
+                  // than particle i's. Written out here: GCC 12 (-O2) left
+                  // no prefetch of a lambda that did only this.
+                  const unsigned int kp = k + partner_prefetch_distance,
+                                     q  = partners[kp];
+                  __builtin_prefetch(x + q);
+                  __builtin_prefetch(r + q);
+                  __builtin_prefetch(im + q);
+                  __builtin_prefetch(vp + q);
+                  __builtin_prefetch(wp + q);
+                  if constexpr (with_tangential)
+                    {
+                      __builtin_prefetch(v + q);
+                      __builtin_prefetch(w + q);
+                      __builtin_prefetch(springs + kp, 1);
+                    }
+                  if constexpr (rolling ==
+                                RollingResistanceModel::constant_torque)
+                    __builtin_prefetch(ii + q);
+                  if (!one_material)
+                    __builtin_prefetch(mat + q);
+                  __builtin_prefetch(f + q, 1);
+                  __builtin_prefetch(t + q, 1);
+                }
               const unsigned int j     = partners[k];
               const double       reach = r[i] + r[j] + gap;
               if ((x[j] - x[i]).norm_square() < reach * reach)
