@@ -174,8 +174,9 @@ namespace MeltDEM::DEM
         return order;
       }
     // Counting sort by bin index (x fastest): the neighbours of a particle
-    // lie at three regular strides, which the hardware prefetchers follow
-    // (a Morton order measured 20-40% slower at 1e6 particles).
+    // lie at three regular strides (row, next row, next layer; the force
+    // loop prefetches the far ones, see DEMSolver::compute_contact_forces).
+    // A Morton order measured 20-40% slower at 1e6 particles.
     bin_of.resize(n);
     bin_start.assign(grid_total + 1, 0);
     for (unsigned int i = 0; i < n; ++i)
