@@ -45,21 +45,71 @@ if(MELTDEM_NATIVE)
 endif()
 
 
-file(GLOB_RECURSE MELTDEM_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_SOURCE_DIR}/source/*.cc)
-add_library(meltdem SHARED ${MELTDEM_SOURCES})
+# One library per module, each linked only to the modules below it (the
+# dependency direction of doc/architecture.md). A module's sources and
+# headers may include only its own and those of its dependencies:
+# cmake/check_module_includes.cmake refuses the build otherwise, and every
+# library is linked with --no-undefined, so a symbol taken from a module
+# above fails to link.
+set(MELTDEM_MODULES core io dem level_set flow two_phase coupling)
+set(MELTDEM_DEPENDS_core)
+set(MELTDEM_DEPENDS_io core)
+set(MELTDEM_DEPENDS_dem core io)
+set(MELTDEM_DEPENDS_level_set core io)
+set(MELTDEM_DEPENDS_flow core io level_set)
+set(MELTDEM_DEPENDS_two_phase core io level_set flow)
+set(MELTDEM_DEPENDS_coupling core io dem level_set flow two_phase)
+
+set(_include_check_args)
+foreach(_module ${MELTDEM_MODULES})
+  string(REPLACE ";" "," _deps "${MELTDEM_DEPENDS_${_module}}")
+  list(APPEND _include_check_args "-DDEPENDS_${_module}=${_deps}")
+endforeach()
+file(GLOB_RECURSE _all_module_files CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/source/*.cc ${CMAKE_SOURCE_DIR}/source/*.h
+  ${CMAKE_SOURCE_DIR}/include/meltdem/*.h)
+string(REPLACE ";" "," _module_list "${MELTDEM_MODULES}")
+add_custom_command(
+  OUTPUT ${CMAKE_BINARY_DIR}/module_includes.stamp
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DMODULES=${_module_list} ${_include_check_args}
+          -P ${CMAKE_SOURCE_DIR}/cmake/check_module_includes.cmake
+  COMMAND ${CMAKE_COMMAND} -E touch ${CMAKE_BINARY_DIR}/module_includes.stamp
+  DEPENDS ${_all_module_files} ${CMAKE_SOURCE_DIR}/cmake/check_module_includes.cmake
+  COMMENT "Checking that each module includes only the modules below it")
+add_custom_target(meltdem_module_includes
+  DEPENDS ${CMAKE_BINARY_DIR}/module_includes.stamp)
+
+add_library(meltdem INTERFACE)
+foreach(_module ${MELTDEM_MODULES})
+  file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/${_module}/*.cc)
+  if(NOT _sources)
+    continue()
+  endif()
+  set(_target meltdem_${_module})
+  add_library(${_target} SHARED ${_sources})
+  add_dependencies(${_target} meltdem_module_includes)
+  target_include_directories(${_target} PUBLIC ${CMAKE_SOURCE_DIR}/include)
+  foreach(_dep ${MELTDEM_DEPENDS_${_module}})
+    if(TARGET meltdem_${_dep})
+      target_link_libraries(${_target} meltdem_${_dep})
+    endif()
+  endforeach()
+  target_link_options(${_target} PRIVATE "LINKER:--no-undefined")
+  DEAL_II_SETUP_TARGET(${_target})
+  target_link_libraries(meltdem INTERFACE ${_target})
+endforeach()
 # The AVX2 variant of the batched contact kernel; chosen at run time only on
 # CPUs that have AVX2 and FMA, so the library still runs on any x86-64.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/source/dem/contact_batch_avx2.cc
   PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
-
-target_include_directories(meltdem PUBLIC ${CMAKE_SOURCE_DIR}/include)
 # scripts (plots) are found in the source tree
-target_compile_definitions(meltdem PRIVATE MELTDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(meltdem_dem PRIVATE MELTDEM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
-DEAL_II_SETUP_TARGET(meltdem)
-
-add_executable(meltdem_app applications/meltdem.cc)
+# the meltdem application: command line and the registry of scene kinds
+file(GLOB _application_sources CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/applications/*.cc)
+add_executable(meltdem_app ${_application_sources})
 set_target_properties(meltdem_app PROPERTIES OUTPUT_NAME meltdem)
 target_link_libraries(meltdem_app meltdem)
 DEAL_II_SETUP_TARGET(meltdem_app)

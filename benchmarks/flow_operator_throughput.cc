@@ -13,7 +13,7 @@
 // median over REPEATS pairs of timings, the Laplacian and the operator timed
 // back to back in each pair (the machine is shared: a slow phase then hits
 // both).
-#include <meltdem/flow/stokes_solver.h>
+#include <meltdem/flow/navier_stokes_solver.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/mpi.h>
@@ -34,6 +34,8 @@
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "benchmark_arguments.h"
 
 using namespace dealii;
 using namespace MeltDEM::Flow;
@@ -109,8 +111,15 @@ namespace
 int
 main(int argc, char **argv)
 {
+  const MeltDEM::Benchmarks::Arguments args(
+    argc,
+    argv,
+    "flow_operator_throughput",
+    "[REPEATS]\n  CSV of operator evaluations per second (3D Q2/Q1, 8^3 and 16^3 "
+    "cells) against a plain Laplacian; REPEATS (default 5) timings each.",
+    1);
+  const unsigned int repeats = args.integer(0, 5, 1, 1000, "REPEATS");
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const unsigned int               repeats = argc > 1 ? std::atoi(argv[1]) : 5;
   std::printf("dim,cells,kind,dofs,iterations,seconds,dofs_per_second,"
               "ratio_to_laplacian\n");
   for (const unsigned int refinement : {3u, 4u})
@@ -144,10 +153,10 @@ main(int argc, char **argv)
       const unsigned int n_laplace     = dofs.n_dofs();
       const auto         apply_laplace = [&] { laplace.vmult(y, x); };
 
-      StokesData data;
+      NavierStokesData data;
       data.density   = 1;
       data.viscosity = 1e-2; // Re = 100 with the unit lid and cavity
-      StokesSolver<3, 2> solver(mesh, data);
+      NavierStokesSolver<3, 2> solver(mesh, data);
       for (const types::boundary_id id : {0, 1, 2, 4, 5})
         solver.set_dirichlet(id,
                              std::make_shared<Functions::ZeroFunction<3>>(3));

@@ -19,6 +19,8 @@
 #include <functional>
 #include <vector>
 
+#include "benchmark_arguments.h"
+
 using namespace MeltDEM;
 using namespace MeltDEM::DEM;
 
@@ -60,9 +62,16 @@ namespace
 int
 main(int argc, char **argv)
 {
+  const MeltDEM::Benchmarks::Arguments args(
+    argc,
+    argv,
+    "hertz_impact_convergence",
+    "[REPEATS]\n  CSV of the Hertz impact errors against steps per contact and "
+    "run time; REPEATS (default 5) timings each.",
+    1);
+  const unsigned int repeats = args.integer(0, 5, 1, 1000, "REPEATS");
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const unsigned int repeats = argc > 1 ? std::atoi(argv[1]) : 5;
-  const double       R = 1e-3, v = 1.0;
+  const double                             R = 1e-3, v = 1.0;
 
   const auto elastic = properties(1.0, NormalForceModel::hertz);
   const auto damped  = properties(0.5, NormalForceModel::hertz);

@@ -8,8 +8,8 @@
 // standard output:
 //   schaefer_turek_2d1 [FIRST_REFINEMENT=0] [LAST_REFINEMENT=2] [DEGREE=2]
 //                      [METHODS=newton,bdf2]
+#include <meltdem/flow/navier_stokes_solver.h>
 #include <meltdem/flow/schaefer_turek_2d1.h>
-#include <meltdem/flow/stokes_solver.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/mpi.h>
@@ -21,6 +21,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+
+#include "benchmark_arguments.h"
 
 using namespace dealii;
 using namespace MeltDEM::Flow;
@@ -46,12 +48,12 @@ run(const unsigned int first,
               2>::construct_multigrid_hierarchy);
           GridGenerator::channel_with_cylinder(mesh, 0.03, 2, 2.0, true);
           mesh.refine_global(refinement);
-          StokesData data;
+          NavierStokesData data;
           data.viscosity       = 1e-3;
           data.density         = 1;
           data.max_iterations  = 3000;
           data.velocity_degree = degree;
-          StokesSolver<2, degree> solver(mesh, data);
+          NavierStokesSolver<2, degree> solver(mesh, data);
           ST::set_boundary_conditions(solver);
           solver.setup();
           SolverInfo info;
@@ -119,15 +121,31 @@ run(const unsigned int first,
 int
 main(int argc, char **argv)
 {
+  const MeltDEM::Benchmarks::Arguments args(
+    argc,
+    argv,
+    "schaefer_turek_2d1",
+    "[FIRST [LAST [DEGREE [METHODS]]]]\n  CSV of c_D, c_L and dp of "
+    "Schaefer-Turek 2D-1 and their errors against run time, for the "
+    "refinements FIRST..LAST (default 0..2), velocity DEGREE 2 or 3 (default "
+    "2) and METHODS, a comma list of newton, bdf2 (default both).",
+    4);
+  const unsigned int first   = args.integer(0, 0, 0, 8, "FIRST");
+  const unsigned int last    = args.integer(1, 2, first, 8, "LAST");
+  const int          degree  = args.integer(2, 2, 2, 3, "DEGREE");
+  const std::string  methods = args.text(3, "newton,bdf2");
+  for (std::size_t a = 0, b = 0; a <= methods.size(); a = b + 1)
+    {
+      b                   = std::min(methods.find(',', a), methods.size());
+      const std::string m = methods.substr(a, b - a);
+      if (m != "newton" && m != "bdf2")
+        args.fail("METHODS: unknown method '" + m + "' (newton, bdf2)");
+    }
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const unsigned int               first  = argc > 1 ? std::atoi(argv[1]) : 0;
-  const unsigned int               last   = argc > 2 ? std::atoi(argv[2]) : 2;
-  const int                        degree = argc > 3 ? std::atoi(argv[3]) : 2;
   if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
     std::printf("method,degree,refinement,cells,c_D,c_L,dp,error_c_D,"
                 "error_c_L,error_dp,largest_error,nonlinear_or_time_steps,"
                 "linear_iterations,seconds\n");
-  const std::string methods = argc > 4 ? argv[4] : "newton,bdf2";
   if (degree == 2)
     return run<2>(first, last, methods);
   if (degree == 3)

@@ -211,7 +211,19 @@ namespace MeltDEM::DEM
           }
       }
     if (vtu_clock.due(t, dt) || (final && data.particle_interval > 0))
-      vtu.write(solver.particles(), solver.contacts_per_particle(), t);
+      {
+        const auto             &p = solver.particles();
+        IO::ParticleFields<dim> fields{p.n_owned(),
+                                       p.id.data(),
+                                       p.position.data(),
+                                       p.radius.data(),
+                                       p.material.data(),
+                                       p.velocity.data(),
+                                       p.angular_velocity.data(),
+                                       p.force.data(),
+                                       p.torque.data()};
+        vtu.write(fields, solver.contacts_per_particle(), t);
+      }
   }
 
 

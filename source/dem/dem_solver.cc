@@ -536,7 +536,7 @@ namespace MeltDEM::DEM
     if (!load_sources.empty())
       {
         OptionalScope scope(timer, "external loads");
-        external_loads.assign(n, ParticleLoad<dim>());
+        external_loads.assign(n, RigidBodyLoad<dim>());
         for (auto *source : load_sources)
           source->add_loads(store, current_time, external_loads);
         for (unsigned int i = 0; i < n; ++i)
@@ -949,7 +949,7 @@ namespace MeltDEM::DEM
                                3 * sizeof(AngularVector<dim>) + sizeof(int);
     return n * per_particle +
            (detection ? detection->memory_consumption() : 0) +
-           external_loads.capacity() * sizeof(ParticleLoad<dim>);
+           external_loads.capacity() * sizeof(RigidBodyLoad<dim>);
   }
 
 

@@ -58,7 +58,9 @@ namespace MeltDEM::DEM
       throw std::logic_error("ParticleStore::add_state() with ghosts present");
     add_ghost_state(new_id, r, im, ii, mat);
     position.back() = x;
-    return owned++;
+    ++owned;
+    index_id(owned - 1);
+    return owned - 1;
   }
 
 
@@ -177,6 +179,47 @@ namespace MeltDEM::DEM
     apply_permutation(torque, new_to_old);
     apply_permutation(ghost_source, new_to_old);
     owned = new_to_old.size();
+    rebuild_id_index();
+  }
+
+
+
+  template <int dim>
+  void
+  ParticleStore<dim>::index_id(const unsigned int i)
+  {
+    if (2 * std::size_t(owned) > id_slots.size())
+      {
+        rebuild_id_index(); // grows the table, i included
+        return;
+      }
+    std::size_t s = home_slot(id[i]);
+    while (id_slots[s] != 0)
+      s = (s + 1) & (id_slots.size() - 1);
+    id_slots[s] = i + 1;
+  }
+
+
+
+  template <int dim>
+  void
+  ParticleStore<dim>::rebuild_id_index()
+  {
+    std::size_t size = 16;
+    slot_bits        = 4;
+    while (size < 2 * std::size_t(owned))
+      {
+        size *= 2;
+        ++slot_bits;
+      }
+    id_slots.assign(size, 0);
+    for (unsigned int i = 0; i < owned; ++i)
+      {
+        std::size_t s = home_slot(id[i]);
+        while (id_slots[s] != 0)
+          s = (s + 1) & (size - 1);
+        id_slots[s] = i + 1;
+      }
   }
 
 
@@ -213,10 +256,17 @@ namespace MeltDEM::DEM
   int
   ParticleStore<dim>::find(const ParticleId wanted) const
   {
-    for (unsigned int i = 0; i < owned; ++i)
-      if (id[i] == wanted)
-        return static_cast<int>(i);
-    return -1;
+    if (id_slots.empty())
+      return -1;
+    for (std::size_t s = home_slot(wanted);;
+         s             = (s + 1) & (id_slots.size() - 1))
+      {
+                    const unsigned int entry = id_slots[s];
+                    if (entry == 0)
+          return -1;
+        if (id[entry - 1] == wanted)
+          return static_cast<int>(entry - 1);
+      }
   }
 
 

@@ -4,7 +4,7 @@
 #include <meltdem/core/progress_reporter.h>
 #include <meltdem/core/section_timer.h>
 #include <meltdem/flow/flow_scene.h>
-#include <meltdem/flow/stokes_solver.h>
+#include <meltdem/flow/navier_stokes_solver.h>
 #include <meltdem/io/csv.h>
 #include <meltdem/level_set/capillary_force.h>
 #include <meltdem/level_set/shapes.h>
@@ -254,7 +254,7 @@ namespace MeltDEM::Flow
 
       template <int degree>
       void
-      write(const StokesSolver<dim, degree> &solver, const double time)
+      write(const NavierStokesSolver<dim, degree> &solver, const double time)
       {
         const auto &dof_u = solver.velocity_dof_handler();
         const auto &mesh  = dof_u.get_triangulation();
@@ -417,10 +417,9 @@ namespace MeltDEM::Flow
                                          S + "Obstacles/velocities",
                                          parse_vector<dim>);
     const auto spins =
-      parse_list_of<dim, AngularVelocity<dim>>(data.angular_velocities,
-                                               S +
-                                                 "Obstacles/angular velocities",
-                                               parse_axial_vector<dim>);
+      parse_list_of<dim, AngularVector<dim>>(data.angular_velocities,
+                                             S + "Obstacles/angular velocities",
+                                             parse_axial_vector<dim>);
     check_input(velocities.empty() || velocities.size() == centres.size(),
                 "parameter '" + S + "Obstacles/velocities'",
                 std::to_string(velocities.size()) + " entries",
@@ -429,9 +428,10 @@ namespace MeltDEM::Flow
                 "parameter '" + S + "Obstacles/angular velocities'",
                 std::to_string(spins.size()) + " entries",
                 "none or one per centre");
-    std::vector<ObstacleState<dim>> obstacles(centres.size());
+    std::vector<RigidBodyState<dim>> obstacles(centres.size());
     for (unsigned int i = 0; i < centres.size(); ++i)
       {
+        obstacles[i].id     = i;
         obstacles[i].centre = Point<dim>(centres[i]);
         obstacles[i].radius = radii[i];
         if (!velocities.empty())
@@ -628,9 +628,9 @@ namespace MeltDEM::Flow
 
     // the rest for the velocity degree of the prm file (checked above)
     const auto solve_scene = [&](const auto degree_constant) {
-      constexpr int                  degree = decltype(degree_constant)::value;
-      StokesSolver<dim, degree>      solver(mesh, data.flow);
-      std::shared_ptr<Function<dim>> inflow;
+      constexpr int                   degree = decltype(degree_constant)::value;
+      NavierStokesSolver<dim, degree> solver(mesh, data.flow);
+      std::shared_ptr<Function<dim>>  inflow;
       if (data.inflow == "parabolic")
         inflow = std::make_shared<XVelocity<dim>>(
           [U = data.velocity, H = 0.41](const double y) {

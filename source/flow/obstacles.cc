@@ -6,27 +6,9 @@
 namespace MeltDEM::Flow
 {
   template <int dim>
-  Tensor<1, dim>
-  ObstacleState<dim>::velocity_at(const Point<dim> &x) const
-  {
-    Tensor<1, dim>       v = velocity;
-    const Tensor<1, dim> r = x - centre;
-    if constexpr (dim == 2)
-      {
-        v[0] -= angular_velocity[0] * r[1];
-        v[1] += angular_velocity[0] * r[0];
-      }
-    else
-      v += cross_product_3d(angular_velocity, r);
-    return v;
-  }
-
-
-
-  template <int dim>
   void
-  ObstacleSet<dim>::reinit(const std::vector<ObstacleState<dim>> &states,
-                           const double                           width)
+  ObstacleSet<dim>::reinit(const std::vector<RigidBodyState<dim>> &states,
+                           const double                            width)
   {
     obstacles = states;
     band      = width;
@@ -170,8 +152,6 @@ namespace MeltDEM::Flow
 
 
 
-  template struct ObstacleState<2>;
-  template struct ObstacleState<3>;
   template class ObstacleSet<2>;
   template class ObstacleSet<3>;
 } // namespace MeltDEM::Flow

@@ -93,11 +93,11 @@ namespace MeltDEM::IO
 
   template <int dim>
   void
-  ParticleVTUWriter<dim>::write(const DEM::ParticleStore<dim>   &p,
+  ParticleVTUWriter<dim>::write(const ParticleFields<dim>       &p,
                                 const std::vector<unsigned int> &contacts,
                                 const double                     time)
   {
-    const unsigned int n    = p.n_owned();
+    const unsigned int n    = p.n;
     int                rank = 0, size = 1;
     MPI_Comm_rank(comm, &rank);
     MPI_Comm_size(comm, &size);

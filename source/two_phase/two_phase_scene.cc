@@ -3,7 +3,7 @@
 #include <meltdem/core/parameter_file.h>
 #include <meltdem/core/progress_reporter.h>
 #include <meltdem/core/section_timer.h>
-#include <meltdem/flow/stokes_solver.h>
+#include <meltdem/flow/navier_stokes_solver.h>
 #include <meltdem/io/csv.h>
 #include <meltdem/level_set/level_set_solver.h>
 #include <meltdem/level_set/shapes.h>
@@ -206,8 +206,8 @@ namespace MeltDEM::TwoPhase
     // ------------------------------------------------ checks, before output
     const std::string S = "Two phase scene/";
     // a viscosity varying in space needs the symmetric-gradient form
-    Flow::StokesData flow_data   = data.flow;
-    flow_data.symmetric_gradient = true;
+    Flow::NavierStokesData flow_data = data.flow;
+    flow_data.symmetric_gradient     = true;
     flow_data.check("Flow");
     check_input(flow_data.velocity_degree == 2,
                 "parameter 'Flow/velocity degree'",
@@ -297,8 +297,8 @@ namespace MeltDEM::TwoPhase
 
     // the level-set degree is a template argument: 1 and 2 are built
     const auto run = [&](auto &level_set, auto degree_constant) {
-      constexpr int              degree = decltype(degree_constant)::value;
-      Flow::StokesSolver<dim, 2> flow(mesh, flow_data);
+      constexpr int degree = decltype(degree_constant)::value;
+      Flow::NavierStokesSolver<dim, 2> flow(mesh, flow_data);
       const auto zero = std::make_shared<Functions::ZeroFunction<dim>>(dim);
       for (const auto id : no_slip)
         flow.set_dirichlet(id, zero);
@@ -566,12 +566,9 @@ namespace MeltDEM::TwoPhase
                   flow.prepare_mesh_change();
                   level_set.prepare_mesh_change();
                   mesh.execute_coarsening_and_refinement();
-                  // the level set has no DoFs on the new mesh until its
-                  // finish_mesh_change(), which needs the flow's new
-                  // velocity DoFs: a constant material in between
-                  flow.set_material([&](const Point<dim> &) {
-                    return std::make_pair(data.density_2, data.viscosity_2);
-                  });
+                  // the level set's finish_mesh_change() needs the flow's
+                  // new velocity DoFs, the flow's material the new level
+                  // set (update_material())
                   flow.finish_mesh_change();
                   level_set.finish_mesh_change();
                   update_material();

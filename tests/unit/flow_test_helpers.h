@@ -1,7 +1,7 @@
 #ifndef meltdem_tests_flow_test_helpers_h
 #define meltdem_tests_flow_test_helpers_h
 
-#include <meltdem/flow/stokes_solver.h>
+#include <meltdem/flow/navier_stokes_solver.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/quadrature_lib.h>
@@ -20,7 +20,7 @@ namespace MeltDEM::Testing
   /// ||v - reference||_L2 of a field of @p solver's mesh (QGauss(degree + 2)).
   template <int dim, int degree>
   double
-  l2_error(const Flow::StokesSolver<dim, degree>            &solver,
+  l2_error(const Flow::NavierStokesSolver<dim, degree>            &solver,
            const DoFHandler<dim>                            &dofs,
            const LinearAlgebra::distributed::Vector<double> &v,
            const Function<dim>                              &reference,

@@ -182,7 +182,7 @@ namespace
     void
     add_loads(const ParticleStore<3> &,
               const double,
-              std::vector<ParticleLoad<3>> &loads) override
+              std::vector<RigidBodyLoad<3>> &loads) override
     {
       for (auto &l : loads)
         {
@@ -192,7 +192,7 @@ namespace
     }
 
   private:
-    ParticleLoad<3> load;
+    RigidBodyLoad<3> load;
   };
 } // namespace
 

@@ -3,7 +3,7 @@
 // and free slip, against exact channel flows that Q2 represents exactly,
 // and a periodic Taylor-Green vortex (no Dirichlet boundary at all); the
 // transfer of the flow state over mesh changes.
-#include <meltdem/flow/stokes_solver.h>
+#include <meltdem/flow/navier_stokes_solver.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/distributed/tria.h>
@@ -99,9 +99,9 @@ namespace
       Triangulation<dim>::limit_level_difference_at_vertices,
       parallel::distributed::Triangulation<dim>::construct_multigrid_hierarchy);
     make_periodic_box(mesh);
-    StokesData data;
+    NavierStokesData data;
     data.viscosity = mu;
-    StokesSolver<dim, 2> solver(mesh, data);
+    NavierStokesSolver<dim, 2> solver(mesh, data);
     solver.set_periodic(0, 1, 0);
     if (dim == 3)
       solver.set_periodic(4, 5, 2);
@@ -164,7 +164,7 @@ TEST_CASE("Hanging nodes on a periodic face stop the setup with a message",
     Triangulation<2>::limit_level_difference_at_vertices,
     parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
   make_periodic_box(mesh, 0.8); // refines up to x = 0.25 and 1.75 only
-  StokesSolver<2, 2> solver(mesh, StokesData());
+  NavierStokesSolver<2, 2> solver(mesh, NavierStokesData());
   solver.set_periodic(0, 1, 0);
   REQUIRE_NOTHROW(solver.setup());
 
@@ -177,13 +177,13 @@ TEST_CASE("Hanging nodes on a periodic face stop the setup with a message",
     if (cell->is_locally_owned() && cell->center()[0] < 0.2)
       cell->set_refine_flag();
   lopsided.execute_coarsening_and_refinement();
-  StokesSolver<2, 2> broken(lopsided, StokesData());
+  NavierStokesSolver<2, 2> broken(lopsided, NavierStokesData());
   broken.set_periodic(0, 1, 0);
   REQUIRE_THROWS_WITH(broken.setup(),
                       Catch::Contains("different refinement levels") &&
                         Catch::Contains("periodic"));
 
-  StokesSolver<2, 2> unknown(mesh, StokesData());
+  NavierStokesSolver<2, 2> unknown(mesh, NavierStokesData());
   unknown.set_free_slip(7);
   REQUIRE_THROWS_WITH(unknown.setup(),
                       Catch::Contains("boundary id") &&
@@ -203,10 +203,10 @@ TEST_CASE("BDF2 Navier-Stokes in a fully periodic box: the Taylor-Green "
   GridGenerator::hyper_cube(mesh, 0, 2, true);
   make_periodic(mesh, {{0, 1, 0}, {2, 3, 1}});
   mesh.refine_global(4);
-  StokesData data;
+  NavierStokesData data;
   data.density   = rho;
   data.viscosity = rho * nu;
-  StokesSolver<2, 2> solver(mesh, data);
+  NavierStokesSolver<2, 2> solver(mesh, data);
   solver.set_periodic(0, 1, 0);
   solver.set_periodic(2, 3, 1);
   solver.setup();
@@ -251,10 +251,10 @@ TEST_CASE("Mesh changes carry the whole BDF2 state: refining and coarsening "
       parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
     GridGenerator::hyper_cube(mesh, 0, 1);
     mesh.refine_global(3);
-    StokesData data;
+    NavierStokesData data;
     data.viscosity = nu;
     data.tolerance = 1e-12;
-    StokesSolver<2, 2> solver(mesh, data);
+    NavierStokesSolver<2, 2> solver(mesh, data);
     solver.set_dirichlet(0, std::make_shared<TaylorGreen>(nu));
     solver.setup();
     solver.set_initial_velocity(TaylorGreen(nu), 0);
@@ -380,10 +380,10 @@ TEST_CASE("Variable density (ratio 1000) and viscosity (ratio 100): a "
       GridGenerator::hyper_cube(mesh, 0, 1, true);
       make_periodic(mesh, {{0, 1, 0}});
       mesh.refine_global(5);
-      StokesData data;
+      NavierStokesData data;
       data.symmetric_gradient = true; // 2 mu eps(u): variable viscosity
       data.tolerance          = 1e-12;
-      StokesSolver<2, 2> solver(mesh, data);
+      NavierStokesSolver<2, 2> solver(mesh, data);
       solver.set_material([&](const Point<2> &x) {
         return std::make_pair(layers.rho(x[1]), layers.mu(x[1]));
       });

@@ -171,7 +171,7 @@ TEST_CASE("Single vortex (T = 2, time reversed): mass conserved, shape error "
   CHECK(errors[1] < 0.06 * M_PI * 0.15 * 0.15); // measured 4.6% of the area
 }
 
-#include <meltdem/flow/stokes_solver.h>
+#include <meltdem/flow/navier_stokes_solver.h>
 #include <meltdem/level_set/capillary_force.h>
 
 #include <deal.II/numerics/fe_field_function.h>
@@ -192,9 +192,9 @@ TEST_CASE("One-way coupling: the flow solver's velocity advects the level set "
   GridGenerator::hyper_ball(mesh, Point<2>(), 1.);
   mesh.refine_global(3);
 
-  MeltDEM::Flow::StokesData flow_data;
+  MeltDEM::Flow::NavierStokesData flow_data;
   flow_data.viscosity = 1;
-  MeltDEM::Flow::StokesSolver<2, 2> flow(mesh, flow_data);
+  MeltDEM::Flow::NavierStokesSolver<2, 2> flow(mesh, flow_data);
   class Wall : public Function<2>
   {
   public:
@@ -261,9 +261,9 @@ TEST_CASE("Static drop (continuum surface force): the pressure jump tends "
     ls.setup();
     ls.set_signed_distance(Ball<2>(Point<2>(0.5, 0.5), R));
     ls.compute_normal_and_curvature();
-    MeltDEM::Flow::StokesData data;
+    MeltDEM::Flow::NavierStokesData data;
     data.viscosity = 1;
-    MeltDEM::Flow::StokesSolver<2, 2> flow(mesh, data);
+    MeltDEM::Flow::NavierStokesSolver<2, 2> flow(mesh, data);
     flow.set_dirichlet(0, std::make_shared<Functions::ZeroFunction<2>>(2));
     flow.set_body_force(std::make_shared<CapillaryForce<2, 2>>(ls, sigma));
     flow.setup();

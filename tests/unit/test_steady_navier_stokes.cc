@@ -1,10 +1,10 @@
-// Steady Navier-Stokes by damped inexact Newton (StokesSolver::
+// Steady Navier-Stokes by damped inexact Newton (NavierStokesSolver::
 // solve_navier_stokes): Kovasznay flow (exact solution) at orders k + 1 for
 // Q2/Q1 and Q3/Q2, undamped Newton's quadratic convergence (a check of the
 // Jacobian), and Schaefer-Turek 2D-1 (Re = 20) inside the accepted
 // intervals.
 #include <meltdem/flow/schaefer_turek_2d1.h>
-#include <meltdem/flow/stokes_solver.h>
+#include <meltdem/flow/navier_stokes_solver.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/distributed/tria.h>
@@ -70,13 +70,13 @@ namespace
                                               Point<2>(-0.5, -0.5),
                                               Point<2>(1, 1.5));
     mesh.refine_global(refinements);
-    StokesData data;
+    NavierStokesData data;
     data.velocity_degree         = degree;
     data.density                 = 1;
     data.viscosity               = 1 / Re;
     data.newton_relaxation       = relaxation;
     data.newton_linear_reduction = linear_reduction;
-    StokesSolver<2, degree> solver(mesh, data);
+    NavierStokesSolver<2, degree> solver(mesh, data);
     solver.set_dirichlet(0, std::make_shared<Kovasznay>(Re));
     solver.setup();
     const SolverInfo info = solver.solve_navier_stokes(100, tolerance);
@@ -149,12 +149,12 @@ TEST_CASE("Schaefer-Turek 2D-1 (Re = 20), steady Newton, Q3/Q2 on "
     parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
   GridGenerator::channel_with_cylinder(mesh, 0.03, 2, 2.0, true);
   mesh.refine_global(2);
-  StokesData data;
+  NavierStokesData data;
   data.velocity_degree = 3;
   data.viscosity       = 1e-3;
   data.density         = 1;
   data.max_iterations  = 3000;
-  StokesSolver<2, 3> solver(mesh, data);
+  NavierStokesSolver<2, 3> solver(mesh, data);
   namespace ST = SchaeferTurek2D1;
   ST::set_boundary_conditions(solver);
   solver.setup();

@@ -2,7 +2,7 @@
 // convergence orders on a manufactured solution, the drag of a cylinder in
 // a concentric cylinder (body-fitted, residual force), and the same drag by
 // Brinkman penalisation of an immersed disk.
-#include <meltdem/flow/stokes_solver.h>
+#include <meltdem/flow/navier_stokes_solver.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/distributed/tria.h>
@@ -16,6 +16,7 @@
 
 using namespace dealii;
 using namespace MeltDEM::Flow;
+using MeltDEM::RigidBodyState;
 using MeltDEM::Testing::l2_error;
 using MeltDEM::Testing::TaylorGreen;
 
@@ -91,10 +92,10 @@ TEST_CASE("Stokes Q2/Q1 converges at orders 3 (velocity) and 2 (pressure) "
         parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
       GridGenerator::hyper_cube(mesh, 0, 1);
       mesh.refine_global(refinement);
-      StokesData data;
+      NavierStokesData data;
       data.viscosity          = 1;
       data.symmetric_gradient = true; // the Laplace form: the drag tests
-      StokesSolver<2, 2> solver(mesh, data);
+      NavierStokesSolver<2, 2> solver(mesh, data);
       solver.set_dirichlet(0, std::make_shared<ExactVelocity>());
       solver.set_body_force(std::make_shared<Forcing>());
       solver.setup();
@@ -144,9 +145,9 @@ TEST_CASE("Drag of a cylinder in a concentric cylinder: body-fitted residual "
       parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
     GridGenerator::hyper_shell(mesh, Point<2>(), a, b, 8, true);
     mesh.refine_global(3);
-    StokesData data;
+    NavierStokesData data;
     data.viscosity = mu;
-    StokesSolver<2, 2> solver(mesh, data);
+    NavierStokesSolver<2, 2> solver(mesh, data);
     solver.set_dirichlet(0, std::make_shared<Functions::ZeroFunction<2>>(2));
     solver.set_dirichlet(1, outer);
     solver.setup();
@@ -181,13 +182,13 @@ TEST_CASE("Drag of a cylinder in a concentric cylinder: body-fitted residual "
     std::vector<double> errors;
     for (const double eta : {1e-6, 1e-8})
       {
-        StokesData data;
+        NavierStokesData data;
         data.viscosity = mu;
         data.penalty   = eta;
-        StokesSolver<2, 2> solver(mesh, data);
+        NavierStokesSolver<2, 2> solver(mesh, data);
         solver.set_dirichlet(0, outer);
         solver.setup();
-        ObstacleState<2> disk;
+        RigidBodyState<2> disk;
         disk.radius = a;
         solver.set_obstacles({disk});
         const SolverInfo info  = solver.solve();
@@ -269,9 +270,9 @@ TEST_CASE("Stokes Q2/Q1 in 3D converges at orders 3 (velocity) and 2 "
         parallel::distributed::Triangulation<3>::construct_multigrid_hierarchy);
       GridGenerator::hyper_cube(mesh, 0, 1);
       mesh.refine_global(refinement);
-      StokesData data;
+      NavierStokesData data;
       data.viscosity = 1;
-      StokesSolver<3, 2> solver(mesh, data);
+      NavierStokesSolver<3, 2> solver(mesh, data);
       solver.set_dirichlet(0, std::make_shared<ExactVelocity3D>());
       solver.set_body_force(std::make_shared<Forcing3D>());
       solver.setup();
@@ -320,9 +321,9 @@ TEST_CASE("Stokes drag of a sphere in a concentric spherical container (3D, "
     parallel::distributed::Triangulation<3>::construct_multigrid_hierarchy);
   GridGenerator::hyper_shell(mesh, Point<3>(), a, b, 6, true);
   mesh.refine_global(3);
-  StokesData data;
+  NavierStokesData data;
   data.viscosity = mu;
-  StokesSolver<3, 2> solver(mesh, data);
+  NavierStokesSolver<3, 2> solver(mesh, data);
   solver.set_dirichlet(0, std::make_shared<Functions::ZeroFunction<3>>(3));
   solver.set_dirichlet(1,
                        std::make_shared<Functions::ConstantFunction<3>>(
@@ -350,7 +351,7 @@ TEST_CASE("BDF2 Navier-Stokes: the Taylor-Green vortex converges at order 2 "
     parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
   GridGenerator::hyper_cube(mesh, 0, 1);
   mesh.refine_global(4);
-  StokesData data;
+  NavierStokesData data;
   data.density   = rho;
   data.viscosity = rho * nu;
   std::vector<LinearAlgebra::distributed::Vector<double>> finals;
@@ -358,7 +359,7 @@ TEST_CASE("BDF2 Navier-Stokes: the Taylor-Green vortex converges at order 2 "
   double                                                  energy = 0;
   for (const double dt : {0.05, 0.025, 0.0125, 0.00625})
     {
-      StokesSolver<2, 2> solver(mesh, data);
+      NavierStokesSolver<2, 2> solver(mesh, data);
       solver.set_dirichlet(0, std::make_shared<TaylorGreen>(nu));
       solver.setup();
       solver.set_initial_velocity(TaylorGreen(nu), 0);
@@ -422,11 +423,11 @@ TEST_CASE("Brinkman sphere in a spherical container (3D, 2744 cells): drag "
         cell->set_refine_flag();
     mesh.execute_coarsening_and_refinement();
   };
-  StokesData data;
+  NavierStokesData data;
   data.viscosity      = 1;
   data.penalty        = 1e-7;
   data.max_iterations = 3000;
-  ObstacleState<3> sphere;
+  RigidBodyState<3> sphere;
   sphere.centre = Point<3>();
   sphere.radius = a;
   {
@@ -441,7 +442,7 @@ TEST_CASE("Brinkman sphere in a spherical container (3D, 2744 cells): drag "
       parallel::distributed::Triangulation<3>::construct_multigrid_hierarchy);
     make_mesh(mesh);
     REQUIRE(mesh.n_global_active_cells() == 2744);
-    StokesSolver<3, 2> solver(mesh, data);
+    NavierStokesSolver<3, 2> solver(mesh, data);
     solver.set_dirichlet(0,
                          std::make_shared<Functions::ConstantFunction<3>>(
                            std::vector<double>{1, 0, 0}));
@@ -462,7 +463,7 @@ TEST_CASE("Brinkman sphere in a spherical container (3D, 2744 cells): drag "
       Triangulation<3>::limit_level_difference_at_vertices,
       parallel::distributed::Triangulation<3>::construct_multigrid_hierarchy);
     make_mesh(mesh);
-    StokesSolver<3, 2> solver(mesh, data);
+    NavierStokesSolver<3, 2> solver(mesh, data);
     solver.set_dirichlet(0, std::make_shared<Functions::ZeroFunction<3>>(3));
     solver.setup();
     sphere.angular_velocity[2] = 1;

@@ -2,7 +2,7 @@
 // (mesh and multigrid levels), the level set advected by the flow's
 // velocity field, the continuum surface force through the material field,
 // and the rising bubble of Hysing et al. (test case 1).
-#include <meltdem/flow/stokes_solver.h>
+#include <meltdem/flow/navier_stokes_solver.h>
 #include <meltdem/level_set/capillary_force.h>
 #include <meltdem/level_set/level_set_solver.h>
 #include <meltdem/level_set/shapes.h>
@@ -184,8 +184,8 @@ TEST_CASE("The level set advected by the flow's velocity field equals the "
           "[two_phase]")
 {
   UnitSquare               mesh(4, true);
-  Flow::StokesData         flow_data;
-  Flow::StokesSolver<2, 2> flow(mesh, flow_data);
+  Flow::NavierStokesData         flow_data;
+  Flow::NavierStokesSolver<2, 2> flow(mesh, flow_data);
   flow.setup();
   LevelSet::LevelSetData         ls_data;
   LevelSet::LevelSetSolver<2, 2> by_field(mesh, ls_data),
@@ -251,9 +251,9 @@ TEST_CASE("Continuum surface force through the material field: the static "
   CHECK(std::abs(s.sharp_volume - M_PI * R * R) < 1.5e-3 * M_PI * R * R);
   CHECK(std::abs(s.interface_area - 2 * M_PI * R) < 1.5e-3 * 2 * M_PI * R);
   const auto jump = [&](const bool field) {
-    Flow::StokesData data;
+    Flow::NavierStokesData data;
     data.viscosity = 1;
-    Flow::StokesSolver<2, 2> flow(mesh, data);
+    Flow::NavierStokesSolver<2, 2> flow(mesh, data);
     flow.set_dirichlet(0, std::make_shared<Functions::ZeroFunction<2>>(2));
     if (field)
       {
@@ -332,14 +332,14 @@ TEST_CASE("An obstacle on the interface of two viscosities: its drag lies "
   LevelSet::LevelSetSolver<2, 2> ls(mesh, ls_data);
   ls.setup();
   ls.set_signed_distance(lower_half);
-  Flow::ObstacleState<2> disk;
+  RigidBodyState<2> disk;
   disk.centre      = Point<2>(0.5, 0.5);
   disk.radius      = 0.1;
   disk.velocity[0] = 1;
   const auto drag  = [&](const double mu_below, const double mu_above) {
-    Flow::StokesData data;
+    Flow::NavierStokesData data;
     data.symmetric_gradient = true;
-    Flow::StokesSolver<2, 2> flow(mesh, data);
+    Flow::NavierStokesSolver<2, 2> flow(mesh, data);
     flow.set_dirichlet(0, std::make_shared<Functions::ZeroFunction<2>>(2));
     auto material =
       std::make_shared<TwoPhaseMaterial<2, 2>>(ls,
@@ -380,13 +380,13 @@ TEST_CASE("A disk at rest in a stratified fluid under gravity gets the "
   const double R = 0.1, g = 9.81;
   Tensor<1, 2> gravity;
   gravity[1] = -g;
-  Flow::StokesData data;
+  Flow::NavierStokesData data;
   data.symmetric_gradient = true;
   // the buoyancy does not depend on the penalty; the closed box's
   // hydrostatic pressure limits the attainable relative residual
   data.penalty   = 1e-6;
   data.tolerance = 1e-8;
-  Flow::StokesSolver<2, 2> flow(mesh, data);
+  Flow::NavierStokesSolver<2, 2> flow(mesh, data);
   flow.set_dirichlet(0, std::make_shared<Functions::ZeroFunction<2>>(2));
   auto material =
     std::make_shared<TwoPhaseMaterial<2, 2>>(ls,
@@ -397,7 +397,7 @@ TEST_CASE("A disk at rest in a stratified fluid under gravity gets the "
   material->update();
   flow.set_material_field(material);
   flow.setup();
-  std::vector<Flow::ObstacleState<2>> disks(3);
+  std::vector<RigidBodyState<2>> disks(3);
   const double                        heights[3] = {0.25, 0.5, 0.75};
   for (unsigned int i = 0; i < 3; ++i)
     {

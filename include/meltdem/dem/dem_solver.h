@@ -287,7 +287,7 @@ namespace MeltDEM::DEM
     std::unique_ptr<PairBatchLoads<dim>> batch_loads =
       std::make_unique<PairBatchLoads<dim>>();
     std::vector<ParticleLoadSource<dim> *> load_sources;
-    std::vector<ParticleLoad<dim>>         external_loads;
+    std::vector<RigidBodyLoad<dim>>         external_loads;
     std::vector<Tensor<1, dim>>            wall_force;
     SectionTimer                          *timer = nullptr;
 

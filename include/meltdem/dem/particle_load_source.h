@@ -1,20 +1,13 @@
 #ifndef meltdem_dem_particle_load_source_h
 #define meltdem_dem_particle_load_source_h
 
+#include <meltdem/core/rigid_body.h>
 #include <meltdem/dem/particle_store.h>
 
 #include <vector>
 
 namespace MeltDEM::DEM
 {
-  /// A force [N] and a torque [N m] on one particle.
-  template <int dim>
-  struct ParticleLoad
-  {
-    Tensor<1, dim>     force;
-    AngularVector<dim> torque;
-  };
-
   /**
    * An outside model that puts loads on the particles (the flow solver's
    * hydrodynamic forces, a prescribed field). Called once per DEM step, after
@@ -35,7 +28,7 @@ namespace MeltDEM::DEM
     virtual void
     add_loads(const ParticleStore<dim>       &particles,
               const double                    time,
-              std::vector<ParticleLoad<dim>> &loads) = 0;
+              std::vector<RigidBodyLoad<dim>> &loads) = 0;
   };
 } // namespace MeltDEM::DEM
 

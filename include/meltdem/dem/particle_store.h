@@ -1,7 +1,7 @@
 #ifndef meltdem_dem_particle_store_h
 #define meltdem_dem_particle_store_h
 
-#include <meltdem/core/tensor_utilities.h>
+#include <meltdem/core/rigid_body.h>
 
 #include <cstdint>
 #include <vector>
@@ -9,7 +9,7 @@
 namespace MeltDEM::DEM
 {
   /// Global particle id, unique over all ranks and the whole run.
-  using ParticleId = std::uint64_t;
+  using ParticleId = BodyId;
 
   /**
    * The particles of one rank, laid out for the contact loops: one array per
@@ -110,7 +110,9 @@ namespace MeltDEM::DEM
       return thickness;
     }
 
-    /// Index of the owned particle with @p id, or -1 (linear search).
+    /// Index of the owned particle with @p id, or -1: one probe of a hash
+    /// table of the owned ids on average, kept current by every change of
+    /// the owned particles (add, permute, remove).
     int
     find(const ParticleId id) const;
 
@@ -137,6 +139,28 @@ namespace MeltDEM::DEM
   private:
     double       thickness;
     unsigned int owned = 0;
+    /// Open addressing table of the owned particles: slot s holds index + 1
+    /// (0: empty); its size is a power of two, at least twice n_owned().
+    std::vector<unsigned int> id_slots;
+
+    /// First slot of @p key's probe sequence (Fibonacci hashing).
+    std::size_t
+    home_slot(const ParticleId key) const
+    {
+      return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >>
+                                      (64 - slot_bits)) &
+             (id_slots.size() - 1);
+    }
+    unsigned int slot_bits = 0;
+
+    /// Enter owned particle @p i (< n_owned()); grows the table when it is
+    /// half full.
+    void
+    index_id(const unsigned int i);
+
+    /// Rebuild the table for the owned particles.
+    void
+    rebuild_id_index();
 
     void
     resize(const std::size_t n);

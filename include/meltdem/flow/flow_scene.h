@@ -1,7 +1,7 @@
 #ifndef meltdem_flow_flow_scene_h
 #define meltdem_flow_flow_scene_h
 
-#include <meltdem/flow/stokes_data.h>
+#include <meltdem/flow/navier_stokes_data.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
@@ -79,7 +79,7 @@ namespace MeltDEM::Flow
     double      surface_tension = 0; ///< sigma [N/m]
     double      interface_width = 1; ///< eps in node spacings h_min / 2
 
-    StokesData flow;
+    NavierStokesData flow;
 
     std::string  directory         = "output";
     unsigned int vtu_interval      = 0; ///< VTU every this many steps; 0: none

@@ -1,6 +1,8 @@
 #ifndef meltdem_flow_obstacles_h
 #define meltdem_flow_obstacles_h
 
+#include <meltdem/core/rigid_body.h>
+
 #include <deal.II/base/bounding_box.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
@@ -10,35 +12,6 @@
 namespace MeltDEM::Flow
 {
   using namespace dealii;
-
-  /// Angular velocity: a scalar about z in 2D, a vector in 3D.
-  template <int dim>
-  using AngularVelocity = Tensor<1, dim == 2 ? 1 : 3>;
-
-  /**
-   * State of one rigid obstacle (a sphere, a disk in 2D) as the flow sees
-   * it: what the DEM hands to the flow every step.
-   */
-  template <int dim>
-  struct ObstacleState
-  {
-    Point<dim>           centre;
-    double               radius = 0;
-    Tensor<1, dim>       velocity;
-    AngularVelocity<dim> angular_velocity;
-
-    /// Rigid-body velocity v + omega x (x - c) [m/s] at @p x.
-    Tensor<1, dim>
-    velocity_at(const Point<dim> &x) const;
-  };
-
-  /// Hydrodynamic load on one obstacle: what the flow hands back.
-  template <int dim>
-  struct HydrodynamicLoad
-  {
-    Tensor<1, dim>       force;  ///< [N] (3D), [N/m] (2D, per unit depth)
-    AngularVelocity<dim> torque; ///< about the centre [N m] ([N] in 2D)
-  };
 
   /**
    * A set of obstacles entering the flow by Brinkman volume penalisation.
@@ -62,9 +35,9 @@ namespace MeltDEM::Flow
 
     /// Replace the states; @p width is the smoothing width w [m].
     void
-    reinit(const std::vector<ObstacleState<dim>> &states, const double width);
+    reinit(const std::vector<RigidBodyState<dim>> &states, const double width);
 
-    const std::vector<ObstacleState<dim>> &
+    const std::vector<RigidBodyState<dim>> &
     states() const
     {
       return obstacles;
@@ -99,7 +72,7 @@ namespace MeltDEM::Flow
          Tensor<1, dim>                  &obstacle_velocity) const;
 
   private:
-    std::vector<ObstacleState<dim>>        obstacles;
+    std::vector<RigidBodyState<dim>>       obstacles;
     double                                 band = 0;
     Point<dim>                             origin;
     double                                 bin_size = 1;

@@ -1,8 +1,9 @@
 #ifndef meltdem_io_particle_vtu_writer_h
 #define meltdem_io_particle_vtu_writer_h
 
-#include <meltdem/dem/particle_store.h>
+#include <meltdem/core/tensor_utilities.h>
 
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -11,6 +12,24 @@
 
 namespace MeltDEM::IO
 {
+  /**
+   * The point data of n particles as the VTU writer reads them: arrays of
+   * length n owned by the caller (a DEM particle store's owned particles).
+   */
+  template <int dim>
+  struct ParticleFields
+  {
+    unsigned int              n = 0;
+    const std::uint64_t      *id;
+    const Point<dim>         *position;
+    const double             *radius;
+    const std::uint32_t      *material;
+    const Tensor<1, dim>     *velocity;
+    const AngularVector<dim> *angular_velocity;
+    const Tensor<1, dim>     *force;
+    const AngularVector<dim> *torque;
+  };
+
   /**
    * Writes the owned particles as a VTK unstructured grid of vertices (.vtu,
    * base64 binary) with the point data id, radius, material, velocity,
@@ -36,7 +55,7 @@ namespace MeltDEM::IO
     /// Write one frame at @p time and update the .pvd file (collective).
 
     void
-    write(const DEM::ParticleStore<dim>   &particles,
+    write(const ParticleFields<dim>       &particles,
           const std::vector<unsigned int> &contacts_per_particle,
           const double                     time);
 

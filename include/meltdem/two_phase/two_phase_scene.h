@@ -1,7 +1,7 @@
 #ifndef meltdem_two_phase_two_phase_scene_h
 #define meltdem_two_phase_two_phase_scene_h
 
-#include <meltdem/flow/stokes_data.h>
+#include <meltdem/flow/navier_stokes_data.h>
 #include <meltdem/level_set/level_set_data.h>
 
 #include <deal.II/base/mpi.h>
@@ -62,7 +62,7 @@ namespace MeltDEM::TwoPhase
     double time_step      = 0; ///< 0: Courant and capillary limits
     double courant_number = 0.5;
 
-    Flow::StokesData       flow;
+    Flow::NavierStokesData       flow;
     LevelSet::LevelSetData level_set;
 
     std::string  directory         = "output";

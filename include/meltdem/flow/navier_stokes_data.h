@@ -1,5 +1,5 @@
-#ifndef meltdem_flow_stokes_data_h
-#define meltdem_flow_stokes_data_h
+#ifndef meltdem_flow_navier_stokes_data_h
+#define meltdem_flow_navier_stokes_data_h
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -10,7 +10,7 @@ namespace MeltDEM::Flow
   using namespace dealii;
 
   /// Parameters of the incompressible flow solver (subsection "Flow").
-  struct StokesData
+  struct NavierStokesData
   {
     /// Velocity degree k of the Taylor-Hood pair Q_k / Q_{k-1} (k = 2, 3
     /// are instantiated).

@@ -1,12 +1,12 @@
 #include <meltdem/core/exceptions.h>
-#include <meltdem/flow/stokes_data.h>
+#include <meltdem/flow/navier_stokes_data.h>
 
 #include <cmath>
 
 namespace MeltDEM::Flow
 {
   void
-  StokesData::add_parameters(ParameterHandler &prm)
+  NavierStokesData::add_parameters(ParameterHandler &prm)
   {
     prm.add_parameter("velocity degree",
                       velocity_degree,
@@ -52,7 +52,7 @@ namespace MeltDEM::Flow
 
 
   void
-  StokesData::check(const std::string &section) const
+  NavierStokesData::check(const std::string &section) const
   {
     const auto positive = [&](const double v, const std::string &name) {
       check_input(v > 0 && std::isfinite(v),

@@ -1,9 +1,10 @@
-#ifndef meltdem_flow_stokes_solver_h
-#define meltdem_flow_stokes_solver_h
+#ifndef meltdem_flow_navier_stokes_solver_h
+#define meltdem_flow_navier_stokes_solver_h
 
+#include <meltdem/flow/hydrodynamic_loads.h>
 #include <meltdem/flow/material_field.h>
+#include <meltdem/flow/navier_stokes_data.h>
 #include <meltdem/flow/obstacles.h>
-#include <meltdem/flow/stokes_data.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/distributed/tria.h>
@@ -39,55 +40,63 @@ namespace MeltDEM::Flow
   };
 
   /**
-   * Steady Stokes flow with immersed rigid obstacles by Brinkman volume
-   * penalisation, on a distributed p4est mesh, Taylor-Hood Q_k / Q_{k-1}:
-   *   sigma u - div(2 mu eps(u)) + grad p = f,   div u = 0
-   * (or mu Laplace u for constant viscosity, StokesData::symmetric_gradient),
-   * with sigma(x) = rho chi(x) / eta and the obstacle velocity u_s entering
-   * the right-hand side as rho chi u_s / eta (both implicit, so a stiff
-   * penalty does not limit anything but the conditioning).
-   * All operators are evaluated matrix-free. The saddle-point system is
-   * solved by FGMRES with a block upper-triangular preconditioner: one
-   * geometric multigrid V-cycle (Chebyshev-Jacobi smoothing, float levels)
-   * for the velocity block, and mu M_p^{-1} (lumped pressure mass) for the
-   * Schur complement (Silvester-Wathen). Boundaries are prescribed velocity
+   * Incompressible Navier-Stokes flow with immersed rigid obstacles by
+   * Brinkman volume penalisation, on a distributed p4est mesh, Taylor-Hood
+   * Q_k / Q_{k-1}, every operator matrix-free:
+   *   rho (du/dt + (u . grad) u) + sigma u - div(2 mu eps(u)) + grad p = f,
+   *   div u = 0
+   * (or mu Laplace u for constant viscosity,
+   * NavierStokesData::symmetric_gradient), with sigma(x) = rho chi(x) / eta
+   * and the obstacle velocity u_s entering the right-hand side as
+   * rho chi u_s / eta (both implicit, so a stiff penalty limits only the
+   * conditioning). Steady Stokes (solve()), steady Navier-Stokes by damped
+   * Newton (solve_navier_stokes()) or BDF2 in time (advance(), or its three
+   * parts prepare_step(), solve_step(), commit_step()).
+   *
+   * The pieces, each a class of its own (source/flow/): the spaces,
+   * constraints and multigrid hierarchy (FlowDiscretization), coefficients
+   * at the quadrature points (CellCoefficients), the saddle-point operator
+   * and its point kernels (SaddlePointOperator), the block preconditioner
+   * (BlockPreconditioner: a geometric multigrid V-cycle for the velocity,
+   * mu M_p^{-1} plus an AMG cycle of -div(sigma^{-1} grad) for the Schur
+   * complement), the obstacle loads (LoadIntegrator), the transfer of the
+   * state over a mesh change (FlowMeshTransfer) and the statistics, probes
+   * and boundary forces (Postprocessors). Boundaries are prescribed velocity
    * (set_dirichlet()), free slip (set_free_slip()) or periodic
    * (set_periodic()); the others are do-nothing (traction-free) outflows.
    * Without an outflow the pressure is fixed by a zero mean.
    *
-   * Loads: the force and torque on obstacle i are the momentum its penalty
-   * removes and the body force f on the fluid it displaces,
-   * F_i = int chi_i rho (u - u_i) / eta dx - V_i <f>_i with the obstacle's
-   * volume V_i and the chi_i-weighted mean <f>_i (the fluid pushes the
-   * obstacle along the relative velocity; -V_i <rho g> is the buoyancy,
-   * since the pressure balances rho g inside the obstacle too, and a
-   * material field's surface tension acts on an obstacle that crosses the
-   * interface; V_i rather than int chi_i, which is the volume of radius
-   * R - w/2); on a body-fitted Dirichlet
-   * boundary, the force is the residual (volume) form
-   * F . e = - R(u_h, p_h; v_e), v_e the velocity test functions of the
-   * boundary's degrees of freedom in direction e.
+   * Loads: obstacle_partial_loads() integrates this rank's share of each
+   * obstacle's load (see PartialLoad); obstacle_loads() completes them over
+   * the ranks. On a body-fitted Dirichlet boundary, the force is the
+   * residual (volume) form F . e = - R(u_h, p_h; v_e), v_e the velocity
+   * test functions of the boundary's degrees of freedom in direction e.
+   *
+   * The setters of boundary conditions, body force and a point-wise material
+   * take effect in setup() and refuse a call after it (std::logic_error).
    */
   template <int dim, int degree>
-  class StokesSolver
+  class NavierStokesSolver
   {
   public:
-    StokesSolver(const parallel::distributed::Triangulation<dim> &mesh,
-                 const StokesData                                &data);
-    ~StokesSolver();
+    NavierStokesSolver(const parallel::distributed::Triangulation<dim> &mesh,
+                       const NavierStokesData                          &data);
+    ~NavierStokesSolver();
 
-    /// A prescribed velocity on boundary @p id (before setup()).
+    /// A prescribed velocity on boundary @p id (before setup()); its time
+    /// is set to the end of each step.
     void
     set_dirichlet(const types::boundary_id              id,
                   const std::shared_ptr<Function<dim>> &velocity);
 
     /**
      * Density and viscosity varying in space (before setup(); default: the
-     * constants of StokesData). Evaluated at the quadrature points of the
-     * mesh and of every multigrid level: rho enters the time derivative,
-     * convection, penalty and kinetic energy, mu the viscous term (use
-     * StokesData::symmetric_gradient = true for a varying mu) and the
-     * Schur-complement preconditioner (pressure mass weighted by 1/mu).
+     * constants of NavierStokesData). Evaluated at the quadrature points of
+     * the mesh and of every multigrid level: rho enters the time
+     * derivative, convection, penalty and kinetic energy, mu the viscous
+     * term (use NavierStokesData::symmetric_gradient = true for a varying
+     * mu) and the Schur-complement preconditioner (pressure mass weighted by
+     * 1/mu).
      */
     void
     set_material(const MaterialFunction<dim> &material);
@@ -95,15 +104,13 @@ namespace MeltDEM::Flow
     /**
      * Density, viscosity and a force per volume from a field on the mesh
      * (a level set; replaces set_material()): before setup(), or after it
-     * followed by update_material(). After the field changed,
-     * update_material() re-evaluates it (mesh, multigrid levels,
-     * preconditioners).
+     * followed by update_material().
      */
     void
     set_material_field(const std::shared_ptr<MaterialField<dim>> &field);
 
-    /// Re-evaluate the material field (after setup()); takes effect with
-    /// the next solve or step, which rebuilds the coefficients once.
+    /// Re-evaluate the material field now (after setup(), and after every
+    /// mesh change once the field lives on the new mesh).
     void
     update_material();
 
@@ -123,7 +130,8 @@ namespace MeltDEM::Flow
                  const types::boundary_id upper,
                  const unsigned int       direction);
 
-    /// Force per volume f [N/m^3] (dim components); default none.
+    /// Force per volume f [N/m^3] (dim components; before setup()); its
+    /// time is set to the end of each step.
     void
     set_body_force(const std::shared_ptr<Function<dim>> &force);
 
@@ -131,9 +139,13 @@ namespace MeltDEM::Flow
     void
     setup();
 
-    /// Obstacle states (also after setup(); rebuilds the coefficients).
+    /**
+     * The obstacles (also after setup(); the coefficients are re-evaluated
+     * now). A scene whose ranks all know all obstacles passes all of them;
+     * a coupled run passes each rank those whose band reaches its cells.
+     */
     void
-    set_obstacles(const std::vector<ObstacleState<dim>> &states);
+    set_obstacles(const std::vector<RigidBodyState<dim>> &states);
 
     /// Solve for the steady Stokes state.
     SolverInfo
@@ -142,13 +154,13 @@ namespace MeltDEM::Flow
     /**
      * Steady Navier-Stokes by Newton's method from the Stokes solution,
      * damped by a pseudo-time relaxation rho r (u - u_k) with
-     * r = StokesData::newton_relaxation max|u| / L (it keeps the Stokes
-     * multigrid, which ignores convection, a good preconditioner and leaves
-     * the steady state unchanged), inexact linear solves
-     * (StokesData::newton_linear_reduction); converged when the nonlinear
-     * residual fell by @p tolerance from the Stokes state's (or the velocity
-     * changes by less than @p tolerance relative); throws SimulationError
-     * after @p max_steps.
+     * r = NavierStokesData::newton_relaxation max|u| / L (it keeps the
+     * Stokes multigrid, which ignores convection, a good preconditioner and
+     * leaves the steady state unchanged), inexact linear solves
+     * (NavierStokesData::newton_linear_reduction); converged when the
+     * nonlinear residual fell by @p tolerance from the Stokes state's (or
+     * the velocity changes by less than @p tolerance relative); throws
+     * SimulationError after @p max_steps.
      */
     SolverInfo
     solve_navier_stokes(const unsigned int max_steps = 50,
@@ -177,18 +189,51 @@ namespace MeltDEM::Flow
      * extrapolated, the convected one is implicit: there is no explicit
      * convective stability limit, but accuracy and the preconditioner (which
      * ignores convection) favour Courant numbers near 1
-     * (courant_time_step()).
+     * (courant_time_step()). The same as prepare_step(), solve_step(),
+     * commit_step().
      */
     SolverInfo
     advance(const double dt);
+
+    /**
+     * The first part of a step t -> t + dt: the BDF2 coefficients, the
+     * extrapolated convecting velocity and the earlier states' momentum,
+     * from the committed states; boundary values and body force at t + dt.
+     * The committed state is not changed.
+     */
+    void
+    prepare_step(const double dt);
+
+    /**
+     * Solve the prepared step for the present obstacles and material into
+     * the trial state (trial_solution()). May be repeated, e.g. after
+     * set_obstacles() with updated obstacle states (an iterated coupling);
+     * a repeated solve starts from the last trial state.
+     */
+    SolverInfo
+    solve_step();
+
+    /// Make the trial state the committed one at t + dt (the step's end).
+    void
+    commit_step();
+
+    /// Whether a step was prepared and not yet committed.
+    bool
+    step_in_progress() const;
+
+    /// The state of the last solve_step() of the step in progress.
+    const LinearAlgebra::distributed::BlockVector<double> &
+    trial_solution() const;
 
     /**
      * Adaptive meshes: call prepare_mesh_change() after flagging cells and
      * before Triangulation::execute_coarsening_and_refinement(), then
      * finish_mesh_change(). The velocity (with the previous step's, for
      * BDF2), the pressure, the time and the step history carry over
-     * (interpolation; exact under refinement); DoFs, constraints, multigrid
-     * and obstacle coefficients are rebuilt.
+     * (interpolation; exact under refinement); DoFs, constraints and
+     * multigrid are rebuilt. The coefficients are evaluated again by the
+     * next solve or update_material() (a material field may need its own
+     * mesh change first); statistics and loads need them.
      */
     void
     prepare_mesh_change();
@@ -199,8 +244,9 @@ namespace MeltDEM::Flow
     void
     initialize_vector(LinearAlgebra::distributed::BlockVector<double> &v) const;
 
-    /// dst = [A B^T; B 0] src, the saddle-point operator of the last solve
-    /// (homogeneous Dirichlet rows; for benchmarks and checks).
+    /// dst = [A B^T; B 0] src, the saddle-point operator of the committed
+    /// state's equation (homogeneous Dirichlet rows; for benchmarks and
+    /// checks).
     void
     vmult(LinearAlgebra::distributed::BlockVector<double>       &dst,
           const LinearAlgebra::distributed::BlockVector<double> &src) const;
@@ -218,7 +264,7 @@ namespace MeltDEM::Flow
       LinearAlgebra::distributed::Vector<double>       &dst,
       const LinearAlgebra::distributed::Vector<double> &src) const;
 
-    /// Time of the current state [s].
+    /// Time of the committed state [s].
     double
     time() const;
 
@@ -227,7 +273,7 @@ namespace MeltDEM::Flow
     double
     courant_time_step(const double courant) const;
 
-    /// Kinetic energy, divergence norm and max |u| of the current state.
+    /// Kinetic energy, divergence norm and max |u| of the committed state.
     FlowStatistics
     statistics() const;
 
@@ -239,8 +285,17 @@ namespace MeltDEM::Flow
     double
     pressure_at(const Point<dim> &x) const;
 
-    /// Force and torque on each obstacle of set_obstacles().
-    std::vector<HydrodynamicLoad<dim>>
+    /// This rank's share of the load on each obstacle of set_obstacles(),
+    /// in its order, for @p state (default: the committed state); no
+    /// communication.
+    std::vector<PartialLoad<dim>>
+    obstacle_partial_loads(const LinearAlgebra::distributed::BlockVector<double>
+                             *state = nullptr) const;
+
+    /// Force and torque on each obstacle of set_obstacles(), the same on
+    /// every rank (one collective sum for all; every rank must hold the
+    /// same obstacles).
+    std::vector<RigidBodyLoad<dim>>
     obstacle_loads() const;
 
     /// Force of the fluid on the Dirichlet boundary @p id (residual form).
@@ -251,7 +306,7 @@ namespace MeltDEM::Flow
     velocity_dof_handler() const;
     const DoFHandler<dim> &
     pressure_dof_handler() const;
-    /// Block 0 velocity, block 1 pressure (ghosted).
+    /// The committed state: block 0 velocity, block 1 pressure (ghosted).
     const LinearAlgebra::distributed::BlockVector<double> &
     solution() const;
     const Mapping<dim> &

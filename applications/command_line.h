@@ -1,25 +1,11 @@
-#ifndef meltdem_core_application_h
-#define meltdem_core_application_h
-
-#include <deal.II/base/parameter_handler.h>
+#ifndef meltdem_applications_command_line_h
+#define meltdem_applications_command_line_h
 
 #include <ostream>
 #include <string>
 
-namespace MeltDEM::Core
+namespace MeltDEM::Application
 {
-  using namespace dealii;
-
-  /// Subsection "Problem": what kind of scene the parameter file describes.
-  struct ProblemData
-  {
-    unsigned int dimension = 3;
-    std::string  scene     = "dem"; ///< dem (flow and coupled scenes follow)
-
-    void
-    add_parameters(ParameterHandler &prm);
-  };
-
   /**
    * The `meltdem` command line: `meltdem FILE.prm` runs the scene of the
    * file; `meltdem --print-parameters [FILE.prm]` prints every parameter
@@ -29,6 +15,6 @@ namespace MeltDEM::Core
    */
   int
   run_application(int argc, char **argv, std::ostream &out, std::ostream &err);
-} // namespace MeltDEM::Core
+} // namespace MeltDEM::Application
 
 #endif

@@ -1,0 +1,183 @@
+#include <meltdem/core/atomic_file.h>
+#include <meltdem/core/exceptions.h>
+#include <meltdem/core/parameter_file.h>
+
+#include "scene_registry.h"
+
+namespace MeltDEM::Application
+{
+  namespace
+  {
+    /// Run a dimension-templated scene function in the dimension of the file.
+    template <typename Run>
+    void
+    in_dimension(const unsigned int dimension, const Run &run)
+    {
+      if (dimension == 2)
+        run(std::integral_constant<int, 2>());
+      else
+        run(std::integral_constant<int, 3>());
+    }
+  } // namespace
+
+
+
+  const std::vector<SceneKind> &
+  scene_kinds()
+  {
+    static const std::vector<SceneKind> kinds = {
+      {"dem",
+       "particles, walls, contacts; no mesh (subsections Time, Domain, "
+       "Materials, Contact, Walls, Insertion, Output, Checkpoint, ...)",
+       "Output/directory",
+       [](const SceneParameters &p) { return p.dem.output.directory; },
+       [](SceneParameters &p, const SceneContext &c) {
+         p.dem.insertion.file =
+           resolve_input_path(p.dem.insertion.file, c.filename);
+         in_dimension(p.problem.dimension, [&](auto d) {
+           constexpr int      dim = decltype(d)::value;
+           DEM::DEMScene<dim> scene(p.dem, c.log, c.comm);
+           c.save_parameters();
+           scene.run();
+         });
+       }},
+      {"flow",
+       "mesh and Navier-Stokes solver with fixed or prescribed obstacles "
+       "(subsections 'Flow scene' and 'Flow')",
+       "Flow scene/Output/directory",
+       [](const SceneParameters &p) { return p.flow.directory; },
+       [](SceneParameters &p, const SceneContext &c) {
+         in_dimension(p.problem.dimension, [&](auto d) {
+           Flow::run_flow_scene<decltype(d)::value>(p.flow,
+                                                    c.log,
+                                                    c.comm,
+                                                    c.save_parameters);
+         });
+       }},
+      {"level set",
+       "mesh and a level set advected by a prescribed velocity ('Level set "
+       "scene', 'Level set')",
+       "Level set scene/Output/directory",
+       [](const SceneParameters &p) { return p.level_set.directory; },
+       [](SceneParameters &p, const SceneContext &c) {
+         in_dimension(p.problem.dimension, [&](auto d) {
+           LevelSet::run_level_set_scene<decltype(d)::value>(p.level_set,
+                                                             c.log,
+                                                             c.comm,
+                                                             c.save_parameters);
+         });
+       }},
+      {"two phase",
+       "flow with density, viscosity and surface tension from a level set "
+       "('Two phase scene', 'Flow', 'Level set')",
+       "Two phase scene/Output/directory",
+       [](const SceneParameters &p) { return p.two_phase.directory; },
+       [](SceneParameters &p, const SceneContext &c) {
+         // the solvers' subsections are shared with the other scenes
+         p.two_phase.flow      = p.flow.flow;
+         p.two_phase.level_set = p.level_set.level_set;
+         in_dimension(p.problem.dimension, [&](auto d) {
+           TwoPhase::run_two_phase_scene<decltype(d)::value>(p.two_phase,
+                                                             c.log,
+                                                             c.comm,
+                                                             c.save_parameters);
+         });
+       }}};
+    return kinds;
+  }
+
+
+
+  void
+  ProblemData::add_parameters(ParameterHandler &prm)
+  {
+    std::string names, documentation;
+    for (const auto &kind : scene_kinds())
+      {
+        names += (names.empty() ? "" : "|") + kind.name;
+        documentation += (documentation.empty() ? "" : "; ") + kind.name +
+                         ": " + kind.description;
+      }
+    prm.enter_subsection("Problem");
+    prm.add_parameter("dimension",
+                      dimension,
+                      "Space dimension, 2 or 3.",
+                      Patterns::Integer(2, 3));
+    prm.add_parameter("scene",
+                      scene,
+                      "Which components the scene builds. " + documentation +
+                        ".",
+                      Patterns::Selection(names));
+    prm.leave_subsection();
+  }
+
+
+
+  ListSizes
+  read_list_sizes(const std::string &filename)
+  {
+    ListSizes        sizes;
+    ParameterHandler prm;
+    prm.enter_subsection("Materials");
+    prm.add_parameter("number of materials",
+                      sizes.n_materials,
+                      "",
+                      Patterns::Integer(1, 255));
+    prm.leave_subsection();
+    prm.enter_subsection("Walls");
+    prm.add_parameter("number of walls",
+                      sizes.n_walls,
+                      "",
+                      Patterns::Integer(0, 1000));
+    prm.leave_subsection();
+    parse_parameter_file(prm, filename, true);
+    return sizes;
+  }
+
+
+
+  void
+  SceneParameters::declare(ParameterHandler &prm, const ListSizes &sizes)
+  {
+    problem.add_parameters(prm);
+    dem.add_parameters(prm, sizes.n_materials, sizes.n_walls);
+    flow.add_parameters(prm);
+    level_set.add_parameters(prm);
+    two_phase.add_parameters(prm);
+  }
+
+
+
+  void
+  run_scene_file(const std::string &filename,
+                 std::ostream      &log,
+                 const MPI_Comm     comm)
+  {
+    const ListSizes  sizes = read_list_sizes(filename);
+    ParameterHandler prm;
+    SceneParameters  parameters;
+    parameters.declare(prm, sizes);
+    parse_parameter_file(prm, filename);
+
+    const SceneKind *kind = nullptr;
+    for (const auto &k : scene_kinds())
+      if (k.name == parameters.problem.scene)
+        kind = &k;
+    check_input(kind != nullptr,
+                "parameter 'Problem/scene'",
+                parameters.problem.scene,
+                "a scene kind of --print-parameters");
+    const std::string directory       = kind->directory(parameters);
+    const auto        save_parameters = [&]() {
+      prepare_output_directory(directory, kind->directory_parameter, comm);
+      if (Utilities::MPI::this_mpi_process(comm) != 0)
+        return;
+      write_file_atomically(
+        directory + "/parameters.prm",
+        [&](std::ostream &o) {
+          prm.print_parameters(o, ParameterHandler::OutputStyle::ShortPRM);
+        });
+    };
+    kind->run(parameters, SceneContext{filename, log, comm, save_parameters});
+  }
+} // namespace MeltDEM::Application
