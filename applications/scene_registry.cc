@@ -35,10 +35,10 @@ namespace MeltDEM::Application
          p.dem.insertion.file =
            resolve_input_path(p.dem.insertion.file, c.filename);
          in_dimension(p.problem.dimension, [&](auto d) {
-           constexpr int      dim = decltype(d)::value;
-           DEM::DEMScene<dim> scene(p.dem, c.log, c.comm);
-           c.save_parameters();
-           scene.run();
+           DEM::run_dem_scene<decltype(d)::value>(p.dem,
+                                                  c.log,
+                                                  c.comm,
+                                                  c.save_parameters);
          });
        }},
       {"flow",

@@ -1,7 +1,7 @@
 #ifndef meltdem_applications_scene_registry_h
 #define meltdem_applications_scene_registry_h
 
-#include <meltdem/dem/dem_scene.h>
+#include <meltdem/dem/dem_problem.h>
 #include <meltdem/flow/flow_scene.h>
 #include <meltdem/level_set/level_set_scene.h>
 #include <meltdem/two_phase/two_phase_scene.h>

@@ -22,14 +22,22 @@ add_test(NAME app/print_parameters
 set_tests_properties(app/print_parameters PROPERTIES
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
-add_test(NAME app/restart
-  COMMAND ${CMAKE_COMMAND} -DMELTDEM=$<TARGET_FILE:meltdem_app>
-          -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/app
-          -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/app/restart
-          -DNUMDIFF=${NUMDIFF_EXECUTABLE}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/restart.cmake)
-set_tests_properties(app/restart PROPERTIES
-  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+foreach(_nproc 1 2)
+  set(_name app/restart)
+  if(_nproc GREATER 1)
+    set(_name app/restart.mpirun=${_nproc})
+  endif()
+  add_test(NAME ${_name}
+    COMMAND ${CMAKE_COMMAND} -DMELTDEM=$<TARGET_FILE:meltdem_app>
+            -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/app
+            -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/${_name}
+            -DNUMDIFF=${NUMDIFF_EXECUTABLE}
+            -DMPIEXEC=${DEAL_II_MPIEXEC} -DNPROC=${_nproc}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/restart.cmake)
+  set_tests_properties(${_name} PROPERTIES
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
+    PROCESSORS ${_nproc})
+endforeach()
 
 # the flow physics tests (same tolerances) on two ranks: the mesh, the
 # multigrid hierarchy and the obstacle forces split between the ranks

@@ -1,182 +1,118 @@
-#include <meltdem/core/atomic_file.h>
 #include <meltdem/core/exceptions.h>
 #include <meltdem/dem/dem_checkpoint.h>
 
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
 namespace MeltDEM::DEM
 {
+  template <int dim>
   void
-  CheckpointData::add_parameters(ParameterHandler &prm)
+  save_dem_state(CheckpointWriter       &writer,
+                 const DEMSolver<dim>   &solver,
+                 const CheckpointHeader &header)
   {
-    prm.add_parameter("interval",
-                      interval,
-                      "Simulated time [s] between checkpoints; 0: none.");
-    prm.add_parameter(
-      "directory",
-      directory,
-      "Where checkpoints go; empty: <Output/directory>/checkpoints.");
-    prm.add_parameter(
-      "restart",
-      restart,
-      "Continue from the latest checkpoint in 'directory' (particles, contact "
-      "histories, time, insertion state) instead of inserting particles; the "
-      "other parameters must describe the same scene.");
-    prm.add_parameter(
-      "keep",
-      keep,
-      "Number of checkpoints kept (older ones are removed), >= 1.");
+    writer.set("time", solver.time());
+    writer.set("step", solver.n_steps());
+    writer.set("builds", solver.contact_detection().n_builds());
+    writer.set("build_time", solver.last_build_time());
+    writer.set("lost", solver.n_lost());
+    writer.set("next_id", static_cast<unsigned long>(header.next_id));
+    writer.set("waves_done", static_cast<unsigned long>(header.waves_done));
+    writer.set("time_step", header.time_step);
+    if (!header.random_state.empty())
+      writer.set("random_state", header.random_state);
+    for (int d = 0; d < dim; ++d)
+      {
+        std::ostringstream cuts;
+        cuts.precision(17);
+        for (const double c : solver.decomposition().get_cuts()[d])
+          cuts << c << " ";
+        writer.set("cuts_" + std::to_string(d), cuts.str());
+      }
+    writer.write_part("particles",
+                      [&](std::ostream &out) { solver.write_particles(out); });
   }
 
 
 
-  namespace
+  template <int dim>
+  CheckpointHeader
+  load_dem_state(CheckpointReader &reader, DEMSolver<dim> &solver)
   {
-    std::string
-    part_name(const unsigned int rank)
-    {
-      return "part_" + std::to_string(rank);
-    }
-
-    void
-    write_header(std::ostream &out, const CheckpointHeader &h)
-    {
-      out.precision(17);
-      out << "meltdem_checkpoint 1\n"
-          << "dim " << h.dim << "\n"
-          << "time " << h.time << "\n"
-          << "step " << h.step << "\n"
-          << "builds " << h.builds << "\n"
-          << "lost " << h.lost << "\n"
-          << "ranks " << h.n_ranks << "\n"
-          << "next_id " << h.next_id << "\n"
-          << "waves_done " << h.waves_done << "\n"
-          << "time_step " << h.time_step << "\n";
-      for (unsigned int d = 0; d < h.dim; ++d)
+    const MPI_Comm     comm = solver.communicator();
+    const unsigned int rank = Utilities::MPI::this_mpi_process(comm);
+    CheckpointHeader   header;
+    header.time                    = reader.get_double("time");
+    header.step                    = reader.get_unsigned("step");
+    const unsigned long builds     = reader.get_unsigned("builds");
+    const double        build_time = reader.get_double("build_time");
+    header.next_id                 = reader.get_unsigned("next_id");
+    header.waves_done              = reader.get_unsigned("waves_done");
+    header.time_step               = reader.get_double("time_step");
+    if (reader.has("random_state"))
+      header.random_state = reader.get("random_state");
+    std::array<std::vector<double>, dim> cuts;
+    for (int d = 0; d < dim; ++d)
+      {
+        std::istringstream in(reader.get("cuts_" + std::to_string(d)));
+        double             c;
+        while (in >> c)
+          cuts[d].push_back(c);
+      }
+    const bool same_ranks =
+      reader.n_ranks() == solver.decomposition().n_ranks();
+    // A part that is missing or damaged is found by the rank reading it
+    // only: every rank learns of it and stops with the same message.
+    std::string problem;
+    const auto  read_part = [&](const unsigned int r) {
+      const std::string bytes = reader.read_part("particles", r);
+      if (bytes.empty())
+        return;
+      try
         {
-          out << "cuts " << d << " " << h.cuts[d].size();
-          for (const double c : h.cuts[d])
-            out << " " << c;
-          out << "\n";
+          solver.read_particles(bytes);
         }
-      out << "random_state " << h.random_state << "\n";
-    }
-
-    CheckpointHeader
-    parse_header(const std::string &file)
-    {
-      std::ifstream in(file);
-      check_input(static_cast<bool>(in),
-                  "checkpoint '" + file + "'",
-                  "cannot be read",
-                  "a complete checkpoint");
-      CheckpointHeader h;
-      std::string      key;
-      int              version = 0;
-      in >> key >> version;
-      check_input(key == "meltdem_checkpoint" && version == 1,
-                  "checkpoint '" + file + "'",
-                  "not a MeltDEM checkpoint of format 1",
-                  "a checkpoint written by this version of MeltDEM");
-      while (in >> key)
+      catch (const std::exception &e)
         {
-          if (key == "dim")
-            in >> h.dim;
-          else if (key == "time")
-            in >> h.time;
-          else if (key == "step")
-            in >> h.step;
-          else if (key == "builds")
-            in >> h.builds;
-          else if (key == "lost")
-            in >> h.lost;
-          else if (key == "ranks")
-            in >> h.n_ranks;
-          else if (key == "next_id")
-            in >> h.next_id;
-          else if (key == "waves_done")
-            in >> h.waves_done;
-          else if (key == "time_step")
-            in >> h.time_step;
-          else if (key == "cuts")
-            {
-              unsigned int d, n;
-              in >> d >> n;
-              h.cuts.at(d).resize(n);
-              for (auto &c : h.cuts[d])
-                in >> c;
-            }
-          else if (key == "random_state")
-            {
-              std::getline(in, h.random_state);
-              if (!h.random_state.empty() && h.random_state[0] == ' ')
-                h.random_state.erase(0, 1);
-            }
+          problem = "part " + std::to_string(r) + ": " + e.what();
         }
-      return h;
-    }
-  } // namespace
+    };
+    if (same_ranks)
+      read_part(rank);
+    else if (rank == 0)
+      for (unsigned int r = 0; r < reader.n_ranks() && problem.empty(); ++r)
+        read_part(r);
+    reader.check_all();
+    for (const std::string &found : Utilities::MPI::all_gather(comm, problem))
+      check_input(found.empty(),
+                  "checkpoint '" + reader.path() + "'",
+                  found,
+                  "a complete checkpoint written by MeltDEM");
+    solver.resume(header.time,
+                  header.step,
+                  builds,
+                  build_time,
+                  same_ranks ? &cuts : nullptr);
+    solver.set_n_lost(reader.get_unsigned("lost"));
+    return header;
+  }
 
 
 
   template <int dim>
   void
-  write_checkpoint(const std::string &directory,
-                   DEMSolver<dim>    &solver,
-                   CheckpointHeader   header,
-                   const unsigned int keep)
+  write_checkpoint(const std::string      &directory,
+                   const DEMSolver<dim>   &solver,
+                   const CheckpointHeader &header,
+                   const unsigned int      keep)
   {
-    const MPI_Comm     comm = solver.communicator();
-    const unsigned int rank = Utilities::MPI::this_mpi_process(comm);
-    solver.rebuild();
-    header.time    = solver.time();
-    header.step    = solver.n_steps();
-    header.builds  = solver.contact_detection().n_builds() - 1;
-    header.lost    = solver.n_lost();
-    header.n_ranks = solver.decomposition().n_ranks();
-    header.dim     = dim;
-    for (int d = 0; d < dim; ++d)
-      header.cuts[d] = solver.decomposition().get_cuts()[d];
-
-    const std::string name      = "checkpoint_" + std::to_string(header.step);
-    const std::string temporary = directory + "/" + name + ".tmp";
-    if (rank == 0)
-      {
-        create_directories(directory);
-        std::filesystem::remove_all(temporary);
-        create_directories(temporary);
-      }
-    MPI_Barrier(comm);
-    write_file_atomically(
-      temporary + "/" + part_name(rank),
-      [&](std::ostream &out) { solver.write_particles(out); },
-      true);
-    MPI_Barrier(comm);
-    if (rank == 0)
-      {
-        write_file_atomically(temporary + "/header", [&](std::ostream &out) {
-          write_header(out, header);
-        });
-        std::filesystem::remove_all(directory + "/" + name);
-        std::filesystem::rename(temporary, directory + "/" + name);
-        write_file_atomically(directory + "/latest",
-                              [&](std::ostream &out) { out << name << "\n"; });
-        // remove the oldest beyond 'keep'
-        std::vector<std::pair<unsigned long, std::string>> existing;
-        for (const auto &entry : std::filesystem::directory_iterator(directory))
-          {
-            const std::string n = entry.path().filename().string();
-            if (entry.is_directory() && n.rfind("checkpoint_", 0) == 0 &&
-                n.find(".tmp") == std::string::npos)
-              existing.emplace_back(std::stoul(n.substr(11)), n);
-          }
-        std::sort(existing.begin(), existing.end());
-        for (std::size_t k = 0; k + std::max(keep, 1u) < existing.size(); ++k)
-          std::filesystem::remove_all(directory + "/" + existing[k].second);
-      }
-    MPI_Barrier(comm);
+    CheckpointWriter writer(directory,
+                            solver.n_steps(),
+                            "dem",
+                            dim,
+                            solver.communicator());
+    save_dem_state(writer, solver, header);
+    writer.commit(keep);
   }
 
 
@@ -185,77 +121,25 @@ namespace MeltDEM::DEM
   CheckpointHeader
   read_checkpoint(const std::string &directory, DEMSolver<dim> &solver)
   {
-    const MPI_Comm     comm = solver.communicator();
-    const unsigned int rank = Utilities::MPI::this_mpi_process(comm);
-    std::string        name;
-    {
-      std::ifstream latest(directory + "/latest");
-      check_input(static_cast<bool>(latest >> name),
-                  "parameter 'Checkpoint/restart'",
-                  "there is no checkpoint in '" + directory +
-                    "' (no file 'latest')",
-                  "a directory with a checkpoint, or restart = false");
-    }
-    const std::string      path   = directory + "/" + name;
-    const CheckpointHeader header = parse_header(path + "/header");
-    check_input(header.dim == dim,
-                "checkpoint '" + path + "'",
-                "written by a " + std::to_string(header.dim) + "D run",
-                "a checkpoint of a " + std::to_string(dim) + "D scene");
-    const bool same_ranks = header.n_ranks == solver.decomposition().n_ranks();
-    // A part that is missing or damaged is found by the rank reading it
-    // only: every rank learns of it and stops with the same message.
-    std::string problem;
-    const auto  read_part = [&](const unsigned int r) {
-      std::ifstream in(path + "/" + part_name(r), std::ios::binary);
-      if (!in)
-        problem = "part " + std::to_string(r) + " is missing";
-      else
-        try
-          {
-            solver.read_particles(in);
-          }
-        catch (const std::exception &e)
-          {
-            problem = "part " + std::to_string(r) + ": " + e.what();
-          }
-    };
-    if (same_ranks)
-      read_part(rank);
-    else if (rank == 0)
-      for (unsigned int r = 0; r < header.n_ranks && problem.empty(); ++r)
-        read_part(r);
-    for (const std::string &found : Utilities::MPI::all_gather(comm, problem))
-      check_input(found.empty(),
-                  "checkpoint '" + path + "'",
-                  found,
-                  "a complete checkpoint written by MeltDEM");
-    std::array<std::vector<double>, dim> cuts;
-    for (int d = 0; d < dim; ++d)
-      cuts[d] = header.cuts[d];
-    solver.resume(header.time,
-                  header.step,
-                  header.builds,
-                  same_ranks ? &cuts : nullptr);
-    solver.set_n_lost(header.lost);
-
-    return header;
+    CheckpointReader reader(directory, "dem", dim, solver.communicator());
+    return load_dem_state(reader, solver);
   }
 
 
 
-  template void
-  write_checkpoint<2>(const std::string &,
-                      DEMSolver<2> &,
-                      CheckpointHeader,
-                      const unsigned int);
-  template void
-  write_checkpoint<3>(const std::string &,
-                      DEMSolver<3> &,
-                      CheckpointHeader,
-                      const unsigned int);
-  template CheckpointHeader
-  read_checkpoint<2>(const std::string &, DEMSolver<2> &);
-  template CheckpointHeader
-  read_checkpoint<3>(const std::string &, DEMSolver<3> &);
+#define MELTDEM_INSTANTIATE(dim)                                            \
+  template void             save_dem_state<dim>(CheckpointWriter &,         \
+                                    const DEMSolver<dim> &,     \
+                                    const CheckpointHeader &);  \
+  template CheckpointHeader load_dem_state<dim>(CheckpointReader &,         \
+                                                DEMSolver<dim> &);          \
+  template void             write_checkpoint<dim>(const std::string &,      \
+                                      const DEMSolver<dim> &,   \
+                                      const CheckpointHeader &, \
+                                      const unsigned int);      \
+  template CheckpointHeader read_checkpoint<dim>(const std::string &,       \
+                                                 DEMSolver<dim> &);
+  MELTDEM_INSTANTIATE(2)
+  MELTDEM_INSTANTIATE(3)
+#undef MELTDEM_INSTANTIATE
 } // namespace MeltDEM::DEM

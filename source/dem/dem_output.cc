@@ -1,32 +1,12 @@
 #include <meltdem/core/atomic_file.h>
 #include <meltdem/core/mpi_utilities.h>
 #include <meltdem/dem/dem_output.h>
-#include <meltdem/dem/dem_scene.h>
+#include <meltdem/dem/dem_scene_data.h>
 
 #include <algorithm>
 
 namespace MeltDEM::DEM
 {
-  OutputClock::OutputClock(const double start, const double interval)
-    : interval(interval)
-    , next(start)
-  {
-  }
-
-
-
-  bool
-  OutputClock::due(const double time, const double dt)
-  {
-    if (!(interval > 0) || time < next - 1e-6 * dt)
-      return false;
-    while (next <= time + 1e-6 * dt)
-      next += interval;
-    return true;
-  }
-
-
-
   namespace
   {
     template <int dim>
@@ -77,7 +57,8 @@ namespace MeltDEM::DEM
   void
   DEMOutput<dim>::open(const DEMSolver<dim> &solver,
                        const double          start_time,
-                       const double          restart_time)
+                       const double          restart_time,
+                       const double          dt)
   {
     statistics_clock   = OutputClock(start_time, data.statistics_interval);
     history_clock      = OutputClock(start_time, data.history_interval);
@@ -86,9 +67,9 @@ namespace MeltDEM::DEM
     if (restart)
       {
         // what is due at the restart time was written before the checkpoint
-        statistics_clock.due(restart_time, 0);
-        history_clock.due(restart_time, 0);
-        vtu_clock.due(restart_time, 0);
+        statistics_clock.due(restart_time, dt);
+        history_clock.due(restart_time, dt);
+        vtu_clock.due(restart_time, dt);
       }
     if (root)
       {

@@ -2,10 +2,12 @@
 #include <meltdem/core/mpi_utilities.h>
 #include <meltdem/dem/contact_kernels.h>
 #include <meltdem/dem/dem_solver.h>
+#include <meltdem/dem/particle_serialization.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <sstream>
 
@@ -209,26 +211,8 @@ namespace MeltDEM::DEM
   namespace
   {
     constexpr std::uint64_t particle_block_magic =
-      0x4d656c7444454d50ULL; // "MeltDEMP"
-
-    template <typename T>
-    void
-    write_pod(std::ostream &out, const T &value)
-    {
-      out.write(reinterpret_cast<const char *>(&value), sizeof(T));
-    }
-
-    template <typename T>
-    T
-    read_pod(std::istream &in)
-    {
-      T value;
-      in.read(reinterpret_cast<char *>(&value), sizeof(T));
-      if (!in)
-        throw std::runtime_error("checkpoint: truncated particle data");
-      return value;
-    }
-  } // namespace
+      0x4d656c7444454d51ULL; // "MeltDEMQ": the format with reference positions
+  }                          // namespace
 
 
 
@@ -236,28 +220,29 @@ namespace MeltDEM::DEM
   void
   DEMSolver<dim>::write_particles(std::ostream &out) const
   {
-    const ContactRecords<dim> r = current_records();
-    write_pod(out, particle_block_magic);
-    write_pod(out, static_cast<std::uint32_t>(dim));
-    write_pod(out, static_cast<std::uint64_t>(store.n_owned()));
+    const ContactRecords<dim> r     = current_records();
+    const auto               &x_ref = detection->reference_positions();
+    std::vector<char>   head(sizeof(std::uint64_t) + 2 * sizeof(std::uint32_t) +
+                           sizeof(std::uint64_t));
+    const std::uint64_t magic = particle_block_magic, n = store.n_owned();
+    const std::uint32_t d = dim, pad = 0;
+    char               *h = head.data();
+    std::memcpy(h, &magic, 8);
+    std::memcpy(h + 8, &d, 4);
+    std::memcpy(h + 12, &pad, 4);
+    std::memcpy(h + 16, &n, 8);
+    out.write(head.data(), head.size());
+    std::vector<char> buffer;
     for (unsigned int i = 0; i < store.n_owned(); ++i)
       {
-        write_pod(out, store.id[i]);
-        write_pod(out, store.position[i]);
-        write_pod(out, store.radius[i]);
-        write_pod(out, store.inverse_mass[i]);
-        write_pod(out, store.inverse_inertia[i]);
-        write_pod(out, store.material[i]);
-        write_pod(out, store.velocity[i]);
-        write_pod(out, store.angular_velocity[i]);
-        write_pod(out, store.force[i]);
-        write_pod(out, store.torque[i]);
-        write_pod(out, static_cast<std::uint32_t>(r.start[i + 1] - r.start[i]));
-        for (unsigned int k = r.start[i]; k < r.start[i + 1]; ++k)
-          {
-            write_pod(out, r.partner[k]);
-            write_pod(out, r.spring[k]);
-          }
+        buffer.clear();
+        ParticleSerialization<dim>::pack(buffer,
+                                         store,
+                                         i,
+                                         r,
+                                         i < x_ref.size() ? x_ref[i] :
+                                                            store.position[i]);
+        out.write(buffer.data(), buffer.size());
       }
   }
 
@@ -265,42 +250,37 @@ namespace MeltDEM::DEM
 
   template <int dim>
   void
-  DEMSolver<dim>::read_particles(std::istream &in)
+  DEMSolver<dim>::read_particles(const std::string &bytes)
   {
-    if (read_pod<std::uint64_t>(in) != particle_block_magic ||
-        read_pod<std::uint32_t>(in) != dim)
+    const char *cursor = bytes.data(), *end = cursor + bytes.size();
+    if (bytes.size() < 24)
+      throw std::runtime_error("particle data cut short");
+    std::uint64_t magic, n;
+    std::uint32_t d;
+    std::memcpy(&magic, cursor, 8);
+    std::memcpy(&d, cursor + 8, 4);
+    std::memcpy(&n, cursor + 16, 8);
+    cursor += 24;
+    if (magic != particle_block_magic || d != dim)
       throw std::runtime_error(
-        "checkpoint: not a MeltDEM particle block of this dimension");
+        "not a MeltDEM particle block of this format and dimension");
+    if (n > bytes.size() / ParticleSerialization<dim>::fixed_bytes)
+      throw std::runtime_error("it claims " + std::to_string(n) +
+                               " particles, more than its data holds");
     if (store.n_owned() == 0 && !keep_records)
-      records.clear(0);
-    const auto                  n = read_pod<std::uint64_t>(in);
-    std::vector<std::uint64_t>  codes;
-    std::vector<Tensor<1, dim>> springs;
-    for (std::uint64_t k = 0; k < n; ++k)
       {
-        const auto         id       = read_pod<ParticleId>(in);
-        const auto         x        = read_pod<Point<dim>>(in);
-        const auto         r        = read_pod<double>(in);
-        const auto         im       = read_pod<double>(in);
-        const auto         ii       = read_pod<double>(in);
-        const auto         mat      = read_pod<std::uint32_t>(in);
-        const unsigned int i        = store.add_state(id, x, r, im, ii, mat);
-        store.velocity[i]           = read_pod<Tensor<1, dim>>(in);
-        store.angular_velocity[i]   = read_pod<AngularVector<dim>>(in);
-        store.predicted_velocity[i] = store.velocity[i];
-        store.predicted_angular_velocity[i] = store.angular_velocity[i];
-        store.force[i]                      = read_pod<Tensor<1, dim>>(in);
-        store.torque[i]                     = read_pod<AngularVector<dim>>(in);
-        const auto m                        = read_pod<std::uint32_t>(in);
-        codes.resize(m);
-        springs.resize(m);
-        for (unsigned int q = 0; q < m; ++q)
-          {
-            codes[q]   = read_pod<std::uint64_t>(in);
-            springs[q] = read_pod<Tensor<1, dim>>(in);
-          }
-        records.append(codes.data(), springs.data(), m);
+        records.clear(0);
+        restored_references.clear();
       }
+    for (std::uint64_t k = 0; k < n; ++k)
+      cursor = ParticleSerialization<dim>::unpack(cursor,
+                                                  end,
+                                                  properties.size(),
+                                                  store,
+                                                  records,
+                                                  &restored_references);
+    if (cursor != end)
+      throw std::runtime_error("particle data longer than its count says");
     keep_records = true;
   }
 
@@ -311,21 +291,57 @@ namespace MeltDEM::DEM
   DEMSolver<dim>::resume(const double                                time,
                          const unsigned long                         step,
                          const unsigned long                         builds,
+                         const double                                last_build,
                          const std::array<std::vector<double>, dim> *cuts)
   {
     set_time(time, step);
     create_detection();
-    detection->set_n_builds(builds);
     wall_force.assign(wall_list.size(), Tensor<1, dim>());
-    if (cuts)
-      domain->set_cuts(*cuts);
-    lost_particles += exchange.migrate(store, records, *domain);
-    if (!cuts && domain->n_ranks() > 1)
+    if (cuts && restored_references.size() == store.n_owned())
       {
-        domain->balance(store);
-        lost_particles += exchange.migrate(store, records, *domain);
+        // the lists as the interrupted run built them: from the positions
+        // and wall states of its last build, in the same particle order
+        domain->set_cuts(*cuts);
+        std::vector<Point<dim>> present(store.position.begin(),
+                                        store.position.begin() +
+                                          store.n_owned());
+        std::copy(restored_references.begin(),
+                  restored_references.end(),
+                  store.position.begin());
+        for (auto &wall : wall_list)
+          wall->set_time(last_build);
+        double r_max = 0;
+        for (unsigned int i = 0; i < store.n_owned(); ++i)
+          r_max = std::max(r_max, store.radius[i]);
+        r_max = Utilities::MPI::max(r_max, comm);
+        const double cutoff =
+          2. * r_max + detection->skin() + detection->interaction_gap();
+        detection->sort_order(store, cutoff, false);
+        exchange.create_ghosts(store, *domain, cutoff);
+        detection->build(store, wall_list, records);
+        if (domain->n_ranks() > 1)
+          for (double &reach : detection->wall_reaches())
+            reach = Utilities::MPI::max(reach, comm);
+        detection->set_n_builds(builds);
+        build_time = last_build;
+        std::copy(present.begin(), present.end(), store.position.begin());
+        set_time(time, step);
+        exchange.update_ghosts(store);
       }
-    build_lists();
+    else
+      {
+        detection->set_n_builds(builds > 0 ? builds - 1 : 0);
+        if (cuts)
+          domain->set_cuts(*cuts);
+        lost_particles += exchange.migrate(store, records, *domain);
+        if (!cuts && domain->n_ranks() > 1)
+          {
+            domain->balance(store);
+            lost_particles += exchange.migrate(store, records, *domain);
+          }
+        build_lists();
+      }
+    restored_references.clear();
     initialized = true;
   }
 
@@ -389,6 +405,7 @@ namespace MeltDEM::DEM
     if (domain->n_ranks() > 1)
       for (double &reach : detection->wall_reaches())
         reach = Utilities::MPI::max(reach, comm);
+    build_time = current_time;
   }
 
 

@@ -1,4 +1,5 @@
 #include <meltdem/dem/particle_exchange.h>
+#include <meltdem/dem/particle_serialization.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -165,26 +166,11 @@ namespace MeltDEM::DEM
             keep.push_back(i);
             continue;
           }
-        std::vector<char> &b = send[owner];
-        put(b, p.id[i]);
-        put(b, p.position[i]);
-        put(b, p.radius[i]);
-        put(b, p.inverse_mass[i]);
-        put(b, p.inverse_inertia[i]);
-        put(b, p.material[i]);
-        put(b, p.velocity[i]);
-        put(b, p.predicted_velocity[i]);
-        put(b, p.force[i]);
-        put(b, p.angular_velocity[i]);
-        put(b, p.predicted_angular_velocity[i]);
-        put(b, p.torque[i]);
-        const unsigned int n_records = records.start[i + 1] - records.start[i];
-        put(b, n_records);
-        for (unsigned int r = records.start[i]; r < records.start[i + 1]; ++r)
-          {
-            put(b, records.partner[r]);
-            put(b, records.spring[r]);
-          }
+        ParticleSerialization<dim>::pack(send[owner],
+                                         p,
+                                         i,
+                                         records,
+                                         p.position[i]);
       }
     if (keep.size() != p.n_owned())
       {
@@ -194,38 +180,18 @@ namespace MeltDEM::DEM
     if (size > 1)
       {
         const auto received = exchange_buffers(domain.communicator(), send);
-        std::vector<std::uint64_t>  codes;
-        std::vector<Tensor<1, dim>> springs;
         for (unsigned int source = 0; source < size; ++source)
           {
             const char *cursor = received[source].data();
             const char *end    = cursor + received[source].size();
             while (cursor < end)
-              {
-                const auto         id     = get<ParticleId>(cursor);
-                const auto         x      = get<Point<dim>>(cursor);
-                const auto         radius = get<double>(cursor);
-                const auto         im     = get<double>(cursor);
-                const auto         ii     = get<double>(cursor);
-                const auto         mat    = get<std::uint32_t>(cursor);
-                const unsigned int i = p.add_state(id, x, radius, im, ii, mat);
-                p.velocity[i]        = get<Tensor<1, dim>>(cursor);
-                p.predicted_velocity[i] = get<Tensor<1, dim>>(cursor);
-                p.force[i]              = get<Tensor<1, dim>>(cursor);
-                p.angular_velocity[i]   = get<AngularVector<dim>>(cursor);
-                p.predicted_angular_velocity[i] =
-                  get<AngularVector<dim>>(cursor);
-                p.torque[i]          = get<AngularVector<dim>>(cursor);
-                const auto n_records = get<unsigned int>(cursor);
-                codes.resize(n_records);
-                springs.resize(n_records);
-                for (unsigned int r = 0; r < n_records; ++r)
-                  {
-                    codes[r]   = get<std::uint64_t>(cursor);
-                    springs[r] = get<Tensor<1, dim>>(cursor);
-                  }
-                records.append(codes.data(), springs.data(), n_records);
-              }
+              cursor = ParticleSerialization<dim>::unpack(
+                cursor,
+                end,
+                std::numeric_limits<unsigned int>::max(),
+                p,
+                records,
+                nullptr);
           }
         lost = Utilities::MPI::sum(lost, domain.communicator());
       }

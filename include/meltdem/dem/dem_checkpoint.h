@@ -1,70 +1,57 @@
 #ifndef meltdem_dem_dem_checkpoint_h
 #define meltdem_dem_dem_checkpoint_h
 
+#include <meltdem/core/checkpoint.h>
 #include <meltdem/dem/dem_solver.h>
 
-#include <deal.II/base/parameter_handler.h>
-
-#include <array>
 #include <string>
-#include <vector>
 
 namespace MeltDEM::DEM
 {
-  /// Parameters of subsection "Checkpoint".
-  struct CheckpointData
-  {
-    double interval = 0; ///< simulated time between checkpoints [s]; 0: none
-    std::string  directory = ""; ///< "": <Output/directory>/checkpoints
-    bool         restart   = false;
-    unsigned int keep      = 2;
-
-    void
-    add_parameters(ParameterHandler &prm);
-  };
-
-  /// What a checkpoint holds beside the particles.
+  /// What a DEM checkpoint holds beside the solver's state: the scene's.
   struct CheckpointHeader
   {
-    double        time    = 0;
-    unsigned long step    = 0;
-    unsigned long builds  = 0; ///< list builds before the checkpoint's own
-    unsigned long lost    = 0;
-    unsigned int  n_ranks = 1;
-    unsigned int  dim     = 3;
-    std::array<std::vector<double>, 3> cuts;
+    double        time = 0; ///< set when read
+    unsigned long step = 0; ///< set when read
     // scene state
     unsigned long long next_id    = 0;
     unsigned int       waves_done = 0;
     std::string        random_state; ///< the insertion generator, as text
-    /// the time step of the run that wrote it [s]; 0: not stored (written
-    /// before MeltDEM stored it, or outside a scene)
+    /// the time step of the run that wrote it [s]; 0: not stored
     double time_step = 0;
   };
 
-  /**
-   * Write a checkpoint of @p solver into @p directory (collective): the
-   * lists are rebuilt first, then every rank writes its particles with
-   * their contact records into checkpoint_<step>.tmp/, rank 0 adds the
-   * header, renames the directory to checkpoint_<step> and only then points
-   * the file 'latest' at it (atomically), so that a crash at any moment
-   * leaves the previous checkpoint intact. Older checkpoints beyond @p keep
-   * are removed.
-   */
+  /// Put the state of @p solver and the scene state @p header into
+  /// @p writer (collective): particles (one part per rank), time, step,
+  /// list builds, the last build's time, the ranks' boxes.
   template <int dim>
   void
-  write_checkpoint(const std::string &directory,
-                   DEMSolver<dim>    &solver,
-                   CheckpointHeader   header,
-                   const unsigned int keep);
+  save_dem_state(CheckpointWriter       &writer,
+                 const DEMSolver<dim>   &solver,
+                 const CheckpointHeader &header);
 
   /**
-   * Load the checkpoint 'latest' of @p directory into @p solver (which holds
-   * no particles yet) and resume it (collective). With the checkpoint's
-   * number of ranks each rank reads its own part and the run continues bit
-   * for bit; with another number the particles are redistributed. Throws
-   * InputError if there is no checkpoint.
+   * Load a DEM state of @p reader into @p solver (which holds no particles
+   * yet) and resume it (collective). With the checkpoint's number of ranks
+   * each rank reads its own part and the run continues bit for bit; with
+   * another number rank 0 reads all parts and the particles are
+   * redistributed. A damaged part is an InputError on every rank.
    */
+  template <int dim>
+  CheckpointHeader
+  load_dem_state(CheckpointReader &reader, DEMSolver<dim> &solver);
+
+  /// A checkpoint of @p solver alone in @p directory (collective; scene
+  /// kind "dem"), keeping @p keep of them.
+  template <int dim>
+  void
+  write_checkpoint(const std::string      &directory,
+                   const DEMSolver<dim>   &solver,
+                   const CheckpointHeader &header,
+                   const unsigned int      keep);
+
+  /// Load the latest checkpoint of @p directory into @p solver (see
+  /// load_dem_state()); InputError if there is none or it is damaged.
   template <int dim>
   CheckpointHeader
   read_checkpoint(const std::string &directory, DEMSolver<dim> &solver);

@@ -2,6 +2,7 @@
 #define meltdem_dem_dem_output_h
 
 #include <meltdem/core/section_timer.h>
+#include <meltdem/core/time_control.h>
 #include <meltdem/dem/dem_solver.h>
 #include <meltdem/io/csv.h>
 #include <meltdem/io/particle_vtu_writer.h>
@@ -12,18 +13,6 @@
 namespace MeltDEM::DEM
 {
   struct DEMOutputData;
-
-  /// Output times on the grid start + k interval.
-  struct OutputClock
-  {
-    double interval = 0, next = 0;
-
-    OutputClock(const double start = 0, const double interval = 0);
-
-    /// Whether an output is due at @p time (then the next one is scheduled).
-    bool
-    due(const double time, const double dt);
-  };
 
   /**
    * The outputs of a DEM run, each written by rank 0 from collective
@@ -42,12 +31,15 @@ namespace MeltDEM::DEM
     /**
      * Create the directory and open the files (rank 0) for a run from
      * @p start_time; for a run restarted at @p restart_time (> start) the
-     * files are continued, and what was written after that time is dropped.
+     * files are continued, and what was written after that time is dropped;
+     * the clocks skip what was due at it, compared with the tolerance of
+     * the run's step @p dt as in the run that wrote the checkpoint.
      */
     void
     open(const DEMSolver<dim> &solver,
          const double          start_time,
-         const double          restart_time);
+         const double          restart_time,
+         const double          dt);
 
 
     /// Write whatever is due at the solver's time; everything if @p final.

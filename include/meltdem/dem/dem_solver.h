@@ -205,30 +205,43 @@ namespace MeltDEM::DEM
     set_records(const ContactRecords<dim> &records);
 
     /**
-     * Write the owned particles (complete state, forces included) and their
-     * contact records, binary. Call right after rebuild(), so that a run
-     * resumed from this state continues bit for bit (see resume()).
+     * Write the owned particles (complete state, forces included, the
+     * positions of the last neighbour-list build) with the springs of the
+     * current lists, binary (ParticleSerialization). Nothing is rebuilt: a
+     * run that writes checkpoints takes the same steps as one that does not.
      */
     void
     write_particles(std::ostream &out) const;
 
-    /// Append particles and records written by write_particles().
+    /// Append particles written by write_particles() from @p bytes; throws
+    /// std::runtime_error for data that is cut short or damaged (a material
+    /// index the scene does not have, a non-finite state).
     void
-    read_particles(std::istream &in);
+    read_particles(const std::string &bytes);
 
     /**
      * Continue from read particles at @p time after @p step steps and
-     * @p builds list builds, with the ranks' boxes @p cuts (if the number
-     * of ranks is the one of the checkpoint; else the particles are
-     * redistributed): the lists are built as the checkpointed run built
-     * them, the forces are the stored ones (collective).
+     * @p builds list builds, the last at @p build_time. With the ranks'
+     * boxes @p cuts of a checkpoint written on the same number of ranks, the
+     * lists are built again from the particles' positions at the last build
+     * and the walls there, as the interrupted run built them, and the run
+     * continues bit for bit; without (another number of ranks) the
+     * particles are redistributed and the lists built from the present
+     * positions (collective).
      */
     void
     resume(const double                                time,
            const unsigned long                         step,
            const unsigned long                         builds,
+           const double                                build_time,
            const std::array<std::vector<double>, dim> *cuts);
 
+    /// Time of the last neighbour-list build [s].
+    double
+    last_build_time() const
+    {
+      return build_time;
+    }
 
     /// Set the time (restart) and move the walls there.
     void
@@ -281,17 +294,21 @@ namespace MeltDEM::DEM
     std::unique_ptr<DomainDecomposition<dim>> domain;
     ParticleExchange<dim>                     exchange;
     ContactRecords<dim>                       records;
-    bool                                      keep_records = false;
-    std::unique_ptr<ContactDetection<dim>>    detection;
+    /// Positions at the last build of particles read from a checkpoint
+    /// (indexed like the owned particles), until resume().
+    std::vector<Point<dim>>                restored_references;
+    bool                                   keep_records = false;
+    std::unique_ptr<ContactDetection<dim>> detection;
     /// scratch space of the batched contact kernel
     std::unique_ptr<PairBatchLoads<dim>> batch_loads =
       std::make_unique<PairBatchLoads<dim>>();
     std::vector<ParticleLoadSource<dim> *> load_sources;
-    std::vector<RigidBodyLoad<dim>>         external_loads;
+    std::vector<RigidBodyLoad<dim>>        external_loads;
     std::vector<Tensor<1, dim>>            wall_force;
     SectionTimer                          *timer = nullptr;
 
     double        current_time   = 0;
+    double        build_time     = 0;
     unsigned long steps          = 0;
     unsigned long lost_particles = 0;
     bool          initialized    = false;

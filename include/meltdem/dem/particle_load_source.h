@@ -26,8 +26,8 @@ namespace MeltDEM::DEM
      * change when the store is sorted).
      */
     virtual void
-    add_loads(const ParticleStore<dim>       &particles,
-              const double                    time,
+    add_loads(const ParticleStore<dim>        &particles,
+              const double                     time,
               std::vector<RigidBodyLoad<dim>> &loads) = 0;
   };
 } // namespace MeltDEM::DEM

@@ -38,7 +38,7 @@ namespace MeltDEM::DEM
                      const ContactProperties                       &properties,
                      const std::vector<std::unique_ptr<Wall<dim>>> &walls,
                      const double                                   speed,
-                     const MPI_Comm comm);
+                     const MPI_Comm                                 comm);
 
   /// Analytic elastic Hertz impact (contact_model.md).
   struct HertzImpact

@@ -4,7 +4,7 @@
 #include <meltdem/core/progress_reporter.h>
 #include <meltdem/core/section_timer.h>
 #include <meltdem/dem/dem_output.h>
-#include <meltdem/dem/dem_scene.h>
+#include <meltdem/dem/dem_problem.h>
 #include <meltdem/io/csv.h>
 #include <meltdem/io/particle_vtu_writer.h>
 
@@ -15,171 +15,16 @@
 
 namespace MeltDEM::DEM
 {
-  void
-  DEMOutputData::add_parameters(ParameterHandler &prm)
-  {
-    prm.add_parameter("directory", directory, "Directory of all output files.");
-    prm.add_parameter("base name",
-                      base_name,
-                      "Base name of the particle VTU/PVD files.");
-    prm.add_parameter(
-      "particle output interval",
-      particle_interval,
-      "Simulated time [s] between particle VTU frames; 0: none.");
-    prm.add_parameter("statistics interval",
-                      statistics_interval,
-                      "Simulated time [s] between rows of statistics.csv "
-                      "(energies, contacts, largest overlap, dt); 0: none.");
-    prm.add_parameter("history particle ids",
-                      history_ids,
-                      "Comma separated ids of the particles whose state goes "
-                      "to history.csv.",
-                      Patterns::List(Patterns::Integer(0),
-                                     0,
-                                     Patterns::List::max_int_value,
-                                     ","));
-    prm.add_parameter(
-      "history interval",
-      history_interval,
-      "Simulated time [s] between rows of history.csv; 0: none.");
-    prm.add_parameter("progress interval",
-                      progress_interval,
-                      "Wall time [s] between progress lines; 0: none.");
-    prm.add_parameter("timer summary",
-                      timer_summary,
-                      "Print a timer summary at the end.");
-  }
-
-
-
-  void
-  DEMSceneData::add_parameters(ParameterHandler  &prm,
-                               const unsigned int n_materials,
-                               const unsigned int n_walls)
-  {
-    prm.enter_subsection("Time");
-    time.add_parameters(prm);
-    prm.leave_subsection();
-
-    prm.enter_subsection("Domain");
-    prm.add_parameter(
-      "lower corner",
-      domain_lower,
-      "Lower corner of the domain [m]; particles leaving it are removed.",
-      vector_pattern());
-    prm.add_parameter("upper corner",
-                      domain_upper,
-                      "Upper corner of the domain [m].",
-                      vector_pattern());
-    prm.add_parameter(
-      "disk thickness",
-      disk_thickness,
-      "2D only: thickness h [m] of the disks (mass pi R^2 h rho); "
-      "0: each disk as thick as its diameter.");
-    prm.add_parameter("periodic directions",
-                      periodic_directions,
-                      "Directions in which the domain is periodic: contacts "
-                      "and their histories act across the opposite faces.",
-                      Patterns::MultipleSelection("x|y|z"));
-    prm.add_parameter("rebalance interval",
-                      rebalance_interval,
-                      "With several MPI ranks: move the boundaries between "
-                      "the ranks' boxes to balance the particles at every "
-                      "k-th rebuild of the neighbour lists; 0: only at the "
-                      "start.");
-    prm.leave_subsection();
-
-    prm.enter_subsection("Body force");
-    prm.add_parameter("gravity",
-                      gravity,
-                      "Gravitational acceleration [m/s^2].",
-                      vector_pattern());
-    prm.leave_subsection();
-
-    materials.resize(n_materials);
-    pairs.assign(n_materials, std::vector<MaterialPairData>(n_materials));
-    prm.enter_subsection("Materials");
-    prm.declare_entry("number of materials",
-                      std::to_string(n_materials),
-                      Patterns::Integer(1, 255),
-                      "Number of subsections 'material 0', 'material 1', ... "
-                      "(particles and walls refer to them by index).");
-    for (unsigned int m = 0; m < n_materials; ++m)
-      {
-        prm.enter_subsection("material " + std::to_string(m));
-        materials[m].add_parameters(prm);
-        prm.leave_subsection();
-      }
-    prm.leave_subsection();
-
-    prm.enter_subsection("Contact");
-    contact.add_parameters(prm);
-    for (unsigned int a = 0; a < n_materials; ++a)
-      for (unsigned int b = a; b < n_materials; ++b)
-        {
-          prm.enter_subsection("pair " + std::to_string(a) + " " +
-                               std::to_string(b));
-          pairs[a][b].add_parameters(prm);
-          prm.leave_subsection();
-        }
-    prm.leave_subsection();
-
-    prm.enter_subsection("Contact detection");
-    prm.add_parameter("skin",
-                      skin,
-                      "Verlet skin [m]; 0: a tenth of the largest diameter.");
-    prm.add_parameter("overlap limit",
-                      overlap_limit,
-                      "Stop with an error if an overlap exceeds this fraction "
-                      "of the smaller radius.");
-    prm.add_parameter("sort interval",
-                      sort_interval,
-                      "Sort the particles in memory at every k-th rebuild of "
-                      "the neighbour lists; 0: never.");
-    prm.leave_subsection();
-
-    walls.resize(n_walls);
-    prm.enter_subsection("Walls");
-    prm.declare_entry("number of walls",
-                      std::to_string(n_walls),
-                      Patterns::Integer(0, 1000),
-                      "Number of subsections 'wall 0', 'wall 1', ...");
-    for (unsigned int w = 0; w < n_walls; ++w)
-      {
-        prm.enter_subsection("wall " + std::to_string(w));
-        walls[w].add_parameters(prm);
-        prm.leave_subsection();
-      }
-    prm.leave_subsection();
-
-    prm.enter_subsection("Insertion");
-    insertion.add_parameters(prm);
-    prm.leave_subsection();
-
-    prm.enter_subsection("Output");
-    output.add_parameters(prm);
-    prm.leave_subsection();
-
-    prm.enter_subsection("Checkpoint");
-    checkpoint.add_parameters(prm);
-    prm.leave_subsection();
-
-    prm.enter_subsection("Layer analysis");
-    layer.add_parameters(prm);
-    prm.leave_subsection();
-  }
-
-
-
   template <int dim>
-  DEMScene<dim>::DEMScene(const DEMSceneData &scene_data,
-                          std::ostream       &log,
-                          const MPI_Comm      comm)
+  DEMProblem<dim>::DEMProblem(const DEMSceneData &scene_data,
+                              std::ostream       &log,
+                              const MPI_Comm      comm)
     : data(scene_data)
     , log(log)
     , comm(comm)
   {
     data.time.check("Time");
+    data.checkpoint.check("Checkpoint");
     for (unsigned int m = 0; m < data.materials.size(); ++m)
       data.materials[m].check("Materials/material " + std::to_string(m));
     for (unsigned int a = 0; a < data.materials.size(); ++a)
@@ -352,7 +197,7 @@ namespace MeltDEM::DEM
 
   template <int dim>
   void
-  DEMScene<dim>::run()
+  DEMProblem<dim>::print_header() const
   {
     const ContactProperties &properties = dem->contact_properties();
     log << "MeltDEM DEM scene, " << dim << "D, "
@@ -399,16 +244,32 @@ namespace MeltDEM::DEM
              dt_choice.contact_time / dt_choice.time_step < 10)
       log
         << "  note: fewer than 10 steps per contact or dt > dt_R/2: impacts are resolved coarsely\n";
+  }
 
-    const double start = data.time.start_time, end = data.time.end_time;
-    const double dt = dt_choice.time_step;
+
+
+  template <int dim>
+  TimeControl
+  DEMProblem<dim>::time_control() const
+  {
+    return TimeControl(data.time.start_time,
+                       data.time.end_time,
+                       EndTimeRule::whole_steps);
+  }
+
+
+
+  template <int dim>
+  void
+  DEMProblem<dim>::start(const bool restart)
+  {
+    print_header();
+    const double start = data.time.start_time;
+    const double dt    = dt_choice.time_step;
 
     // Outputs are opened only now: bad input has been refused before.
-    SectionTimer timer;
-    dem->set_timer(timer);
-    const std::string checkpoints = data.checkpoint.directory.empty() ?
-                                      data.output.directory + "/checkpoints" :
-                                      data.checkpoint.directory;
+    dem->set_timer(timers);
+    checkpoints = data.checkpoint.location(data.output.directory);
     // a checkpoint directory that cannot be written would otherwise stop
     // rank 0 alone at the first checkpoint, long after the start
     if (data.checkpoint.interval > 0)
@@ -417,10 +278,10 @@ namespace MeltDEM::DEM
                                  "Output/directory" :
                                  "Checkpoint/directory",
                                comm);
-    unsigned int waves_done   = 1;
-    double       restart_time = start;
-    double       previous_dt  = 0; // the interrupted run's, if stored
-    if (data.checkpoint.restart)
+    waves_done          = 1;
+    double restart_time = start;
+    double previous_dt  = 0; // the interrupted run's, if stored
+    if (restart)
       {
         // the scene's own particles only fixed the time step; the
         // checkpoint brings the particles of the interrupted run
@@ -442,27 +303,18 @@ namespace MeltDEM::DEM
       }
     else
       dem->initialize(start);
-    DEMOutput<dim> output(data.output, history_ids, comm);
-    output.open(*dem, start, restart_time);
-    if (!data.checkpoint.restart)
-      output.write(*dem, dt, false, &timer);
+    output = std::make_unique<DEMOutput<dim>>(data.output, history_ids, comm);
+    output->open(*dem, start, restart_time, dt);
+    if (!restart)
+      output->write(*dem, dt, false, &timers);
 
-    // The run ends after step n_steps. A restart with the time step of the
-    // interrupted run keeps its count (exact continuation); one with another
-    // time step (its checkpoint's time is not start + steps dt) counts the
-    // steps left from the checkpoint's time.
-    const unsigned long first_step = dem->n_steps();
-    const bool          same_time_step =
-      std::abs(restart_time - (start + first_step * dt)) < 0.01 * dt;
-    const unsigned long n_steps =
-      same_time_step ?
-        static_cast<unsigned long>(std::ceil((end - start) / dt - 1e-9)) :
-        first_step + static_cast<unsigned long>(
-                       std::ceil((end - restart_time) / dt - 1e-9));
-    if (!same_time_step)
+    TimeControl control = time_control();
+    control.fix_step_count(dem->time(), dem->n_steps(), dt);
+    if (control.restarted_off_grid())
       {
         log << "  the steps left are counted from t = " << restart_time
             << " s: ";
+        const unsigned long first_step = dem->n_steps();
         if (previous_dt == 0)
           log << "the time step differs from the interrupted run's (its "
                  "mean: "
@@ -473,70 +325,119 @@ namespace MeltDEM::DEM
         else
           log << "an earlier part of the run had another time step\n";
       }
-    const unsigned long steps_left = n_steps - std::min(first_step, n_steps);
-    log << "  " << steps_left << " steps to t = " << end << " s on "
-        << dem->decomposition().n_ranks() << " rank(s)\n";
-    // percent of the whole simulation, also after a restart
-    ProgressReporter progress(log,
-                              restart_time,
-                              restart_time + steps_left * dt,
-                              data.output.progress_interval,
-                              start);
-    OutputClock      waves(start + data.insertion.wave_interval,
-                      data.insertion.wave_interval);
-    OutputClock      checkpoint_clock(start + data.checkpoint.interval,
-                                 data.checkpoint.interval);
-    if (data.checkpoint.restart)
+    const unsigned long steps_left =
+      control.last_step() - std::min(dem->n_steps(), control.last_step());
+    log << "  " << steps_left << " steps to t = " << data.time.end_time
+        << " s on " << dem->decomposition().n_ranks() << " rank(s)\n";
+    waves = OutputClock(start + data.insertion.wave_interval,
+                        data.insertion.wave_interval);
+    checkpoint_clock =
+      OutputClock(start + data.checkpoint.interval, data.checkpoint.interval);
+    if (restart)
       {
-        waves.due(restart_time, 0);
-        checkpoint_clock.due(restart_time, 0);
+        waves.due(restart_time, dt);
+        checkpoint_clock.due(restart_time, dt);
       }
-    const auto save = [&]() {
-      SectionTimer::Scope scope(&timer, "checkpoint");
-      CheckpointHeader    header;
-      header.next_id    = next_id;
-      header.waves_done = waves_done;
-      header.time_step  = dt;
-      if (inserter)
-        {
-          std::ostringstream state;
-          state << inserter->random_engine();
-          header.random_state = state.str();
-        }
-      write_checkpoint<dim>(checkpoints, *dem, header, data.checkpoint.keep);
-    };
-    while (dem->n_steps() < n_steps)
-      {
-        dem->step(dt);
-        if (inserter && waves_done < data.insertion.waves &&
-            waves.due(dem->time(), dt))
-          {
-            insert_wave();
-            ++waves_done;
-          }
-        const bool final = dem->n_steps() == n_steps;
-        output.write(*dem, dt, final, &timer);
-        if (data.checkpoint.interval > 0 &&
-            (checkpoint_clock.due(dem->time(), dt) || final))
-          save();
-        progress.update(dem->n_steps(), dem->time());
-      }
-    if (data.output.progress_interval > 0)
-      progress.finish(dem->n_steps(), dem->time());
-    if (data.layer.enabled)
-      analyze_spread_layer();
-
-    log << "  neighbour list builds: " << dem->contact_detection().n_builds()
-        << ", particles lost: " << dem->n_lost() << "\n";
-    if (data.output.timer_summary)
-      timer.print_summary(log, comm);
   }
 
 
 
   template <int dim>
   void
-  DEMScene<dim>::insert_wave()
+  DEMProblem<dim>::advance(const double dt)
+  {
+    dem->step(dt);
+    last_dt = dt;
+    if (inserter && waves_done < data.insertion.waves &&
+        waves.due(dem->time(), dt))
+      {
+        insert_wave();
+        ++waves_done;
+      }
+  }
+
+
+
+  template <int dim>
+  unsigned int
+  DEMProblem<dim>::advance_to(const double t)
+  {
+    const double span = t - dem->time();
+    if (!(span > 0))
+      return 0;
+    const unsigned int n = static_cast<unsigned int>(
+      std::ceil(span / dt_choice.time_step * (1 - 1e-12)));
+    const double dt = span / n;
+    for (unsigned int k = 0; k < n; ++k)
+      {
+        advance(dt);
+        postprocess(false);
+      }
+    return n;
+  }
+
+
+
+  template <int dim>
+  void
+  DEMProblem<dim>::postprocess(const bool final)
+  {
+    output->write(*dem,
+                  last_dt > 0 ? last_dt : dt_choice.time_step,
+                  final,
+                  &timers);
+  }
+
+
+
+  template <int dim>
+  bool
+  DEMProblem<dim>::checkpoint_due(const bool final)
+  {
+    const double dt = last_dt > 0 ? last_dt : dt_choice.time_step;
+    return data.checkpoint.interval > 0 &&
+           (checkpoint_clock.due(dem->time(), dt) || final);
+  }
+
+
+
+  template <int dim>
+  void
+  DEMProblem<dim>::save()
+  {
+    SectionTimer::Scope scope(&timers, "checkpoint");
+    CheckpointHeader    header;
+    header.next_id    = next_id;
+    header.waves_done = waves_done;
+    header.time_step  = dt_choice.time_step;
+    if (inserter)
+      {
+        std::ostringstream state;
+        state << inserter->random_engine();
+        header.random_state = state.str();
+      }
+    write_checkpoint<dim>(checkpoints, *dem, header, data.checkpoint.keep);
+  }
+
+
+
+  template <int dim>
+  void
+  DEMProblem<dim>::finish()
+  {
+    if (data.layer.enabled)
+      analyze_spread_layer();
+    log << "  neighbour list builds: " << dem->contact_detection().n_builds()
+        << ", particles lost: " << dem->n_lost() << "\n";
+    if (data.output.timer_summary)
+      timers.print_summary(log, comm);
+  }
+
+
+
+  template <int dim>
+  void
+  DEMProblem<dim>::insert_wave()
   {
     // the particles near the region, from all ranks, so that every rank
     // draws the same wave
@@ -584,7 +485,7 @@ namespace MeltDEM::DEM
 
   template <int dim>
   void
-  DEMScene<dim>::analyze_spread_layer()
+  DEMProblem<dim>::analyze_spread_layer()
   {
     const auto  &domain        = dem->decomposition().geometry();
     const double lower         = dim == 3 ? domain.lower[1] : 0,
@@ -639,8 +540,34 @@ namespace MeltDEM::DEM
 
 
 
-  template class DEMScene<2>;
+  template <int dim>
+  void
+  run_dem_scene(const DEMSceneData          &data,
+                std::ostream                &log,
+                const MPI_Comm               comm,
+                const std::function<void()> &before_output)
+  {
+    DEMProblem<dim> problem(data, log, comm);
+    if (before_output)
+      before_output();
+    run_time_loop(problem,
+                  data.checkpoint.restart,
+                  log,
+                  data.output.progress_interval);
+  }
 
 
-  template class DEMScene<3>;
+
+  template class DEMProblem<2>;
+  template class DEMProblem<3>;
+  template void
+  run_dem_scene<2>(const DEMSceneData &,
+                   std::ostream &,
+                   const MPI_Comm,
+                   const std::function<void()> &);
+  template void
+  run_dem_scene<3>(const DEMSceneData &,
+                   std::ostream &,
+                   const MPI_Comm,
+                   const std::function<void()> &);
 } // namespace MeltDEM::DEM

@@ -1,18 +1,15 @@
-#ifndef meltdem_dem_dem_scene_h
-#define meltdem_dem_dem_scene_h
+#ifndef meltdem_dem_dem_scene_data_h
+#define meltdem_dem_dem_scene_data_h
 
-#include <meltdem/dem/dem_checkpoint.h>
-#include <meltdem/dem/dem_solver.h>
+#include <meltdem/core/checkpoint.h>
 #include <meltdem/dem/layer_analysis.h>
 #include <meltdem/dem/material.h>
 #include <meltdem/dem/particle_insertion.h>
-#include <meltdem/dem/random_insertion.h>
 #include <meltdem/dem/time_step.h>
 #include <meltdem/dem/wall.h>
 
 #include <deal.II/base/parameter_handler.h>
 
-#include <ostream>
 #include <string>
 #include <vector>
 
@@ -60,62 +57,13 @@ namespace MeltDEM::DEM
 
     /// Declare all parameters for @p n_materials materials and @p n_walls
     /// walls (the counts are read in a first pass, see
-    /// Core::read_scene_parameters()).
+    /// Application::read_list_sizes()).
     void
     add_parameters(ParameterHandler  &prm,
                    const unsigned int n_materials,
                    const unsigned int n_walls);
   };
 
-  /**
-   * A DEM-only scene: builds the solver, walls and particles from
-   * DEMSceneData (every input check happens in the constructor, before any
-   * output is written) and runs it to the end time with outputs, progress
-   * and a timer summary.
-   */
-  template <int dim>
-  class DEMScene
-  {
-  public:
-    /// @p log receives the log on rank 0 (pass a discarding stream elsewhere).
-    DEMScene(const DEMSceneData &data,
-             std::ostream       &log,
-             const MPI_Comm      comm = MPI_COMM_WORLD);
-
-    void
-    run();
-
-    DEMSolver<dim> &
-    solver()
-    {
-      return *dem;
-    }
-
-    const TimeStepChoice &
-    time_step() const
-    {
-      return dt_choice;
-    }
-
-  private:
-    const DEMSceneData                   data;
-    std::ostream                        &log;
-    MPI_Comm                             comm;
-    std::unique_ptr<DEMSolver<dim>>      dem;
-    TimeStepChoice                       dt_choice;
-    std::vector<ParticleId>              history_ids;
-    std::unique_ptr<RandomInserter<dim>> inserter;
-    ParticleId                           next_id = 0;
-
-    /// The next wave of the random insertion (collective).
-    void
-    insert_wave();
-
-    /// Measure the spread layer: layer_metrics.csv, layer_profile.csv and
-    /// .png (collective).
-    void
-    analyze_spread_layer();
-  };
 } // namespace MeltDEM::DEM
 
 #endif

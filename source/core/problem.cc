@@ -1,0 +1,46 @@
+#include <meltdem/core/problem.h>
+#include <meltdem/core/progress_reporter.h>
+
+namespace MeltDEM
+{
+  void
+  run_time_loop(Problem      &problem,
+                const bool    restart,
+                std::ostream &log,
+                const double  progress_interval)
+  {
+    problem.start(restart);
+    TimeControl time_control = problem.time_control();
+    // constant steps: their number is fixed now (also after a restart)
+    if (time_control.rule() == EndTimeRule::whole_steps)
+      time_control.fix_step_count(problem.time(),
+                                  problem.step_number(),
+                                  problem.proposed_time_step());
+    // percent of the whole simulation, also after a restart; the time left
+    // from the rate since this start
+    const double end =
+      time_control.rule() == EndTimeRule::whole_steps ?
+        problem.time() + (time_control.last_step() - problem.step_number()) *
+                           problem.proposed_time_step() :
+        time_control.end_time();
+    ProgressReporter progress(log,
+                              problem.time(),
+                              end,
+                              progress_interval,
+                              time_control.start_time());
+    while (!time_control.finished(problem.time(), problem.step_number()))
+      {
+        problem.advance(
+          time_control.step_size(problem.time(), problem.proposed_time_step()));
+        const bool final =
+          time_control.finished(problem.time(), problem.step_number());
+        problem.postprocess(final);
+        if (problem.checkpoint_due(final))
+          problem.save();
+        progress.update(problem.step_number(), problem.time());
+      }
+    if (progress_interval > 0)
+      progress.finish(problem.step_number(), problem.time());
+    problem.finish();
+  }
+} // namespace MeltDEM
