@@ -47,6 +47,7 @@ namespace MeltDEM::Application
        "Flow scene/Output/directory",
        [](const SceneParameters &p) { return p.flow.directory; },
        [](SceneParameters &p, const SceneContext &c) {
+         p.flow.checkpoint = p.dem.checkpoint; // the top-level "Checkpoint"
          in_dimension(p.problem.dimension, [&](auto d) {
            Flow::run_flow_scene<decltype(d)::value>(p.flow,
                                                     c.log,
@@ -60,6 +61,7 @@ namespace MeltDEM::Application
        "Level set scene/Output/directory",
        [](const SceneParameters &p) { return p.level_set.directory; },
        [](SceneParameters &p, const SceneContext &c) {
+         p.level_set.checkpoint = p.dem.checkpoint;
          in_dimension(p.problem.dimension, [&](auto d) {
            LevelSet::run_level_set_scene<decltype(d)::value>(p.level_set,
                                                              c.log,
@@ -74,8 +76,9 @@ namespace MeltDEM::Application
        [](const SceneParameters &p) { return p.two_phase.directory; },
        [](SceneParameters &p, const SceneContext &c) {
          // the solvers' subsections are shared with the other scenes
-         p.two_phase.flow      = p.flow.flow;
-         p.two_phase.level_set = p.level_set.level_set;
+         p.two_phase.flow       = p.flow.flow;
+         p.two_phase.level_set  = p.level_set.level_set;
+         p.two_phase.checkpoint = p.dem.checkpoint;
          in_dimension(p.problem.dimension, [&](auto d) {
            TwoPhase::run_two_phase_scene<decltype(d)::value>(p.two_phase,
                                                              c.log,

@@ -2,9 +2,9 @@
 #define meltdem_applications_scene_registry_h
 
 #include <meltdem/dem/dem_problem.h>
-#include <meltdem/flow/flow_scene.h>
-#include <meltdem/level_set/level_set_scene.h>
-#include <meltdem/two_phase/two_phase_scene.h>
+#include <meltdem/flow/flow_problem.h>
+#include <meltdem/level_set/level_set_problem.h>
+#include <meltdem/two_phase/two_phase_problem.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>

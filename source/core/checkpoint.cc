@@ -394,7 +394,11 @@ namespace MeltDEM
         std::string        key;
         words >> key;
         if (key == "kind" || key == "dim" || key == "ranks")
-          words >> values[key];
+          {
+            std::string v;
+            std::getline(words, v);
+            values[key] = v.empty() ? v : v.substr(1);
+          }
         else if (key == "set")
           {
             std::string k;
@@ -596,4 +600,110 @@ namespace MeltDEM
                   "overwritten: restore a copy or restart from an earlier "
                   "one by editing 'latest')");
   }
+
+
+
+  namespace
+  {
+    /// The files of @p directory whose names start with @p prefix (rank 0
+    /// lists them, every rank gets the list).
+    std::vector<std::string>
+    files_with_prefix(const std::string &directory,
+                      const std::string &prefix,
+                      const MPI_Comm     comm)
+    {
+      std::vector<std::string> names;
+      if (Utilities::MPI::this_mpi_process(comm) == 0)
+        {
+          for (const auto &entry :
+               std::filesystem::directory_iterator(directory))
+            {
+              const std::string n = entry.path().filename().string();
+              if (n.rfind(prefix, 0) == 0)
+                names.push_back(n);
+            }
+          std::sort(names.begin(), names.end());
+        }
+      return Utilities::MPI::broadcast(comm, names, 0);
+    }
+  } // namespace
+
+
+
+  template <int dim>
+  void
+  save_mesh(CheckpointWriter                                &writer,
+            const parallel::distributed::Triangulation<dim> &mesh)
+  {
+    mesh.save(writer.path() + "/mesh");
+    const MPI_Comm comm = mesh.get_communicator();
+    MPI_Barrier(comm);
+    writer.add_written_files(files_with_prefix(writer.path(), "mesh", comm));
+  }
+
+
+
+  template <int dim>
+  void
+  load_mesh(CheckpointReader                          &reader,
+            parallel::distributed::Triangulation<dim> &mesh)
+  {
+    const auto names =
+      files_with_prefix(reader.path(), "mesh", mesh.get_communicator());
+    check_input(!names.empty(),
+                "checkpoint '" + reader.path() + "'",
+                "it holds no mesh",
+                "a complete checkpoint written by MeltDEM");
+    reader.verify_files(names);
+    mesh.load(reader.path() + "/mesh");
+  }
+
+
+
+  template <int dim>
+  void
+  rebuild_mesh_storage(
+    parallel::distributed::Triangulation<dim> &mesh,
+    const std::function<void(parallel::distributed::Triangulation<dim> &)>
+                      &create_coarse,
+    const std::string &scratch_directory)
+  {
+    const MPI_Comm    comm = mesh.get_communicator();
+    const std::string base = scratch_directory + "/.mesh_rebuild";
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+      create_directories(scratch_directory);
+    MPI_Barrier(comm);
+    mesh.save(base);
+    mesh.clear();
+    create_coarse(mesh);
+    mesh.load(base);
+    MPI_Barrier(comm);
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+      for (const auto &name :
+           files_with_prefix(scratch_directory, ".mesh_rebuild", MPI_COMM_SELF))
+        std::filesystem::remove(scratch_directory + "/" + name);
+  }
+
+
+
+  template void
+  rebuild_mesh_storage<2>(
+    parallel::distributed::Triangulation<2> &,
+    const std::function<void(parallel::distributed::Triangulation<2> &)> &,
+    const std::string &);
+  template void
+  rebuild_mesh_storage<3>(
+    parallel::distributed::Triangulation<3> &,
+    const std::function<void(parallel::distributed::Triangulation<3> &)> &,
+    const std::string &);
+  template void
+  save_mesh<2>(CheckpointWriter &,
+               const parallel::distributed::Triangulation<2> &);
+  template void
+  save_mesh<3>(CheckpointWriter &,
+               const parallel::distributed::Triangulation<3> &);
+  template void
+  load_mesh<2>(CheckpointReader &, parallel::distributed::Triangulation<2> &);
+  template void
+  load_mesh<3>(CheckpointReader &, parallel::distributed::Triangulation<3> &);
 } // namespace MeltDEM

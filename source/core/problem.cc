@@ -5,11 +5,10 @@ namespace MeltDEM
 {
   void
   run_time_loop(Problem      &problem,
-                const bool    restart,
                 std::ostream &log,
                 const double  progress_interval)
   {
-    problem.start(restart);
+    problem.start();
     TimeControl time_control = problem.time_control();
     // constant steps: their number is fixed now (also after a restart)
     if (time_control.rule() == EndTimeRule::whole_steps)

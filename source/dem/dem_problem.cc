@@ -191,6 +191,10 @@ namespace MeltDEM::DEM
                   "there is no particle with id " + std::to_string(id),
                   "ids 0 .. " + std::to_string(specs.size()) +
                     " - 1 (insertion order)");
+
+    checkpoints = data.checkpoint.location(data.output.directory);
+    if (data.checkpoint.restart)
+      load_checkpoint();
   }
 
 
@@ -261,7 +265,30 @@ namespace MeltDEM::DEM
 
   template <int dim>
   void
-  DEMProblem<dim>::start(const bool restart)
+  DEMProblem<dim>::load_checkpoint()
+  {
+    // the scene's own particles only fixed the time step; the checkpoint
+    // brings the particles of the interrupted run
+    dem->particles().remove(
+      std::vector<bool>(dem->particles().n_owned(), true));
+    const CheckpointHeader header = read_checkpoint<dim>(checkpoints, *dem);
+    next_id                       = header.next_id;
+    waves_done                    = std::max(header.waves_done, 1u);
+    if (inserter && !header.random_state.empty())
+      {
+        std::istringstream state(header.random_state);
+        state >> inserter->random_engine();
+      }
+    restart_time = header.time;
+    previous_dt  = header.time_step;
+    restarted    = true;
+  }
+
+
+
+  template <int dim>
+  void
+  DEMProblem<dim>::start()
   {
     print_header();
     const double start = data.time.start_time;
@@ -269,7 +296,6 @@ namespace MeltDEM::DEM
 
     // Outputs are opened only now: bad input has been refused before.
     dem->set_timer(timers);
-    checkpoints = data.checkpoint.location(data.output.directory);
     // a checkpoint directory that cannot be written would otherwise stop
     // rank 0 alone at the first checkpoint, long after the start
     if (data.checkpoint.interval > 0)
@@ -278,34 +304,15 @@ namespace MeltDEM::DEM
                                  "Output/directory" :
                                  "Checkpoint/directory",
                                comm);
-    waves_done          = 1;
-    double restart_time = start;
-    double previous_dt  = 0; // the interrupted run's, if stored
-    if (restart)
-      {
-        // the scene's own particles only fixed the time step; the
-        // checkpoint brings the particles of the interrupted run
-        dem->particles().remove(
-          std::vector<bool>(dem->particles().n_owned(), true));
-        const CheckpointHeader header = read_checkpoint<dim>(checkpoints, *dem);
-        next_id                       = header.next_id;
-        waves_done                    = std::max(header.waves_done, 1u);
-        if (inserter && !header.random_state.empty())
-          {
-            std::istringstream state(header.random_state);
-            state >> inserter->random_engine();
-          }
-        restart_time = header.time;
-        previous_dt  = header.time_step;
-        log << "  restarted from " << checkpoints << " at t = " << header.time
-            << " s, step " << header.step << ", "
-            << dem->statistics().n_particles << " particles\n";
-      }
+    if (restarted)
+      log << "  restarted from " << checkpoints << " at t = " << restart_time
+          << " s, step " << dem->n_steps() << ", "
+          << dem->statistics().n_particles << " particles\n";
     else
       dem->initialize(start);
     output = std::make_unique<DEMOutput<dim>>(data.output, history_ids, comm);
-    output->open(*dem, start, restart_time, dt);
-    if (!restart)
+    output->open(*dem, start, restarted ? restart_time : start, dt);
+    if (!restarted)
       output->write(*dem, dt, false, &timers);
 
     TimeControl control = time_control();
@@ -333,7 +340,7 @@ namespace MeltDEM::DEM
                         data.insertion.wave_interval);
     checkpoint_clock =
       OutputClock(start + data.checkpoint.interval, data.checkpoint.interval);
-    if (restart)
+    if (restarted)
       {
         waves.due(restart_time, dt);
         checkpoint_clock.due(restart_time, dt);
@@ -550,10 +557,7 @@ namespace MeltDEM::DEM
     DEMProblem<dim> problem(data, log, comm);
     if (before_output)
       before_output();
-    run_time_loop(problem,
-                  data.checkpoint.restart,
-                  log,
-                  data.output.progress_interval);
+    run_time_loop(problem, log, data.output.progress_interval);
   }
 
 

@@ -1,3 +1,4 @@
+#include <meltdem/core/dof_numbering.h>
 #include <meltdem/core/exceptions.h>
 
 #include "flow_discretization.h"
@@ -230,6 +231,10 @@ namespace MeltDEM::Flow
     dof_u.distribute_dofs(fe_u);
     dof_u.distribute_mg_dofs();
     dof_p.distribute_dofs(fe_p);
+    // the same numbering for the same mesh, however it was made (restarts
+    // continue bit for bit)
+    renumber_dofs_by_tree_order(dof_u);
+    renumber_dofs_by_tree_order(dof_p);
     h_min = GridTools::minimal_cell_diameter(mesh) / std::sqrt(double(dim));
 
     IndexSet relevant_u, relevant_p;

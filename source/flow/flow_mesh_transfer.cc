@@ -10,6 +10,19 @@ namespace MeltDEM::Flow
     const std::vector<const DoFHandler<dim> *>           &dofs,
     const std::vector<const DistributedVector<double> *> &vectors)
   {
+    keep(dofs, vectors);
+    for (auto &field : kept)
+      field.transfer->prepare_for_coarsening_and_refinement(field.values);
+  }
+
+
+
+  template <int dim>
+  void
+  FlowMeshTransfer<dim>::keep(
+    const std::vector<const DoFHandler<dim> *>           &dofs,
+    const std::vector<const DistributedVector<double> *> &vectors)
+  {
     AssertThrow(dofs.size() == vectors.size(), ExcInternalError());
     kept.clear();
     kept.resize(vectors.size());
@@ -24,7 +37,6 @@ namespace MeltDEM::Flow
         kept[k].values.copy_locally_owned_data_from(*vectors[k]);
         kept[k].values.update_ghost_values();
         kept[k].transfer = std::make_unique<Transfer>(*dofs[k]);
-        kept[k].transfer->prepare_for_coarsening_and_refinement(kept[k].values);
       }
   }
 
@@ -51,6 +63,46 @@ namespace MeltDEM::Flow
     kept[k].transfer->interpolate(out);
     dst.copy_locally_owned_data_from(out);
     c.distribute(dst);
+  }
+
+
+
+  template <int dim>
+  void
+  FlowMeshTransfer<dim>::prepare_serialization(
+    const std::vector<const DoFHandler<dim> *>           &dofs,
+    const std::vector<const DistributedVector<double> *> &vectors)
+  {
+    keep(dofs, vectors);
+    for (auto &field : kept)
+      field.transfer->prepare_for_serialization(field.values);
+  }
+
+
+
+  template <int dim>
+  void
+  FlowMeshTransfer<dim>::deserialize(
+    const std::vector<const DoFHandler<dim> *>     &dofs,
+    const std::vector<DistributedVector<double> *> &targets)
+  {
+    AssertThrow(dofs.size() == targets.size(), ExcInternalError());
+    for (unsigned int k = 0; k < targets.size(); ++k)
+      {
+        // the cells write the DoFs they touch, ghosts included: the target
+        // holds every locally relevant DoF
+        Transfer transfer(*dofs[k]);
+        IndexSet relevant;
+        DoFTools::extract_locally_relevant_dofs(*dofs[k], relevant);
+        DistributedVector<double> owned(
+          dofs[k]->locally_owned_dofs(),
+          relevant,
+          dofs[k]->get_triangulation().get_communicator());
+        transfer.deserialize(owned);
+        // the saved values of every DoF, constrained ones included: the
+        // state bit for bit
+        targets[k]->copy_locally_owned_data_from(owned);
+      }
   }
 
 

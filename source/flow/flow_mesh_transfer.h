@@ -48,6 +48,22 @@ namespace MeltDEM::Flow
                 const AffineConstraints<double> &c,
                 DistributedVector<double>       &dst);
 
+    /// Checkpoints: attach @p vectors (fields of @p dofs) to the mesh for
+    /// the next Triangulation::save().
+    void
+    prepare_serialization(
+      const std::vector<const DoFHandler<dim> *>           &dofs,
+      const std::vector<const DistributedVector<double> *> &vectors);
+
+    /**
+     * After Triangulation::load() and the DoFs distributed anew: read the
+     * fields of prepare_serialization(), in its order, into @p targets (any
+     * layout with the owned DoFs; ghosts not updated).
+     */
+    static void
+    deserialize(const std::vector<const DoFHandler<dim> *>     &dofs,
+                const std::vector<DistributedVector<double> *> &targets);
+
     /// Forget the fields (after the last interpolate()).
     void
     clear()
@@ -56,6 +72,11 @@ namespace MeltDEM::Flow
     }
 
   private:
+    /// The fields ghosted, with a transfer each (not yet registered).
+    void
+    keep(const std::vector<const DoFHandler<dim> *>           &dofs,
+         const std::vector<const DistributedVector<double> *> &vectors);
+
     using Transfer =
       parallel::distributed::SolutionTransfer<dim, DistributedVector<double>>;
     struct KeptField

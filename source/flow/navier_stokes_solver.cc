@@ -77,6 +77,9 @@ namespace MeltDEM::Flow
     } step;
 
     FlowMeshTransfer<dim> transfer;
+    /// The fields attached for the next Triangulation::save() (kept alive
+    /// until the next checkpoint).
+    FlowMeshTransfer<dim> serialization;
 
     void
     refuse_after_setup(const char *what) const
@@ -158,16 +161,28 @@ namespace MeltDEM::Flow
     void
     setup()
     {
+      set_up_discretization();
+      material->reinit(QGauss<dim>(degree + 1));
+      set_obstacles(obstacles.states());
+    }
+
+    /// DoFs, constraints, multigrid; the coefficients are left stale (the
+    /// material may need its own setup on the mesh first).
+    void
+    set_up_discretization()
+    {
       check_input(degree == data.velocity_degree,
                   "parameter 'Flow/velocity degree'",
                   std::to_string(data.velocity_degree),
                   "the degree this solver is built for, " +
                     std::to_string(degree));
-      material->reinit(QGauss<dim>(degree + 1));
       discretization.setup();
       set_up = true;
+      preconditioner.reset();
+      coefficients_current = false;
       discretization.initialize(solution);
-      set_obstacles(obstacles.states());
+      obstacles.reinit(obstacles.states(),
+                       data.mask_width * discretization.h_min);
     }
 
     void
@@ -541,12 +556,7 @@ namespace MeltDEM::Flow
       AssertThrow(transfer.pending(),
                   ExcMessage("finish_mesh_change() without "
                              "prepare_mesh_change()"));
-      discretization.setup();
-      preconditioner.reset();
-      coefficients_current = false;
-      obstacles.reinit(obstacles.states(),
-                       data.mask_width * discretization.h_min);
-      discretization.initialize(solution);
+      set_up_discretization();
       transfer.interpolate(0,
                            discretization.dof_u,
                            discretization.plain_u,
@@ -571,6 +581,59 @@ namespace MeltDEM::Flow
       equation_reaction = 0;
     }
   };
+
+
+
+  template <int dim, int degree>
+  FlowTimeHistory
+  NavierStokesSolver<dim, degree>::time_history() const
+  {
+    return {impl->history.time, impl->history.last_dt, impl->history.have_old};
+  }
+
+  template <int dim, int degree>
+  void
+  NavierStokesSolver<dim, degree>::prepare_serialization()
+  {
+    impl->refuse_during_step("prepare_serialization()");
+    auto                                          &d    = impl->discretization;
+    std::vector<const DoFHandler<dim> *>           dofs = {&d.dof_u, &d.dof_p};
+    std::vector<const DistributedVector<double> *> vectors =
+      {&impl->solution.block(0), &impl->solution.block(1)};
+    if (impl->history.have_old)
+      {
+        dofs.push_back(&d.dof_u);
+        vectors.push_back(&impl->history.old_solution.block(0));
+      }
+    impl->serialization.prepare_serialization(dofs, vectors);
+  }
+
+  template <int dim, int degree>
+  void
+  NavierStokesSolver<dim, degree>::setup_from_serialization(
+    const FlowTimeHistory &history)
+  {
+    impl->transfer.clear();
+    impl->serialization.clear();
+    impl->set_up_discretization();
+    auto                                    &d    = impl->discretization;
+    std::vector<const DoFHandler<dim> *>     dofs = {&d.dof_u, &d.dof_p};
+    std::vector<DistributedVector<double> *> targets =
+      {&impl->solution.block(0), &impl->solution.block(1)};
+    impl->history.time     = history.time;
+    impl->history.last_dt  = history.last_dt;
+    impl->history.have_old = history.have_old;
+    if (history.have_old)
+      {
+        d.initialize(impl->history.old_solution);
+        dofs.push_back(&d.dof_u);
+        targets.push_back(&impl->history.old_solution.block(0));
+      }
+    FlowMeshTransfer<dim>::deserialize(dofs, targets);
+    impl->solution.update_ghost_values();
+    if (history.have_old)
+      impl->history.old_solution.update_ghost_values();
+  }
 
 
 
@@ -883,6 +946,13 @@ namespace MeltDEM::Flow
   NavierStokesSolver<dim, degree>::solution() const
   {
     return impl->solution;
+  }
+
+  template <int dim, int degree>
+  const LinearAlgebra::distributed::BlockVector<double> &
+  NavierStokesSolver<dim, degree>::previous_solution() const
+  {
+    return impl->history.old_solution;
   }
 
   template <int dim, int degree>

@@ -7,6 +7,7 @@
 #include <cctype>
 #include <cmath>
 #include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 namespace MeltDEM::IO
@@ -145,6 +146,11 @@ namespace MeltDEM::IO
         open(filename, columns);
         return;
       }
+    // the restart time as a row prints it: the row written at that time
+    // stays, whatever the digits it lost
+    std::ostringstream printed;
+    printed << std::setprecision(10) << time;
+    const double             last = std::atof(printed.str().c_str());
     std::vector<std::string> kept;
     std::string              line;
     if (std::getline(in, line))
@@ -152,7 +158,7 @@ namespace MeltDEM::IO
     while (std::getline(in, line))
       {
         const double t = std::atof(line.c_str());
-        if (t <= time * (1 + 1e-12) + 1e-300)
+        if (t <= last)
           kept.push_back(line);
       }
     in.close();

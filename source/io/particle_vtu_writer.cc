@@ -58,27 +58,6 @@ namespace MeltDEM::IO
 
 
 
-  void
-  write_pvd(const std::string                                 &path,
-            const std::vector<std::pair<double, std::string>> &frames)
-  {
-    write_file_atomically(path, [&](std::ostream &out) {
-      out
-        << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
-           "byte_order=\"LittleEndian\">\n  <Collection>\n";
-      char buffer[64];
-      for (const auto &[time, file] : frames)
-        {
-          std::snprintf(buffer, sizeof(buffer), "%.10g", time);
-          out << "    <DataSet timestep=\"" << buffer
-              << "\" group=\"\" part=\"0\" file=\"" << file << "\"/>\n";
-        }
-      out << "  </Collection>\n</VTKFile>\n";
-    });
-  }
-
-
-
   template <int dim>
   ParticleVTUWriter<dim>::ParticleVTUWriter(const std::string &directory,
                                             const std::string &base_name,
@@ -86,6 +65,7 @@ namespace MeltDEM::IO
     : directory(directory)
     , base_name(base_name)
     , comm(comm)
+    , series(directory + "/" + base_name + ".pvd")
   {
   }
 
@@ -102,10 +82,7 @@ namespace MeltDEM::IO
     MPI_Comm_rank(comm, &rank);
     MPI_Comm_size(comm, &size);
     char name[64];
-    std::snprintf(name,
-                  sizeof(name),
-                  "_%05u",
-                  static_cast<unsigned int>(frames.size()));
+    std::snprintf(name, sizeof(name), "_%05u", series.size());
     const std::string frame = base_name + name;
     const std::string file =
       size == 1 ? frame + ".vtu" : frame + "." + std::to_string(rank) + ".vtu";
@@ -196,9 +173,9 @@ namespace MeltDEM::IO
               out << "  </PUnstructuredGrid>\n</VTKFile>\n";
             });
       }
-    frames.emplace_back(time, size == 1 ? file : frame + ".pvtu");
+    series.add(time, size == 1 ? file : frame + ".pvtu");
     if (rank == 0)
-      write_pvd(directory + "/" + base_name + ".pvd", frames);
+      series.write();
   }
 
 
@@ -207,20 +184,7 @@ namespace MeltDEM::IO
   void
   ParticleVTUWriter<dim>::resume(const double time)
   {
-    frames.clear();
-    std::ifstream in(directory + "/" + base_name + ".pvd");
-    std::string   line;
-    while (std::getline(in, line))
-      {
-        const auto t = line.find("timestep=\""), f = line.find("file=\"");
-        if (t == std::string::npos || f == std::string::npos)
-          continue;
-        const double      frame_time = std::atof(line.c_str() + t + 10);
-        const auto        end        = line.find('"', f + 6);
-        const std::string file       = line.substr(f + 6, end - f - 6);
-        if (frame_time <= time * (1 + 1e-12) + 1e-300)
-          frames.emplace_back(frame_time, file);
-      }
+    series.resume(time);
   }
 
 

@@ -1,3 +1,4 @@
+#include <meltdem/core/dof_numbering.h>
 #include <meltdem/core/exceptions.h>
 #include <meltdem/level_set/level_set_solver.h>
 
@@ -79,6 +80,9 @@ namespace MeltDEM::LevelSet
     std::array<Vector, 2>                    kept;
     std::array<std::unique_ptr<Transfer>, 2> transfers;
     double                                   fixed_epsilon = 0;
+    /// the fields attached for the next Triangulation::save()
+    std::array<Vector, 2>                    saved;
+    std::array<std::unique_ptr<Transfer>, 2> saved_transfers;
 
     void
     prepare_mesh_change()
@@ -158,6 +162,11 @@ namespace MeltDEM::LevelSet
                   "the degree this solver is built for, " +
                     std::to_string(degree));
       dof.distribute_dofs(fe);
+      if (mesh.is_multilevel_hierarchy_constructed())
+        dof.distribute_mg_dofs();
+      // the same numbering for the same mesh, however it was made (restarts
+      // continue bit for bit)
+      renumber_dofs_by_tree_order(dof);
       h_min = GridTools::minimal_cell_diameter(mesh) / std::sqrt(double(dim));
       IndexSet relevant;
       DoFTools::extract_locally_relevant_dofs(dof, relevant);
@@ -194,7 +203,6 @@ namespace MeltDEM::LevelSet
         mf.reinit(mapping, dof, constraints, QGauss<1>(degree + 1), ad);
       if (mesh.is_multilevel_hierarchy_constructed())
         {
-          dof.distribute_mg_dofs();
           mg_constrained.clear();
           mg_constrained.initialize(dof);
           mg_transfer =
@@ -933,6 +941,59 @@ namespace MeltDEM::LevelSet
     s.phi_inflow = s.phi;
     s.phi_inflow.update_ghost_values();
     s.t = t0;
+  }
+
+  template <int dim, int degree>
+  LevelSetHistory
+  LevelSetSolver<dim, degree>::time_history() const
+  {
+    return {impl->t, impl->n_steps, impl->epsilon()};
+  }
+
+  template <int dim, int degree>
+  void
+  LevelSetSolver<dim, degree>::prepare_serialization()
+  {
+    auto    &s = *impl;
+    IndexSet relevant;
+    DoFTools::extract_locally_relevant_dofs(s.dof, relevant);
+    const typename Implementation::Vector *fields[2] = {&s.phi, &s.phi_inflow};
+    for (unsigned int i = 0; i < 2; ++i)
+      {
+        s.saved[i].reinit(s.dof.locally_owned_dofs(),
+                          relevant,
+                          s.mesh.get_communicator());
+        s.saved[i].copy_locally_owned_data_from(*fields[i]);
+        s.saved[i].update_ghost_values();
+        s.saved_transfers[i] =
+          std::make_unique<typename Implementation::Transfer>(s.dof);
+        s.saved_transfers[i]->prepare_for_serialization(s.saved[i]);
+      }
+  }
+
+  template <int dim, int degree>
+  void
+  LevelSetSolver<dim, degree>::setup_from_serialization(
+    const LevelSetHistory &history)
+  {
+    auto &s = *impl;
+    s.setup();
+    s.fixed_epsilon                            = history.epsilon;
+    s.t                                        = history.time;
+    s.n_steps                                  = history.steps;
+    typename Implementation::Vector *fields[2] = {&s.phi, &s.phi_inflow};
+    for (unsigned int i = 0; i < 2; ++i)
+      {
+        typename Implementation::Transfer transfer(s.dof);
+        IndexSet                          relevant;
+        DoFTools::extract_locally_relevant_dofs(s.dof, relevant);
+        typename Implementation::Vector owned(s.dof.locally_owned_dofs(),
+                                              relevant,
+                                              s.mesh.get_communicator());
+        transfer.deserialize(owned);
+        fields[i]->copy_locally_owned_data_from(owned);
+        fields[i]->update_ghost_values();
+      }
   }
 
   template <int dim, int degree>

@@ -7,7 +7,7 @@
 #include <meltdem/level_set/level_set_solver.h>
 #include <meltdem/level_set/shapes.h>
 #include <meltdem/two_phase/two_phase_material.h>
-#include <meltdem/two_phase/two_phase_scene.h>
+#include <meltdem/two_phase/two_phase_problem.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/quadrature_lib.h>
@@ -183,7 +183,7 @@ TEST_CASE("The level set advected by the flow's velocity field equals the "
           "advection by the same field as a function",
           "[two_phase]")
 {
-  UnitSquare               mesh(4, true);
+  UnitSquare                     mesh(4, true);
   Flow::NavierStokesData         flow_data;
   Flow::NavierStokesSolver<2, 2> flow(mesh, flow_data);
   flow.setup();
@@ -398,7 +398,7 @@ TEST_CASE("A disk at rest in a stratified fluid under gravity gets the "
   flow.set_material_field(material);
   flow.setup();
   std::vector<RigidBodyState<2>> disks(3);
-  const double                        heights[3] = {0.25, 0.5, 0.75};
+  const double                   heights[3] = {0.25, 0.5, 0.75};
   for (unsigned int i = 0; i < 3; ++i)
     {
       disks[i].centre = Point<2>(0.2 + 0.3 * i, heights[i]);

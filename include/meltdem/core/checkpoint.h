@@ -2,6 +2,7 @@
 #define meltdem_core_checkpoint_h
 
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/distributed/tria.h>
 
 #include <cstdint>
 #include <functional>
@@ -184,6 +185,43 @@ namespace MeltDEM
     std::map<std::string, FileEntry> files;
     std::string                      problem;
   };
+  /**
+   * Save the refinement of @p mesh, and the fields attached to it (deal.II's
+   * SolutionTransfer::prepare_for_serialization()), into the checkpoint of
+   * @p writer: files 'mesh*' with their checksums (collective).
+   */
+  template <int dim>
+  void
+  save_mesh(CheckpointWriter                                &writer,
+            const parallel::distributed::Triangulation<dim> &mesh);
+
+  /**
+   * Verify the mesh files of the checkpoint of @p reader and load them into
+   * @p mesh, which holds the coarse mesh (and periodicity) the saved mesh
+   * was made from (collective).
+   */
+  template <int dim>
+  void
+  load_mesh(CheckpointReader                          &reader,
+            parallel::distributed::Triangulation<dim> &mesh);
+  /**
+   * Rebuild @p mesh from its coarse mesh (made again by @p create_coarse,
+   * periodicity included) and its refinement, through a save and a load in
+   * @p scratch_directory, so that deal.II stores its cells as a fresh load
+   * does. That order otherwise depends on the history of refinement and
+   * coarsening, and with it the summation order of the multigrid level
+   * operators and transfers: a run restarted from a checkpoint of an adapted
+   * mesh would differ at round-off. The fields attached for serialization
+   * (SolutionTransfer::prepare_for_serialization()) come along; every
+   * DoFHandler on the mesh must be set up again (collective).
+   */
+  template <int dim>
+  void
+  rebuild_mesh_storage(
+    parallel::distributed::Triangulation<dim> &mesh,
+    const std::function<void(parallel::distributed::Triangulation<dim> &)>
+                      &create_coarse,
+    const std::string &scratch_directory);
 } // namespace MeltDEM
 
 #endif

@@ -13,9 +13,10 @@ namespace MeltDEM
    * scene's problem (DEM, flow, level set, two phase, coupled) and the driver
    * that runs it (run_time_loop()) or a coupling that drives two of them.
    *
-   * A problem is built from its parameters with every input checked (and
-   * nothing written); start() opens its outputs, fresh or continued from a
-   * checkpoint. Then each step: advance(dt), postprocess(final); save()
+   * A problem is built from its parameters with every input checked and,
+   * with Checkpoint/restart, the latest checkpoint read (nothing is
+   * written); start() opens its outputs, fresh or continued at the
+   * checkpoint's time. Then each step: advance(dt), postprocess(final); save()
    * when a checkpoint is due; finish() after the last step. The problem
    * never decides when it stops: the driver's TimeControl does.
    */
@@ -32,10 +33,10 @@ namespace MeltDEM
     virtual TimeControl
     time_control() const = 0;
 
-    /// Open the outputs; with @p restart continue the run of the latest
-    /// checkpoint (collective). Writes the scene's header to the log.
+    /// Open the outputs, or continue those of the run a checkpoint was read
+    /// from (collective). Writes the scene's header to the log.
     virtual void
-    start(const bool restart) = 0;
+    start() = 0;
 
     /// Simulated time [s] and steps taken.
     virtual double
@@ -79,7 +80,6 @@ namespace MeltDEM
    */
   void
   run_time_loop(Problem      &problem,
-                const bool    restart,
                 std::ostream &log,
                 const double  progress_interval);
 } // namespace MeltDEM

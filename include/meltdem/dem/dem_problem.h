@@ -23,7 +23,8 @@ namespace MeltDEM::DEM
   /**
    * The DEM problem of a scene: the solver, walls and particles built from
    * DEMSceneData (every input check happens in the constructor, before any
-   * output is written), stepped from outside (see Problem): a scene's driver
+   * output is written; with Checkpoint/restart it also reads the latest
+   * checkpoint), stepped from outside (see Problem): a scene's driver
    * (run_time_loop()) or a coupling, which advances it over a flow step in
    * sub-steps (advance_to()). Its outputs (statistics, history, wall
    * forces, particle frames, the spread-layer analysis), checkpoints and
@@ -49,7 +50,7 @@ namespace MeltDEM::DEM
     time_control() const override;
 
     void
-    start(const bool restart) override;
+    start() override;
 
     double
     time() const override
@@ -135,6 +136,15 @@ namespace MeltDEM::DEM
     OutputClock                          waves, checkpoint_clock;
     /// the last step's size (0 before the first)
     double last_dt = 0;
+    /// read from a checkpoint: its time, and the time step of its run (0:
+    /// not stored)
+    bool   restarted    = false;
+    double restart_time = 0, previous_dt = 0;
+
+    /// Read the latest checkpoint in place of the scene's own particles
+    /// (constructor, with Checkpoint/restart).
+    void
+    load_checkpoint();
 
     /// The scene's description: materials, pairs, walls, time step.
     void

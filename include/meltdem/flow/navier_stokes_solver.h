@@ -39,6 +39,14 @@ namespace MeltDEM::Flow
     double max_velocity   = 0; ///< max |u| at the quadrature points [m/s]
   };
 
+  /// The time-integration state of a flow besides its vectors (checkpoints).
+  struct FlowTimeHistory
+  {
+    double time     = 0;     ///< of the committed state [s]
+    double last_dt  = 0;     ///< the step that led to it [s]
+    bool   have_old = false; ///< whether the state before it is kept (BDF2)
+  };
+
   /**
    * Incompressible Navier-Stokes flow with immersed rigid obstacles by
    * Brinkman volume penalisation, on a distributed p4est mesh, Taylor-Hood
@@ -240,6 +248,28 @@ namespace MeltDEM::Flow
     void
     finish_mesh_change();
 
+    /// The history a checkpoint stores beside the vectors.
+    FlowTimeHistory
+    time_history() const;
+
+    /**
+     * Checkpoints: attach the committed state (velocity, pressure) and the
+     * previous velocity (BDF2) to the mesh, so that the next
+     * Triangulation::save() writes them (collective; no step in progress).
+     */
+    void
+    prepare_serialization();
+
+    /**
+     * After Triangulation::load() of a mesh saved after
+     * prepare_serialization() (the coarse mesh and periodicity made as for
+     * the saved one): set up on the loaded mesh and read the state back,
+     * with the history @p history of the checkpoint (collective). On the
+     * same number of ranks the state is the saved one bit for bit.
+     */
+    void
+    setup_from_serialization(const FlowTimeHistory &history);
+
     /// Size @p v like solution() (block 0 velocity, block 1 pressure).
     void
     initialize_vector(LinearAlgebra::distributed::BlockVector<double> &v) const;
@@ -309,6 +339,10 @@ namespace MeltDEM::Flow
     /// The committed state: block 0 velocity, block 1 pressure (ghosted).
     const LinearAlgebra::distributed::BlockVector<double> &
     solution() const;
+    /// The state before the committed one (BDF2; meaningful when
+    /// time_history().have_old).
+    const LinearAlgebra::distributed::BlockVector<double> &
+    previous_solution() const;
     const Mapping<dim> &
     mapping() const;
     /// Smallest cell size h (edge length) of the mesh.

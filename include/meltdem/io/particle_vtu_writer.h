@@ -2,6 +2,7 @@
 #define meltdem_io_particle_vtu_writer_h
 
 #include <meltdem/core/tensor_utilities.h>
+#include <meltdem/io/pvd_series.h>
 
 #include <cstdint>
 #include <string>
@@ -60,16 +61,12 @@ namespace MeltDEM::IO
           const double                     time);
 
   private:
-    std::string                                 directory;
-    std::string                                 base_name;
-    MPI_Comm                                    comm;
-    std::vector<std::pair<double, std::string>> frames;
+    std::string directory;
+    std::string base_name;
+    MPI_Comm    comm;
+    PVDSeries   series;
   };
 
-  /// Write a ParaView collection file listing (time, file) pairs, atomically.
-  void
-  write_pvd(const std::string                                 &path,
-            const std::vector<std::pair<double, std::string>> &frames);
 } // namespace MeltDEM::IO
 
 #endif

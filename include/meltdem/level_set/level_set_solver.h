@@ -87,6 +87,14 @@ namespace MeltDEM::LevelSet
                         const unsigned int                         levels,
                         const LevelSetData                        &data);
 
+  /// The state of a level set besides phi (checkpoints).
+  struct LevelSetHistory
+  {
+    double        time    = 0; ///< t [s]
+    unsigned long steps   = 0; ///< time steps taken (reinitialisation rhythm)
+    double        epsilon = 0; ///< the interface thickness in use [m]
+  };
+
   template <int dim, int degree>
   class LevelSetSolver
   {
@@ -202,6 +210,24 @@ namespace MeltDEM::LevelSet
     bool
     flag_interface_cells(const unsigned int base,
                          const unsigned int extra) const;
+
+    /// What a checkpoint stores beside phi.
+    LevelSetHistory
+    time_history() const;
+
+    /// Checkpoints: attach phi (and the inflow values) to the mesh for the
+    /// next Triangulation::save() (collective).
+    void
+    prepare_serialization();
+
+    /**
+     * After Triangulation::load() of a mesh saved after
+     * prepare_serialization() (and, with a velocity field, after the flow
+     * solver's own): set up and read phi back, with the time, step count
+     * and interface thickness of @p history (collective).
+     */
+    void
+    setup_from_serialization(const LevelSetHistory &history);
 
     /// Project the normal and the curvature (see the class documentation).
     void

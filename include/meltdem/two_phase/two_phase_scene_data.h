@@ -1,14 +1,12 @@
-#ifndef meltdem_two_phase_two_phase_scene_h
-#define meltdem_two_phase_two_phase_scene_h
+#ifndef meltdem_two_phase_two_phase_scene_data_h
+#define meltdem_two_phase_two_phase_scene_data_h
 
+#include <meltdem/core/checkpoint.h>
 #include <meltdem/flow/navier_stokes_data.h>
 #include <meltdem/level_set/level_set_data.h>
 
-#include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
-#include <functional>
-#include <ostream>
 #include <string>
 
 namespace MeltDEM::TwoPhase
@@ -62,8 +60,10 @@ namespace MeltDEM::TwoPhase
     double time_step      = 0; ///< 0: Courant and capillary limits
     double courant_number = 0.5;
 
-    Flow::NavierStokesData       flow;
+    Flow::NavierStokesData flow;
     LevelSet::LevelSetData level_set;
+    /// The top-level subsection "Checkpoint" (shared by every scene kind).
+    CheckpointData checkpoint;
 
     std::string  directory         = "output";
     unsigned int vtu_interval      = 0;
@@ -87,14 +87,6 @@ namespace MeltDEM::TwoPhase
                       const double sigma,
                       const double dx);
 
-  /// Run the scene; all input checks come before output, @p before_output
-  /// (if set) runs after them.
-  template <int dim>
-  void
-  run_two_phase_scene(const TwoPhaseSceneData     &data,
-                      std::ostream                &log,
-                      const MPI_Comm               comm,
-                      const std::function<void()> &before_output = {});
 } // namespace MeltDEM::TwoPhase
 
 #endif

@@ -1,13 +1,11 @@
-#ifndef meltdem_level_set_level_set_scene_h
-#define meltdem_level_set_level_set_scene_h
+#ifndef meltdem_level_set_level_set_scene_data_h
+#define meltdem_level_set_level_set_scene_data_h
 
+#include <meltdem/core/checkpoint.h>
 #include <meltdem/level_set/level_set_data.h>
 
-#include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
-#include <functional>
-#include <ostream>
 #include <string>
 
 namespace MeltDEM::LevelSet
@@ -52,6 +50,8 @@ namespace MeltDEM::LevelSet
     double courant_number = 0.2;
 
     LevelSetData level_set;
+    /// The top-level subsection "Checkpoint" (shared by every scene kind).
+    CheckpointData checkpoint;
 
     std::string  directory         = "output";
     unsigned int vtu_interval      = 0; ///< every this many steps; 0: end only
@@ -62,14 +62,6 @@ namespace MeltDEM::LevelSet
     add_parameters(ParameterHandler &prm);
   };
 
-  /// Run the scene; every input check happens before anything is written,
-  /// @p before_output (if set) runs after the checks.
-  template <int dim>
-  void
-  run_level_set_scene(const LevelSetSceneData     &data,
-                      std::ostream                &log,
-                      const MPI_Comm               comm,
-                      const std::function<void()> &before_output = {});
 } // namespace MeltDEM::LevelSet
 
 #endif

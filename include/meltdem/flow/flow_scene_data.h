@@ -1,13 +1,11 @@
-#ifndef meltdem_flow_flow_scene_h
-#define meltdem_flow_flow_scene_h
+#ifndef meltdem_flow_flow_scene_data_h
+#define meltdem_flow_flow_scene_data_h
 
+#include <meltdem/core/checkpoint.h>
 #include <meltdem/flow/navier_stokes_data.h>
 
-#include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
-#include <functional>
-#include <ostream>
 #include <string>
 
 namespace MeltDEM::Flow
@@ -80,6 +78,8 @@ namespace MeltDEM::Flow
     double      interface_width = 1; ///< eps in node spacings h_min / 2
 
     NavierStokesData flow;
+    /// The top-level subsection "Checkpoint" (shared with the DEM scenes).
+    CheckpointData checkpoint;
 
     std::string  directory         = "output";
     unsigned int vtu_interval      = 0; ///< VTU every this many steps; 0: none
@@ -90,20 +90,6 @@ namespace MeltDEM::Flow
     add_parameters(ParameterHandler &prm);
   };
 
-  /**
-   * A flow-only scene: the mesh and solver from FlowSceneData, run to a
-   * steady state or to the end time by BDF2, with statistics.csv (time,
-   * kinetic energy, divergence, iterations), forces.csv (per body: force,
-   * torque, coefficients), optional VTU/PVTU frames with a PVD series, a
-   * progress line and a timer summary. Every input check happens before
-   * anything is written; @p before_output (if set) runs after the checks.
-   */
-  template <int dim>
-  void
-  run_flow_scene(const FlowSceneData         &data,
-                 std::ostream                &log,
-                 const MPI_Comm               comm,
-                 const std::function<void()> &before_output = {});
 } // namespace MeltDEM::Flow
 
 #endif

@@ -1,0 +1,70 @@
+#ifndef meltdem_flow_flow_geometry_h
+#define meltdem_flow_flow_geometry_h
+
+#include <meltdem/core/rigid_body.h>
+#include <meltdem/flow/flow_scene_data.h>
+
+#include <deal.II/base/function.h>
+#include <deal.II/distributed/tria.h>
+
+#include <memory>
+#include <set>
+#include <vector>
+
+namespace MeltDEM::Flow
+{
+  /**
+   * The scene of a flow run as FlowSceneData describes it, parsed and
+   * checked (InputError naming the parameter): the domain and its coarse
+   * mesh with boundary ids and periodicity, which boundaries are walls,
+   * inflows, free slip or periodic, the inflow profile, the obstacles at
+   * the start, gravity, a static drop and the pressure probes; and the
+   * refinement towards the obstacles.
+   */
+  template <int dim>
+  class FlowGeometry
+  {
+  public:
+    explicit FlowGeometry(const FlowSceneData &data);
+
+    /// The coarse mesh of the geometry with its boundary ids and the
+    /// periodicity of the periodic directions (not refined).
+    void
+    create_coarse_mesh(parallel::distributed::Triangulation<dim> &mesh) const;
+
+    /// The velocity on the inflow boundaries.
+    std::shared_ptr<Function<dim>>
+    inflow() const;
+
+    /**
+     * Flag the cells one level towards their target: the global level plus
+     * the obstacle refinements within one cell diameter of an obstacle's
+     * surface. Returns whether any cell changes (all ranks).
+     */
+    bool
+    flag_for_obstacles(parallel::distributed::Triangulation<dim> &mesh,
+                       const std::vector<RigidBodyState<dim>> &obstacles) const;
+
+    /// A characteristic speed for the first step (the fluid starts at rest):
+    /// the boundary velocity, the shear's, the obstacles' surface speed.
+    double
+    characteristic_speed() const;
+
+    const FlowSceneData             &data;
+    bool                             channel;
+    Point<dim>                       lower, upper;
+    std::vector<unsigned int>        cells;
+    std::vector<RigidBodyState<dim>> obstacles;
+    std::set<types::boundary_id>     free_slip, periodic_ids;
+    std::vector<unsigned int>        periodic_directions;
+    /// Boundaries with u = 0, with the inflow profile.
+    std::vector<types::boundary_id> walls, inflow_ids;
+    /// The body-fitted cylinder (channel with cylinder), else invalid.
+    types::boundary_id      cylinder_id = numbers::invalid_boundary_id;
+    Tensor<1, dim>          gravity;
+    Point<dim>              drop_centre;
+    std::vector<Point<dim>> pressure_points;
+  };
+} // namespace MeltDEM::Flow
+
+#endif
