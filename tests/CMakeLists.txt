@@ -39,6 +39,32 @@ foreach(_nproc 1 2)
     PROCESSORS ${_nproc})
 endforeach()
 
+# checkpoint and restart of the scenes on a mesh, bit for bit
+foreach(_case "flow_restart;flow;forces.csv,statistics.csv;degree"
+              "two_phase_restart;two phase;statistics.csv;level_set_degree")
+  list(GET _case 0 _prm)
+  list(GET _case 1 _kind)
+  list(GET _case 2 _files)
+  list(GET _case 3 _degree_key)
+  foreach(_nproc 1 2)
+    set(_name app/${_prm})
+    if(_nproc GREATER 1)
+      set(_name app/${_prm}.mpirun=${_nproc})
+    endif()
+    add_test(NAME ${_name}
+      COMMAND ${CMAKE_COMMAND} -DMELTDEM=$<TARGET_FILE:meltdem_app>
+              -DPRM=${CMAKE_CURRENT_SOURCE_DIR}/app/${_prm}.prm
+              -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/${_name}
+              -DNUMDIFF=${NUMDIFF_EXECUTABLE}
+              -DMPIEXEC=${DEAL_II_MPIEXEC} -DNPROC=${_nproc}
+              "-DFILES=${_files}" "-DKIND=${_kind}" -DDEGREE_KEY=${_degree_key}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/mesh_restart.cmake)
+    set_tests_properties(${_name} PROPERTIES
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
+      PROCESSORS ${_nproc} TIMEOUT 600)
+  endforeach()
+endforeach()
+
 # the flow physics tests (same tolerances) on two ranks: the mesh, the
 # multigrid hierarchy and the obstacle forces split between the ranks
 add_test(NAME flow/stokes.mpirun=2
