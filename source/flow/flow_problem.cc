@@ -93,6 +93,7 @@ namespace MeltDEM::Flow
     , solver(mesh, data.flow)
     , checkpoints(data.checkpoint.location(data.directory))
     , frames(data.directory, "flow", comm)
+    , exchange(comm)
   {
     data.checkpoint.check("Checkpoint");
     check_input(!data.checkpoint.restart || !is_steady(),
@@ -180,7 +181,43 @@ namespace MeltDEM::Flow
       }
     else
       solver.setup();
-    solver.set_obstacles(obstacles);
+    exchange.set_flow_regions(cell_region_boxes(mesh));
+    set_obstacles();
+  }
+
+
+
+  template <int dim, int degree>
+  void
+  FlowProblem<dim, degree>::set_obstacles()
+  {
+    // each rank owns every n-th obstacle and sends it to the ranks whose
+    // cells it reaches
+    const unsigned int rank    = Utilities::MPI::this_mpi_process(comm),
+                       n_ranks = Utilities::MPI::n_mpi_processes(comm);
+    std::vector<RigidBodyState<dim>> owned;
+    for (unsigned int i = rank; i < obstacles.size(); i += n_ranks)
+      owned.push_back(obstacles[i]);
+    solver.set_obstacles(exchange.distribute(owned));
+  }
+
+
+
+  template <int dim, int degree>
+  std::vector<RigidBodyLoad<dim>>
+  FlowProblem<dim, degree>::obstacle_loads_on_root()
+  {
+    const auto owned = exchange.complete_loads(solver.obstacle_partial_loads());
+    const auto all   = Utilities::MPI::gather(comm, owned, 0);
+    std::vector<RigidBodyLoad<dim>> loads(obstacles.size());
+    if (root)
+      {
+        const unsigned int n_ranks = all.size();
+        for (unsigned int r = 0; r < n_ranks; ++r)
+          for (unsigned int k = 0; k < all[r].size(); ++k)
+            loads[r + k * n_ranks] = all[r][k];
+      }
+    return loads;
   }
 
 
@@ -371,7 +408,7 @@ namespace MeltDEM::Flow
                 " left the domain (prescribed motion); shorten "
                 "'Flow scene/Time/end time' or change its velocity.");
         }
-      solver.set_obstacles(obstacles);
+      set_obstacles();
     }
     if (data.refinement_interval > 0 && data.obstacle_refinements > 0 &&
         step % data.refinement_interval == 0)
@@ -400,7 +437,8 @@ namespace MeltDEM::Flow
               [&](auto &m) { geometry.create_coarse_mesh(m); },
               data.directory);
             solver.setup_from_serialization(history);
-            solver.set_obstacles(obstacles);
+            exchange.set_flow_regions(cell_region_boxes(mesh));
+            set_obstacles();
           }
       }
   }
@@ -452,7 +490,7 @@ namespace MeltDEM::Flow
         add(F);
         add_coefficients(F);
       }
-    for (const auto &load : solver.obstacle_loads())
+    for (const auto &load : obstacle_loads_on_root())
       {
         add(load.force);
         for (int d = 0; d < axial_dim<dim>; ++d)

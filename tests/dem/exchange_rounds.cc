@@ -43,7 +43,7 @@ main(int argc, char **argv)
     if (d != rank)
       for (std::size_t k = 0; k < length(rank, d); ++k)
         send[d].push_back(pattern(rank, k));
-  const auto received = exchange_buffers(comm, send, 1000);
+  const auto received = MeltDEM::exchange_buffers(comm, send, 1000);
 
   std::ostringstream report;
   for (unsigned int s = 0; s < size; ++s)

@@ -39,6 +39,14 @@ namespace MeltDEM
         v += cross_product_3d(angular_velocity, r);
       return v;
     }
+
+    /// For deal.II's MPI utilities (boost serialization).
+    template <class Archive>
+    void
+    serialize(Archive &archive, const unsigned int)
+    {
+      archive &id &centre &radius &velocity &angular_velocity;
+    }
   };
 
   /**
@@ -58,6 +66,14 @@ namespace MeltDEM
       force += other.force;
       torque += other.torque;
       return *this;
+    }
+
+    /// For deal.II's MPI utilities (boost serialization).
+    template <class Archive>
+    void
+    serialize(Archive &archive, const unsigned int)
+    {
+      archive &force &torque;
     }
   };
 } // namespace MeltDEM

@@ -1,6 +1,7 @@
 #ifndef meltdem_dem_particle_exchange_h
 #define meltdem_dem_particle_exchange_h
 
+#include <meltdem/core/mpi_utilities.h>
 #include <meltdem/dem/contact_records.h>
 #include <meltdem/dem/domain_decomposition.h>
 #include <meltdem/dem/particle_store.h>
@@ -64,17 +65,6 @@ namespace MeltDEM::DEM
     unsigned int              ghosts = 0;
   };
 
-  /**
-   * Send byte buffers to other ranks (send[r] to rank r, send[self] ignored)
-   * and return what every rank sent here (received[r] from rank r).
-   * Collective. Any size: the buffers go in rounds of at most
-   * @p round_bytes per pair of ranks (0: the largest size whose counts and
-   * displacements fit MPI's int), as many rounds as the longest needs.
-   */
-  std::vector<std::vector<char>>
-  exchange_buffers(const MPI_Comm                        comm,
-                   const std::vector<std::vector<char>> &send,
-                   const std::size_t                     round_bytes = 0);
 } // namespace MeltDEM::DEM
 
 #endif

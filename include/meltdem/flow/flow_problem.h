@@ -6,6 +6,7 @@
 #include <meltdem/flow/flow_geometry.h>
 #include <meltdem/flow/flow_scene_data.h>
 #include <meltdem/flow/navier_stokes_solver.h>
+#include <meltdem/flow/obstacle_exchange.h>
 #include <meltdem/io/csv.h>
 #include <meltdem/io/mesh_frames.h>
 #include <meltdem/level_set/level_set_solver.h>
@@ -128,11 +129,20 @@ namespace MeltDEM::Flow
     OutputClock              checkpoint_clock;
     SectionTimer             timer;
     std::vector<std::string> force_columns;
+    ObstacleExchange<dim>    exchange;
 
     /// Boundary conditions and body force (gravity, the drop's @p capillary
     /// force if any) on the solver, before its setup.
     void
     configure_solver(const std::shared_ptr<Function<dim>> &capillary);
+
+    /// The obstacles to the solvers of the ranks whose cells they reach.
+    void
+    set_obstacles();
+
+    /// Force and torque on every obstacle, on rank 0 (zero elsewhere).
+    std::vector<RigidBodyLoad<dim>>
+    obstacle_loads_on_root();
 
     /// Move the obstacles over the last step (prescribed motion) and adapt
     /// the mesh to them when due.

@@ -16,13 +16,14 @@ namespace MeltDEM::Flow
   /**
    * A set of obstacles entering the flow by Brinkman volume penalisation.
    * The indicator of obstacle i is a smoothed Heaviside of the signed
-   * distance d = |x - c_i| - R_i over a band of width w,
-   *   chi_i(x) = 1 (d < -w/2),  (1 - sin(pi d / w)) / 2 (|d| <= w/2),
-   *   0 (d > w/2),
+   * distance d = |x - c_i| - R_i over a band of width w inside the sphere,
+   *   chi_i(x) = 1 (d <= -w),  (1 - sin(pi (d + w/2) / w)) / 2 (-w < d < 0),
+   *   0 (d >= 0),
    * evaluated at quadrature points, so the mask (and the force) varies
-   * continuously as an obstacle moves across cells. The profile is odd
-   * about d = 0, so the masked volume equals the sphere's volume up to
-   * O(w^2 / R^2): the effective radius stays R.
+   * continuously as an obstacle moves across cells. chi vanishes outside
+   * the sphere: an obstacle reaches only the cells its sphere meets. The
+   * masked volume is that of the sphere of radius R - w/2 up to
+   * O(w^2 / R^2) (see PartialLoad for how the load accounts for it).
    * Obstacles are binned on a uniform grid so that a point or a cell
    * queries only the obstacles near it (cost per cell independent of the
    * number of obstacles).

@@ -1,0 +1,764 @@
+#ifndef meltdem_source_level_set_level_set_implementation_h
+#define meltdem_source_level_set_level_set_implementation_h
+
+// The state and the operations of LevelSetSolver (private to
+// source/level_set): the discretization and its mesh changes, the mass
+// matrix, the advection step, reinitialization, normal and curvature, and
+// the measures that need the advecting velocity.
+#include <meltdem/core/dof_numbering.h>
+#include <meltdem/core/exceptions.h>
+#include <meltdem/level_set/level_set_solver.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/table.h>
+#include <deal.II/distributed/solution_transfer.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/diagonal_matrix.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/matrix_free/fe_evaluation.h>
+#include <deal.II/matrix_free/matrix_free.h>
+#include <deal.II/matrix_free/tools.h>
+#include <deal.II/multigrid/mg_constrained_dofs.h>
+#include <deal.II/multigrid/mg_transfer_matrix_free.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <tuple>
+
+#include "level_set_postprocessors.h"
+
+namespace MeltDEM::LevelSet
+{
+  template <int dim, int degree>
+  class LevelSetSolver<dim, degree>::Implementation
+  {
+  public:
+    using Vector   = LinearAlgebra::distributed::Vector<double>;
+    using Eval     = FEEvaluation<dim, degree, degree + 1, 1, double>;
+    using FaceEval = FEFaceEvaluation<dim, degree, degree + 1, 1, double>;
+    using VA       = VectorizedArray<double>;
+    using QVector  = Table<2, Tensor<1, dim, VA>>;
+    /// A flow velocity field (Taylor-Hood Q2) read at the level-set points.
+    static constexpr int velocity_degree = 2;
+    using VelocityEval =
+      FEEvaluation<dim, velocity_degree, degree + 1, dim, double>;
+    using VelocityFaceEval =
+      FEFaceEvaluation<dim, velocity_degree, degree + 1, dim, double>;
+
+    Implementation(const parallel::distributed::Triangulation<dim> &mesh,
+                   const LevelSetData                              &data)
+      : mesh(mesh)
+      , data(data)
+      , mapping(degree)
+      , fe(degree)
+      , dof(mesh)
+    {
+    }
+
+    const parallel::distributed::Triangulation<dim> &mesh;
+    LevelSetData                                     data;
+    MappingQ<dim>                                    mapping;
+    FE_Q<dim>                                        fe;
+    DoFHandler<dim>                                  dof;
+    AffineConstraints<double>                        constraints;
+    MatrixFree<dim, double>                          mf;
+    Vector                                           phi, mass_inverse, kappa;
+    /// The initial level set: the inflow value at the boundary.
+    Vector                  phi_inflow;
+    std::array<Vector, dim> normals;
+    /// The flow's velocity DoFs (set_velocity_dof_handler()), MatrixFree
+    /// index 1.
+    const DoFHandler<dim>    *velocity_dofs = nullptr;
+    AffineConstraints<double> no_constraints;
+    /// phi on the multigrid levels (meshes with a multigrid hierarchy).
+    MGConstrainedDoFs                                  mg_constrained;
+    std::unique_ptr<MGTransferMatrixFree<dim, double>> mg_transfer;
+    double                                             h_min = 0, t = 0;
+    unsigned long n_steps = 0; ///< time steps taken
+
+    /// phi and the inflow values kept over a mesh change (all relevant
+    /// DoFs ghosted), one transfer each.
+    using Transfer = parallel::distributed::SolutionTransfer<dim, Vector>;
+    std::array<Vector, 2>                    kept;
+    std::array<std::unique_ptr<Transfer>, 2> transfers;
+    double                                   fixed_epsilon = 0;
+    /// the fields attached for the next Triangulation::save()
+    std::array<Vector, 2>                    saved;
+    std::array<std::unique_ptr<Transfer>, 2> saved_transfers;
+
+    void
+    prepare_mesh_change()
+    {
+      IndexSet relevant;
+      DoFTools::extract_locally_relevant_dofs(dof, relevant);
+      const Vector *fields[2] = {&phi, &phi_inflow};
+      for (unsigned int i = 0; i < 2; ++i)
+        {
+          kept[i].reinit(dof.locally_owned_dofs(),
+                         relevant,
+                         mesh.get_communicator());
+          kept[i].copy_locally_owned_data_from(*fields[i]);
+          kept[i].update_ghost_values();
+          transfers[i] = std::make_unique<Transfer>(dof);
+          transfers[i]->prepare_for_coarsening_and_refinement(kept[i]);
+        }
+    }
+
+    void
+    finish_mesh_change()
+    {
+      AssertThrow(transfers[0],
+                  ExcMessage("finish_mesh_change() without "
+                             "prepare_mesh_change()"));
+      const double eps = epsilon();
+      setup();
+      fixed_epsilon = eps;
+      IndexSet relevant;
+      DoFTools::extract_locally_relevant_dofs(dof, relevant);
+      Vector *fields[2] = {&phi, &phi_inflow};
+      for (unsigned int i = 0; i < 2; ++i)
+        {
+          Vector out(dof.locally_owned_dofs(),
+                     relevant,
+                     mesh.get_communicator());
+          transfers[i]->interpolate(out);
+          fields[i]->copy_locally_owned_data_from(out);
+          constraints.distribute(*fields[i]);
+          fields[i]->update_ghost_values();
+          transfers[i].reset();
+          kept[i].reinit(0);
+        }
+    }
+
+    bool
+    flag_interface_cells(const unsigned int base,
+                         const unsigned int extra) const
+    {
+      phi.update_ghost_values();
+      dealii::Vector<double> local(fe.n_dofs_per_cell());
+      bool                   changes = false;
+      for (const auto &cell : dof.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            cell->get_dof_values(phi, local);
+            const auto [lo, hi] =
+              std::minmax_element(local.begin(), local.end());
+            const bool         near   = *hi > 1e-4 && *lo < 1 - 1e-4;
+            const unsigned int target = base + (near ? extra : 0);
+            if (cell->level() < int(target))
+              cell->set_refine_flag();
+            else if (cell->level() > int(target))
+              cell->set_coarsen_flag();
+            changes |= cell->level() != int(target);
+          }
+      return Utilities::MPI::logical_or(changes, mesh.get_communicator());
+    }
+
+    void
+    setup()
+    {
+      data.check("Level set");
+      check_input(degree == data.degree,
+                  "parameter 'Level set/degree'",
+                  std::to_string(data.degree),
+                  "the degree this solver is built for, " +
+                    std::to_string(degree));
+      dof.distribute_dofs(fe);
+      if (mesh.is_multilevel_hierarchy_constructed())
+        dof.distribute_mg_dofs();
+      // the same numbering for the same mesh, however it was made (restarts
+      // continue bit for bit)
+      renumber_dofs_by_tree_order(dof);
+      h_min = GridTools::minimal_cell_diameter(mesh) / std::sqrt(double(dim));
+      IndexSet relevant;
+      DoFTools::extract_locally_relevant_dofs(dof, relevant);
+      constraints.clear();
+      constraints.reinit(relevant);
+      DoFTools::make_hanging_node_constraints(dof, constraints);
+      constraints.close();
+      typename MatrixFree<dim, double>::AdditionalData ad;
+      ad.tasks_parallel_scheme = MatrixFree<dim, double>::AdditionalData::none;
+      ad.mapping_update_flags  = update_values | update_gradients |
+                                update_JxW_values | update_quadrature_points;
+      ad.mapping_update_flags_boundary_faces =
+        update_values | update_JxW_values | update_normal_vectors |
+        update_quadrature_points;
+      if (velocity_dofs)
+        {
+          check_input(velocity_dofs->get_fe().n_components() == dim &&
+                        velocity_dofs->get_fe().degree == velocity_degree,
+                      "the velocity field of the level set",
+                      velocity_dofs->get_fe().get_name(),
+                      "a Q" + std::to_string(velocity_degree) +
+                        " vector field (the flow solver's velocity)");
+          no_constraints.clear();
+          no_constraints.close();
+          mf.reinit(
+            mapping,
+            std::vector<const DoFHandler<dim> *>{&dof, velocity_dofs},
+            std::vector<const AffineConstraints<double> *>{&constraints,
+                                                           &no_constraints},
+            std::vector<QGauss<1>>{QGauss<1>(degree + 1)},
+            ad);
+        }
+      else
+        mf.reinit(mapping, dof, constraints, QGauss<1>(degree + 1), ad);
+      if (mesh.is_multilevel_hierarchy_constructed())
+        {
+          mg_constrained.clear();
+          mg_constrained.initialize(dof);
+          mg_transfer =
+            std::make_unique<MGTransferMatrixFree<dim, double>>(mg_constrained);
+          mg_transfer->build(dof);
+        }
+      mf.initialize_dof_vector(phi);
+      mf.initialize_dof_vector(phi_inflow);
+      mf.initialize_dof_vector(kappa);
+      for (auto &n : normals)
+        mf.initialize_dof_vector(n);
+      mf.initialize_dof_vector(mass_inverse);
+      const std::function<void(Eval &)> mass = [](Eval &p) {
+        p.evaluate(EvaluationFlags::values);
+        for (unsigned int q = 0; q < p.n_q_points; ++q)
+          p.submit_value(p.get_value(q), q);
+        p.integrate(EvaluationFlags::values);
+      };
+      MatrixFreeTools::compute_diagonal(mf, mass_inverse, mass);
+      for (auto &m : mass_inverse)
+        m = m > 0 ? 1. / m : 1.;
+    }
+
+    double
+    node_spacing() const
+    {
+      return h_min / degree;
+    }
+
+    double
+    epsilon() const
+    {
+      return fixed_epsilon > 0 ? fixed_epsilon :
+                                 data.interface_width * node_spacing();
+    }
+
+    // ------------------------------------------------------ mass matrix
+    void
+    mass_vmult(Vector &dst, const Vector &src) const
+    {
+      src.update_ghost_values();
+      dst = 0;
+      Eval p(mf);
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        {
+          p.reinit(cell);
+          p.gather_evaluate(src, EvaluationFlags::values);
+          for (unsigned int q = 0; q < p.n_q_points; ++q)
+            p.submit_value(p.get_value(q), q);
+          p.integrate_scatter(EvaluationFlags::values, dst);
+        }
+      dst.compress(VectorOperation::add);
+    }
+
+    /// x = M^{-1} rhs (CG, Jacobi), hanging nodes distributed.
+    void
+    solve_mass(Vector &x, const Vector &rhs) const
+    {
+      x.reinit(phi);
+      const double norm = rhs.l2_norm();
+      if (norm == 0)
+        return;
+      struct Mass
+      {
+        const Implementation *self;
+        void
+        vmult(Vector &dst, const Vector &src) const
+        {
+          self->mass_vmult(dst, src);
+        }
+      } mass{this};
+      DiagonalMatrix<Vector> jacobi(mass_inverse);
+      SolverControl          control(500, data.tolerance * norm, false, false);
+      SolverCG<Vector>       cg(control);
+      cg.solve(mass, x, rhs, jacobi);
+      constraints.distribute(x);
+    }
+
+    // ------------------------------------------------------ advection
+    /// The velocity at the cell quadrature points and its normal component
+    /// u . n at the boundary-face quadrature points.
+    struct QuadratureVelocity
+    {
+      QVector      cells;
+      Table<2, VA> boundary_normal;
+    };
+
+    /// @p f at the points of one batch (lanes beyond @p n_lanes unused).
+    static Tensor<1, dim, VA>
+    lane_values(Function<dim>          &f,
+                const Point<dim, VA>   &x,
+                const unsigned int      n_lanes,
+                dealii::Vector<double> &value)
+    {
+      Tensor<1, dim, VA> u;
+      for (unsigned int v = 0; v < n_lanes; ++v)
+        {
+          Point<dim> xv;
+          for (int d = 0; d < dim; ++d)
+            xv[d] = x[d][v];
+          f.vector_value(xv, value);
+          for (int d = 0; d < dim; ++d)
+            u[d][v] = value[d];
+        }
+      return u;
+    }
+
+    void
+    evaluate_velocity(QuadratureVelocity &u,
+                      Function<dim>      &f,
+                      const double        time) const
+    {
+      f.set_time(time);
+      dealii::Vector<double> value(dim);
+      Eval                   p(mf);
+      u.cells.reinit(mf.n_cell_batches(), p.n_q_points);
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        {
+          p.reinit(cell);
+          for (unsigned int q = 0; q < p.n_q_points; ++q)
+            u.cells(cell, q) =
+              lane_values(f,
+                          p.quadrature_point(q),
+                          mf.n_active_entries_per_cell_batch(cell),
+                          value);
+        }
+      FaceEval           pf(mf, true);
+      const unsigned int first = mf.n_inner_face_batches();
+      u.boundary_normal.reinit(mf.n_boundary_face_batches(), pf.n_q_points);
+      for (unsigned int b = 0; b < mf.n_boundary_face_batches(); ++b)
+        {
+          pf.reinit(first + b);
+          for (unsigned int q = 0; q < pf.n_q_points; ++q)
+            u.boundary_normal(b, q) =
+              lane_values(f,
+                          pf.quadrature_point(q),
+                          mf.n_active_entries_per_face_batch(first + b),
+                          value) *
+              pf.get_normal_vector(q);
+        }
+    }
+
+    /// The velocity field (1 - c) u_a + c u_b of set_velocity_dof_handler()
+    /// at the quadrature points.
+    void
+    evaluate_velocity(QuadratureVelocity &u,
+                      const Vector       &u_a,
+                      const Vector       &u_b,
+                      const double        c) const
+    {
+      AssertThrow(velocity_dofs,
+                  ExcMessage(
+                    "LevelSetSolver: advection by a velocity field "
+                    "needs set_velocity_dof_handler() before setup()"));
+      // in the ghost layout of this MatrixFree object's velocity index
+      Vector velocity;
+      mf.initialize_dof_vector(velocity, 1);
+      AssertThrow(u_a.locally_owned_size() == velocity.locally_owned_size() &&
+                    u_b.locally_owned_size() == velocity.locally_owned_size(),
+                  ExcMessage("LevelSetSolver: the velocity vector does not "
+                             "match the velocity DoFs"));
+      for (unsigned int i = 0; i < velocity.locally_owned_size(); ++i)
+        velocity.local_element(i) =
+          (1. - c) * u_a.local_element(i) + c * u_b.local_element(i);
+      velocity.update_ghost_values();
+      VelocityEval ue(mf, 1);
+      u.cells.reinit(mf.n_cell_batches(), ue.n_q_points);
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        {
+          ue.reinit(cell);
+          ue.gather_evaluate(velocity, EvaluationFlags::values);
+          for (unsigned int q = 0; q < ue.n_q_points; ++q)
+            u.cells(cell, q) = ue.get_value(q);
+        }
+      VelocityFaceEval   uf(mf, true, 1);
+      const unsigned int first = mf.n_inner_face_batches();
+      u.boundary_normal.reinit(mf.n_boundary_face_batches(), uf.n_q_points);
+      for (unsigned int b = 0; b < mf.n_boundary_face_batches(); ++b)
+        {
+          uf.reinit(first + b);
+          uf.gather_evaluate(velocity, EvaluationFlags::values);
+          for (unsigned int q = 0; q < uf.n_q_points; ++q)
+            u.boundary_normal(b, q) = uf.get_value(q) * uf.get_normal_vector(q);
+        }
+    }
+
+    /**
+     * dst = -int w u . grad(src) dx + int_{u.n < 0} w (u . n)(src - phi_in) ds:
+     * the advective form with the inflow value imposed weakly (upwind), the
+     * inflow value phi_in being the initial level set at the boundary. Without
+     * the boundary term, continuous elements leave an inflow boundary
+     * undetermined and noise enters there (measured: 15% area oscillation in
+     * a rigid rotation whose field crosses the box boundary).
+     */
+    void
+    advection_rhs(Vector                   &dst,
+                  const Vector             &src,
+                  const QuadratureVelocity &u) const
+    {
+      src.update_ghost_values();
+      dst = 0;
+      Eval p(mf);
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        {
+          p.reinit(cell);
+          p.gather_evaluate(src, EvaluationFlags::gradients);
+          for (unsigned int q = 0; q < p.n_q_points; ++q)
+            p.submit_value(-(u.cells(cell, q) * p.get_gradient(q)), q);
+          p.integrate_scatter(EvaluationFlags::values, dst);
+        }
+      FaceEval           pf(mf, true), pin(mf, true);
+      const unsigned int first = mf.n_inner_face_batches();
+      for (unsigned int b = 0; b < mf.n_boundary_face_batches(); ++b)
+        {
+          pf.reinit(first + b);
+          pin.reinit(first + b);
+          pf.gather_evaluate(src, EvaluationFlags::values);
+          pin.gather_evaluate(phi_inflow, EvaluationFlags::values);
+          for (unsigned int q = 0; q < pf.n_q_points; ++q)
+            {
+              const VA un = u.boundary_normal(b, q);
+              const VA inflow =
+                compare_and_apply_mask<SIMDComparison::less_than>(un,
+                                                                  VA(0.),
+                                                                  un,
+                                                                  VA(0.));
+              pf.submit_value(inflow * (pf.get_value(q) - pin.get_value(q)), q);
+            }
+          pf.integrate_scatter(EvaluationFlags::values, dst);
+        }
+      dst.compress(VectorOperation::add);
+    }
+
+    /// The velocity at the quadrature points at time t + c dt of a step.
+    using VelocityAtStage =
+      std::function<void(QuadratureVelocity &, const double c)>;
+
+    void
+    advance(const double dt, Function<dim> &f)
+    {
+      advance(dt, [&](QuadratureVelocity &u, const double c) {
+        evaluate_velocity(u, f, t + c * dt);
+      });
+    }
+
+    void
+    advance(const double dt, const Vector &u_start, const Vector &u_end)
+    {
+      advance(dt, [&](QuadratureVelocity &u, const double c) {
+        evaluate_velocity(u, u_start, u_end, c);
+      });
+    }
+
+    void
+    advance(const double dt, const VelocityAtStage &velocity_at)
+    {
+      check_input(dt > 0 && std::isfinite(dt),
+                  "level-set time step",
+                  to_string(dt),
+                  "a finite time step > 0");
+      QuadratureVelocity u;
+      Vector             rhs, k;
+      const Vector       phi0 = phi;
+      rhs.reinit(phi);
+      // out = in + dt M^{-1} (-int w u(t + c dt) . grad in)
+      const auto stage = [&](const Vector &in, const double c, Vector &out) {
+        velocity_at(u, c);
+        advection_rhs(rhs, in, u);
+        solve_mass(k, rhs);
+        out = in;
+        out.add(dt, k);
+      };
+      // SSP-RK3 (Shu and Osher 1988): stage times t, t + dt, t + dt/2
+      Vector phi1(phi0), phi2(phi0);
+      stage(phi0, 0., phi1);
+      stage(phi1, 1., phi2);
+      phi2.sadd(0.25, 0.75, phi0);
+      stage(phi2, 0.5, phi1);
+      phi = phi0;
+      phi.sadd(1. / 3., 2. / 3., phi1);
+      constraints.distribute(phi);
+      t += dt;
+      if (++n_steps % data.reinitialization_interval == 0)
+        reinitialize(data.reinitialization_steps);
+      phi.update_ghost_values();
+    }
+
+    /// grad phi / |grad phi| at the quadrature points (0 where the level
+    /// set is flat).
+    void
+    evaluate_normal(QVector &n) const
+    {
+      phi.update_ghost_values();
+      Eval         p(mf);
+      const double tiny = 1e-10 / epsilon();
+      n.reinit(mf.n_cell_batches(), p.n_q_points);
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        {
+          p.reinit(cell);
+          p.gather_evaluate(phi, EvaluationFlags::gradients);
+          for (unsigned int q = 0; q < p.n_q_points; ++q)
+            {
+              const auto g = p.get_gradient(q);
+              n(cell, q)   = g / std::max(g.norm(), VA(tiny));
+            }
+        }
+    }
+
+    /**
+     * Forward-Euler limit of the diffusion eps Laplace with consistent
+     * mass: dtau < 2 / lambda_max(M^-1 K), lambda_max ~ dim c_p / s^2 for
+     * the node spacing s = h/p, c_1 = 12, c_2 = 15 (the 1D element
+     * eigenvalue bounds). Measured on the single vortex (2D, Q2): stable at
+     * 0.75 of this, unstable at 1.5.
+     */
+    static double
+    explicit_diffusion_limit(const double spacing, const double eps)
+    {
+      const double c = degree == 1 ? 12. : 15.;
+      return 2. * spacing * spacing / (dim * c * eps);
+    }
+
+    void
+    reinitialize(const unsigned int steps)
+    {
+      if (steps == 0)
+        return;
+      const double eps  = epsilon();
+      const double dtau = data.reinitialization_step *
+                          explicit_diffusion_limit(node_spacing(), eps);
+      QVector n;
+      evaluate_normal(n);
+      Vector rhs, k;
+      rhs.reinit(phi);
+      Eval p(mf);
+      for (unsigned int s = 0; s < steps; ++s)
+        {
+          phi.update_ghost_values();
+          rhs = 0;
+          for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+            {
+              p.reinit(cell);
+              p.gather_evaluate(phi,
+                                EvaluationFlags::values |
+                                  EvaluationFlags::gradients);
+              for (unsigned int q = 0; q < p.n_q_points; ++q)
+                {
+                  const VA   v  = p.get_value(q);
+                  const auto nq = n(cell, q);
+                  // int grad w . (phi (1 - phi) n - eps (grad phi . n) n)
+                  p.submit_gradient(
+                    (v * (1. - v) - eps * (p.get_gradient(q) * nq)) * nq,
+                    q);
+                }
+              p.integrate_scatter(EvaluationFlags::gradients, rhs);
+            }
+          rhs.compress(VectorOperation::add);
+          solve_mass(k, rhs);
+          phi.add(dtau, k);
+          constraints.distribute(phi);
+        }
+      phi.update_ghost_values();
+    }
+
+    double
+    time_step(Function<dim> &f, const double courant) const
+    {
+      QuadratureVelocity u;
+      evaluate_velocity(u, f, t);
+      return time_step(u, courant);
+    }
+
+    double
+    time_step(const QuadratureVelocity &u, const double courant) const
+    {
+      double umax = 0;
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        for (unsigned int q = 0; q < u.cells.size(1); ++q)
+          for (unsigned int v = 0; v < mf.n_active_entries_per_cell_batch(cell);
+               ++v)
+            {
+              double s = 0;
+              for (int d = 0; d < dim; ++d)
+                s += u.cells(cell, q)[d][v] * u.cells(cell, q)[d][v];
+              umax = std::max(umax, std::sqrt(s));
+            }
+      umax = Utilities::MPI::max(umax, mesh.get_communicator());
+      return umax > 0 ? courant * node_spacing() / umax :
+                        std::numeric_limits<double>::infinity();
+    }
+
+    LevelSetStatistics
+    statistics() const
+    {
+      phi.update_ghost_values();
+      return volume_statistics<dim, degree>(mf, phi, t);
+    }
+
+    std::tuple<double, double, double, double>
+    sharp_area_and_length() const
+    {
+      return sharp_phase_area_and_length(mapping, fe, dof, phi);
+    }
+
+    PhaseStatistics<dim>
+    phase_statistics(const Vector *u_field) const
+    {
+      phi.update_ghost_values();
+      QuadratureVelocity u;
+      if (u_field)
+        evaluate_velocity(u, *u_field, *u_field, 0.);
+      Eval                 p(mf), pk(mf);
+      PhaseStatistics<dim> s;
+      double               curvature_integral = 0;
+      kappa.update_ghost_values();
+      Point<dim> moment;
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        {
+          p.reinit(cell);
+          p.gather_evaluate(phi,
+                            EvaluationFlags::values |
+                              EvaluationFlags::gradients);
+          pk.reinit(cell);
+          pk.gather_evaluate(kappa, EvaluationFlags::values);
+          for (unsigned int q = 0; q < p.n_q_points; ++q)
+            for (unsigned int v = 0;
+                 v < mf.n_active_entries_per_cell_batch(cell);
+                 ++v)
+              {
+                const double w = p.get_value(q)[v] * p.JxW(q)[v];
+                s.volume += w;
+                for (int d = 0; d < dim; ++d)
+                  {
+                    moment[d] += w * p.quadrature_point(q)[d][v];
+                    if (u_field)
+                      s.velocity[d] += w * u.cells(cell, q)[d][v];
+                  }
+                double g2 = 0;
+                for (int d = 0; d < dim; ++d)
+                  g2 += std::pow(p.get_gradient(q)[d][v], 2);
+                s.interface_area += std::sqrt(g2) * p.JxW(q)[v];
+                curvature_integral +=
+                  pk.get_value(q)[v] * std::sqrt(g2) * p.JxW(q)[v];
+              }
+        }
+      const MPI_Comm comm = mesh.get_communicator();
+      s.time              = t;
+      s.volume            = Utilities::MPI::sum(s.volume, comm);
+      s.interface_area    = Utilities::MPI::sum(s.interface_area, comm);
+      s.sharp_volume =
+        s.volume - numbers::PI * numbers::PI * epsilon() * epsilon() / 6. *
+                     Utilities::MPI::sum(curvature_integral, comm);
+      if constexpr (dim == 2)
+        std::tie(s.sharp_volume,
+                 s.interface_area,
+                 s.interface_lowest,
+                 s.interface_highest) = sharp_area_and_length();
+      for (int d = 0; d < dim; ++d)
+        {
+          s.centroid[d] = Utilities::MPI::sum(moment[d], comm) / s.volume;
+          s.velocity[d] = Utilities::MPI::sum(s.velocity[d], comm) / s.volume;
+        }
+      return s;
+    }
+
+    void
+    level_solutions(MGLevelObject<Vector> &levels) const
+    {
+      AssertThrow(mg_transfer,
+                  ExcMessage("LevelSetSolver: level values need a mesh "
+                             "with a multigrid hierarchy"));
+      phi.update_ghost_values();
+      const unsigned int    n_levels = mesh.n_global_levels();
+      MGLevelObject<Vector> interpolated(0, n_levels - 1);
+      mg_transfer->interpolate_to_mg(dof, interpolated, phi);
+      levels.resize(0, n_levels - 1);
+      for (unsigned int level = 0; level < n_levels; ++level)
+        {
+          IndexSet relevant;
+          DoFTools::extract_locally_relevant_level_dofs(dof, level, relevant);
+          levels[level].reinit(dof.locally_owned_mg_dofs(level),
+                               relevant,
+                               mesh.get_communicator());
+          levels[level].copy_locally_owned_data_from(interpolated[level]);
+          levels[level].update_ghost_values();
+        }
+    }
+
+    double
+    shape_error(const Function<dim> &d) const
+    {
+      phi.update_ghost_values();
+      return sharp_shape_error(mapping, fe, dof, phi, d);
+    }
+
+    void
+    compute_normal_and_curvature()
+    {
+      QVector n;
+      evaluate_normal(n);
+      Eval                    p(mf);
+      std::array<Vector, dim> rhs;
+      for (auto &r : rhs)
+        {
+          r.reinit(phi);
+          r = 0;
+        }
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        for (int c = 0; c < dim; ++c)
+          {
+            p.reinit(cell);
+            for (unsigned int q = 0; q < p.n_q_points; ++q)
+              p.submit_value(n(cell, q)[c], q);
+            p.integrate_scatter(EvaluationFlags::values, rhs[c]);
+          }
+      for (int c = 0; c < dim; ++c)
+        {
+          rhs[c].compress(VectorOperation::add);
+          solve_mass(normals[c], rhs[c]);
+          normals[c].update_ghost_values();
+        }
+      // kappa = -div n: int w kappa = int grad w . n (boundary terms dropped)
+      Vector k_rhs;
+      k_rhs.reinit(phi);
+      std::vector<Eval> pn(dim, Eval(mf));
+      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
+        {
+          p.reinit(cell);
+          for (int c = 0; c < dim; ++c)
+            {
+              pn[c].reinit(cell);
+              pn[c].gather_evaluate(normals[c], EvaluationFlags::values);
+            }
+          for (unsigned int q = 0; q < p.n_q_points; ++q)
+            {
+              Tensor<1, dim, VA> nq;
+              for (int c = 0; c < dim; ++c)
+                nq[c] = pn[c].get_value(q);
+              p.submit_gradient(nq, q);
+            }
+          p.integrate_scatter(EvaluationFlags::gradients, k_rhs);
+        }
+      k_rhs.compress(VectorOperation::add);
+      solve_mass(kappa, k_rhs);
+      kappa.update_ghost_values();
+    }
+  };
+} // namespace MeltDEM::LevelSet
+
+#endif
