@@ -85,6 +85,24 @@ namespace MeltDEM::Application
                                                              c.comm,
                                                              c.save_parameters);
          });
+       }},
+      {"coupled",
+       "the DEM scene's particles as moving obstacles in the flow on a mesh "
+       "of its Domain box, hydrodynamic loads back to the particles (the DEM "
+       "subsections, 'Flow', 'Coupled scene')",
+       "Output/directory",
+       [](const SceneParameters &p) { return p.dem.output.directory; },
+       [](SceneParameters &p, const SceneContext &c) {
+         p.dem.insertion.file =
+           resolve_input_path(p.dem.insertion.file, c.filename);
+         p.coupled.dem  = p.dem;
+         p.coupled.flow = p.flow.flow;
+         in_dimension(p.problem.dimension, [&](auto d) {
+           Coupling::run_coupled_scene<decltype(d)::value>(p.coupled,
+                                                           c.log,
+                                                           c.comm,
+                                                           c.save_parameters);
+         });
        }}};
     return kinds;
   }
@@ -147,6 +165,7 @@ namespace MeltDEM::Application
     flow.add_parameters(prm);
     level_set.add_parameters(prm);
     two_phase.add_parameters(prm);
+    coupled.add_parameters(prm);
   }
 
 

@@ -1,6 +1,7 @@
 #ifndef meltdem_applications_scene_registry_h
 #define meltdem_applications_scene_registry_h
 
+#include <meltdem/coupling/coupled_problem.h>
 #include <meltdem/dem/dem_problem.h>
 #include <meltdem/flow/flow_problem.h>
 #include <meltdem/level_set/level_set_problem.h>
@@ -52,6 +53,7 @@ namespace MeltDEM::Application
     Flow::FlowSceneData         flow;
     LevelSet::LevelSetSceneData level_set;
     TwoPhase::TwoPhaseSceneData two_phase;
+    Coupling::CoupledSceneData  coupled;
 
     void
     declare(ParameterHandler &prm, const ListSizes &sizes);

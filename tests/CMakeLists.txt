@@ -11,7 +11,7 @@ DEAL_II_SETUP_TARGET(meltdem_unit_tests)
 catch_discover_tests(meltdem_unit_tests)
 
 include(${CMAKE_SOURCE_DIR}/cmake/MeltDEMTests.cmake)
-foreach(_group dem input flow level_set)
+foreach(_group dem input flow level_set coupling)
   meltdem_pickup_tests(${CMAKE_CURRENT_SOURCE_DIR}/${_group} ${_group})
 endforeach()
 

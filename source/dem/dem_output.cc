@@ -122,9 +122,16 @@ namespace MeltDEM::DEM
   {
     SectionTimer::Scope scope(timer, "output");
     const double        t = solver.time();
-    if (data.statistics_interval > 0 && (statistics_clock.due(t, dt) || final))
+    // final: whatever was not written at this time already (a coupling
+    // writes after every sub-step, then once more at the end)
+    const auto final_for = [&](const double last) {
+      return final && t != last;
+    };
+    if (data.statistics_interval > 0 &&
+        (statistics_clock.due(t, dt) || final_for(statistics_last)))
       {
-        const auto s = solver.statistics();
+        statistics_last = t;
+        const auto s    = solver.statistics();
         if (root)
           statistics.add_row({t,
                               static_cast<double>(solver.n_steps()),
@@ -156,8 +163,9 @@ namespace MeltDEM::DEM
             }
       }
     if (data.history_interval > 0 && !history_ids.empty() &&
-        (history_clock.due(t, dt) || final))
+        (history_clock.due(t, dt) || final_for(history_last)))
       {
+        history_last                       = t;
         const auto                      &p = solver.particles();
         std::vector<std::vector<double>> rows;
         for (const ParticleId id : history_ids)
@@ -191,8 +199,10 @@ namespace MeltDEM::DEM
               history.add_row(row);
           }
       }
-    if (vtu_clock.due(t, dt) || (final && data.particle_interval > 0))
+    if (vtu_clock.due(t, dt) ||
+        (data.particle_interval > 0 && final_for(vtu_last)))
       {
+        vtu_last                  = t;
         const auto             &p = solver.particles();
         IO::ParticleFields<dim> fields{p.n_owned(),
                                        p.id.data(),

@@ -116,6 +116,32 @@ namespace MeltDEM::DEM
 
   template <int dim>
   void
+  DEMSolver<dim>::refresh_external_loads()
+  {
+    if (load_sources.empty() || !initialized)
+      return;
+    // the sources see the contact forces alone, as in evaluate_forces()
+    const unsigned int n = store.n_owned();
+    external_loads.resize(n);
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        store.force[i] -= external_loads[i].force;
+        store.torque[i] -= external_loads[i].torque;
+      }
+    external_loads.assign(n, RigidBodyLoad<dim>());
+    for (auto *source : load_sources)
+      source->add_loads(store, current_time, external_loads);
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        store.force[i] += external_loads[i].force;
+        store.torque[i] += external_loads[i].torque;
+      }
+  }
+
+
+
+  template <int dim>
+  void
   DEMSolver<dim>::set_timer(SectionTimer &t)
   {
     timer = &t;

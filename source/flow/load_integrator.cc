@@ -18,7 +18,21 @@ namespace MeltDEM::Flow
     displaced_force += other.displaced_force;
     displaced_torque += other.displaced_torque;
     mask_volume += other.mask_volume;
+    momentum += other.momentum;
+    angular_momentum += other.angular_momentum;
     return *this;
+  }
+
+
+
+  template <int dim>
+  double
+  PartialLoad<dim>::volume_scale() const
+  {
+    const double r = radius;
+    const double volume =
+      dim == 2 ? numbers::PI * r * r : 4. / 3. * numbers::PI * r * r * r;
+    return mask_volume > 0 ? volume / mask_volume : 0.;
   }
 
 
@@ -27,10 +41,7 @@ namespace MeltDEM::Flow
   RigidBodyLoad<dim>
   PartialLoad<dim>::complete() const
   {
-    const double r = radius;
-    const double volume =
-      dim == 2 ? numbers::PI * r * r : 4. / 3. * numbers::PI * r * r * r;
-    const double       scale = mask_volume > 0 ? volume / mask_volume : 0.;
+    const double       scale = volume_scale();
     RigidBodyLoad<dim> load;
     load.force  = penalty_force + scale * displaced_force;
     load.torque = penalty_torque + scale * displaced_torque;
@@ -164,16 +175,21 @@ namespace MeltDEM::Flow
                   loads[i].penalty_force += f;
                   loads[i].displaced_force -= b;
                   loads[i].mask_volume += chi * u.JxW(q)[v];
+                  const Tensor<1, dim> m =
+                    coefficients.rho(cell, q)[v] * chi * uq * u.JxW(q)[v];
+                  loads[i].momentum += m;
                   const Tensor<1, dim> r = x - states[i].centre;
                   if constexpr (dim == 2)
                     {
                       loads[i].penalty_torque[0] += r[0] * f[1] - r[1] * f[0];
                       loads[i].displaced_torque[0] -= r[0] * b[1] - r[1] * b[0];
+                      loads[i].angular_momentum[0] += r[0] * m[1] - r[1] * m[0];
                     }
                   else
                     {
                       loads[i].penalty_torque += cross_product_3d(r, f);
                       loads[i].displaced_torque -= cross_product_3d(r, b);
+                      loads[i].angular_momentum += cross_product_3d(r, m);
                     }
                 }
           }

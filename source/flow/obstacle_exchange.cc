@@ -188,8 +188,8 @@ namespace MeltDEM::Flow
 
 
   template <int dim>
-  std::vector<RigidBodyLoad<dim>>
-  ObstacleExchange<dim>::complete_loads(
+  std::vector<PartialLoad<dim>>
+  ObstacleExchange<dim>::sum_partial_loads(
     const std::vector<PartialLoad<dim>> &partial)
   {
     AssertDimension(partial.size(), received_from.size());
@@ -219,9 +219,23 @@ namespace MeltDEM::Flow
             total[it->second] += p;
           any[it->second] = true;
         }
-    std::vector<RigidBodyLoad<dim>> loads(owned_ids.size());
+    // a body no flow rank reached (outside the mesh) has no load
     for (unsigned int i = 0; i < owned_ids.size(); ++i)
-      if (any[i])
+      total[i].id = owned_ids[i];
+    return total;
+  }
+
+
+
+  template <int dim>
+  std::vector<RigidBodyLoad<dim>>
+  ObstacleExchange<dim>::complete_loads(
+    const std::vector<PartialLoad<dim>> &partial)
+  {
+    const auto                      total = sum_partial_loads(partial);
+    std::vector<RigidBodyLoad<dim>> loads(total.size());
+    for (unsigned int i = 0; i < total.size(); ++i)
+      if (total[i].mask_volume > 0 || total[i].radius > 0)
         loads[i] = total[i].complete();
     return loads;
   }

@@ -7,6 +7,7 @@
 #include <meltdem/io/csv.h>
 #include <meltdem/io/particle_vtu_writer.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,10 @@ namespace MeltDEM::DEM
     IO::CSVWriter              statistics, history, wall_csv;
     IO::ParticleVTUWriter<dim> vtu;
     OutputClock                statistics_clock, history_clock, vtu_clock;
+    /// the times of the last rows and frame written
+    double statistics_last = -std::numeric_limits<double>::infinity(),
+           history_last    = -std::numeric_limits<double>::infinity(),
+           vtu_last        = -std::numeric_limits<double>::infinity();
   };
 } // namespace MeltDEM::DEM
 

@@ -112,6 +112,15 @@ namespace MeltDEM::DEM
     void
     add_load_source(ParticleLoadSource<dim> &source);
 
+    /**
+     * Replace the external loads of the last force evaluation by what the
+     * load sources give now, so that a load changed between steps (a
+     * coupling's, after each flow step) acts from the next half kick on and
+     * not one step late (collective when a source is).
+     */
+    void
+    refresh_external_loads();
+
     /// Balance the ranks, build the contact lists and evaluate the forces
     /// at @p start_time (collective).
     void

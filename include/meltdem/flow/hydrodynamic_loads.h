@@ -27,6 +27,11 @@ namespace MeltDEM::Flow
    * it too (-V <rho g> is the buoyancy, since the pressure balances rho g
    * inside the obstacle as well); V rather than V_chi, the volume of radius
    * R - w/2, because the indicator's band lies inside the sphere.
+   * Beside it, the momentum of the fluid inside the obstacle,
+   *   M = int chi rho u dx,  L = int chi rho (x - c) x u dx,
+   * whose rate of change a coupling adds (Kempe and Froehlich 2012): the
+   * penalty part is the surface load minus the rate at which the penalty
+   * accelerates the fluid inside the obstacle (see doc/coupling.md).
    */
   template <int dim>
   struct PartialLoad
@@ -37,7 +42,9 @@ namespace MeltDEM::Flow
     AngularVector<dim> penalty_torque;
     Tensor<1, dim>     displaced_force;
     AngularVector<dim> displaced_torque;
-    double             mask_volume = 0; ///< [m^dim]
+    double             mask_volume = 0;  ///< [m^dim]
+    Tensor<1, dim>     momentum;         ///< M [kg m/s]
+    AngularVector<dim> angular_momentum; ///< L [kg m^2/s]
 
     /// Add another rank's contribution to the same obstacle.
     PartialLoad &
@@ -47,6 +54,11 @@ namespace MeltDEM::Flow
     /// contributions summed).
     RigidBodyLoad<dim>
     complete() const;
+
+    /// V / V_chi: the sphere's (disk's) volume over the mask's (0 for an
+    /// empty mask).
+    double
+    volume_scale() const;
   };
 
   /**

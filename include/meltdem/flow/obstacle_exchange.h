@@ -70,6 +70,12 @@ namespace MeltDEM::Flow
     std::vector<RigidBodyLoad<dim>>
     complete_loads(const std::vector<PartialLoad<dim>> &partial);
 
+    /// As complete_loads(), but the summed partial loads themselves (for a
+    /// coupling that needs the parts, such as the inner fluid's momentum;
+    /// radius 0 for a body no flow rank reached).
+    std::vector<PartialLoad<dim>>
+    sum_partial_loads(const std::vector<PartialLoad<dim>> &partial);
+
     /// Bodies received by the last distribute() (summed over ranks).
     unsigned long
     n_received_total() const;

@@ -1,0 +1,175 @@
+#ifndef meltdem_coupling_coupled_problem_h
+#define meltdem_coupling_coupled_problem_h
+
+#include <meltdem/core/problem.h>
+#include <meltdem/core/section_timer.h>
+#include <meltdem/coupling/coupled_scene_data.h>
+#include <meltdem/coupling/held_loads.h>
+#include <meltdem/dem/dem_problem.h>
+#include <meltdem/flow/flow_geometry.h>
+#include <meltdem/flow/flow_scene_data.h>
+#include <meltdem/flow/navier_stokes_solver.h>
+#include <meltdem/flow/obstacle_exchange.h>
+#include <meltdem/io/csv.h>
+#include <meltdem/io/mesh_frames.h>
+
+#include <deal.II/distributed/tria.h>
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <ostream>
+#include <unordered_map>
+
+namespace MeltDEM::Coupling
+{
+  using namespace dealii;
+
+  /**
+   * The DEM inside the flow: particles are the flow's moving obstacles and
+   * take its hydrodynamic loads. One flow step t -> t + dt:
+   *  1. the owned particles' states at t go to the flow ranks they reach
+   *     (Flow::ObstacleExchange);
+   *  2. the flow advances with them as obstacles (Brinkman penalisation,
+   *     obstacle velocity u_s of the rigid motion at t);
+   *  3. each particle's load comes back to its owner: the penalty part, the
+   *     displaced fluid's body force (buoyancy) and, with
+   *     inner_fluid_inertia, the rate of change of the fluid momentum inside
+   *     the particle over the step (Kempe and Froehlich 2012);
+   *  4. the DEM advances over [t, t + dt] in n equal sub-steps (n the fewest
+   *     not longer than its own time step), holding that load; contacts
+   *     stay in the DEM.
+   * The coupling owns neither side: it moves states and loads, keyed by
+   * particle id, and chooses the sub-steps. See doc/coupling.md.
+   */
+  template <int dim>
+  class CoupledProblem : public Problem
+  {
+  public:
+    CoupledProblem(const CoupledSceneData &data,
+                   std::ostream           &log,
+                   const MPI_Comm          comm = MPI_COMM_WORLD);
+
+    std::string
+    kind() const override
+    {
+      return "coupled";
+    }
+
+    /// The DEM's start and end time, met by shortening the last flow step.
+    TimeControl
+    time_control() const override;
+
+    void
+    start() override;
+
+    double
+    time() const override
+    {
+      return dem.time();
+    }
+
+    unsigned long
+    step_number() const override
+    {
+      return step;
+    }
+
+    /// Coupled scene/flow time step.
+    double
+    proposed_time_step() const override
+    {
+      return data.flow_time_step;
+    }
+
+    void
+    advance(const double dt) override;
+
+    void
+    postprocess(const bool final) override;
+
+    /// Coupled scenes do not checkpoint yet (refused at construction).
+    bool
+    checkpoint_due(const bool) override
+    {
+      return false;
+    }
+
+    void
+    save() override
+    {
+    }
+
+    void
+    finish() override;
+
+    /// The hydrodynamic loads of the last flow step on this rank's owned
+    /// particles, keyed like owned_ids() (for tests).
+    const std::vector<RigidBodyLoad<dim>> &
+    last_loads() const
+    {
+      return loads;
+    }
+
+    const std::vector<BodyId> &
+    owned_ids() const
+    {
+      return ids;
+    }
+
+    const DEM::DEMProblem<dim> &
+    dem_problem() const
+    {
+      return dem;
+    }
+
+    const Flow::NavierStokesSolver<dim, 2> &
+    flow_solver() const
+    {
+      return flow;
+    }
+
+  private:
+    const CoupledSceneData                    data;
+    std::ostream                             &log;
+    MPI_Comm                                  comm;
+    bool                                      root;
+    DEM::DEMProblem<dim>                      dem;
+    Flow::FlowSceneData                       flow_scene;
+    parallel::distributed::Triangulation<dim> mesh;
+    std::unique_ptr<Flow::FlowGeometry<dim>>  geometry;
+    Flow::NavierStokesSolver<dim, 2>          flow;
+    Flow::ObstacleExchange<dim>               exchange;
+    std::unique_ptr<HeldLoads<dim>>           held;
+    double                                    virtual_mass = 0;
+    /// per particle id: its velocities at the last two flow steps
+    std::unordered_map<BodyId, std::array<Tensor<1, dim>, 2>> past_velocities;
+    IO::CSVWriter                                             csv;
+    IO::MeshFrames<dim>                                       frames;
+    SectionTimer                                              timer;
+    unsigned long                                             step          = 0;
+    unsigned int                                              last_substeps = 0;
+    unsigned int                    last_iterations                         = 0;
+    double                          last_dt                                 = 0;
+    std::vector<BodyId>             ids;
+    std::vector<RigidBodyLoad<dim>> loads;
+
+    /// The owned particles as rigid-body states (ids into @ref ids).
+    std::vector<RigidBodyState<dim>>
+    owned_states();
+
+    void
+    write_frame();
+  };
+
+  /// Build the coupled problem of @p data and run it (@p before_output once
+  /// every input is known to be good).
+  template <int dim>
+  void
+  run_coupled_scene(const CoupledSceneData      &data,
+                    std::ostream                &log,
+                    const MPI_Comm               comm,
+                    const std::function<void()> &before_output);
+} // namespace MeltDEM::Coupling
+
+#endif

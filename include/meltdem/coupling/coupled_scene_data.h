@@ -1,0 +1,50 @@
+#ifndef meltdem_coupling_coupled_scene_data_h
+#define meltdem_coupling_coupled_scene_data_h
+
+#include <meltdem/dem/dem_scene_data.h>
+#include <meltdem/flow/navier_stokes_data.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+
+namespace MeltDEM::Coupling
+{
+  using namespace dealii;
+
+  /**
+   * A coupled scene: the DEM scene of the file (Time, Domain, Materials,
+   * Contact, Walls, Insertion, Output, ...), the flow solver's "Flow"
+   * subsection, and "Coupled scene" for the mesh and the exchange. The
+   * flow domain is the DEM's Domain box (one definition): its faces are
+   * no-slip walls except in the DEM's periodic directions, which are
+   * periodic for the flow too; gravity is the DEM's Body force/gravity,
+   * acting on the fluid as rho_f g.
+   */
+  struct CoupledSceneData
+  {
+    DEM::DEMSceneData      dem;  ///< from the DEM sections
+    Flow::NavierStokesData flow; ///< from "Flow"
+
+    /// coarse cells of the Domain box per direction
+    std::string  subdivisions   = "4, 4, 4";
+    unsigned int refinements    = 0; ///< global refinements of the coarse mesh
+    double       flow_time_step = 1e-3; ///< [s]
+    /// Add the rate of change of the fluid momentum inside each particle to
+    /// its load (Kempe and Froehlich 2012; doc/coupling.md).
+    bool inner_fluid_inertia = true;
+    /// c_v of the virtual mass c_v rho_f V that stabilises the explicit
+    /// exchange (HeldLoads); negative: four times the potential-flow added
+    /// mass of a sphere (2) or a cylinder (4), plus 1 without inner fluid
+    /// inertia.
+    double       virtual_mass = -1;
+    unsigned int vtu_interval = 0; ///< flow frames every n steps
+
+    /// Declare "Coupled scene" (the other sections are declared by their
+    /// modules).
+    void
+    add_parameters(ParameterHandler &prm);
+  };
+} // namespace MeltDEM::Coupling
+
+#endif

@@ -1,0 +1,47 @@
+#include <meltdem/coupling/coupled_scene_data.h>
+
+namespace MeltDEM::Coupling
+{
+  void
+  CoupledSceneData::add_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Coupled scene");
+    prm.add_parameter("subdivisions",
+                      subdivisions,
+                      "Coarse cells of the flow mesh per direction of the "
+                      "DEM's Domain box (dim numbers >= 1).");
+    prm.add_parameter("refinements",
+                      refinements,
+                      "Global refinements of the coarse flow mesh.",
+                      Patterns::Integer(0, 8));
+    prm.add_parameter("flow time step",
+                      flow_time_step,
+                      "Flow time step [s]; the DEM advances over each in "
+                      "equal sub-steps no longer than its own time step.",
+                      Patterns::Double(0));
+    prm.add_parameter("inner fluid inertia",
+                      inner_fluid_inertia,
+                      "Add the rate of change of the fluid momentum inside "
+                      "each particle to its hydrodynamic load (Kempe and "
+                      "Froehlich 2012): without it the particle carries the "
+                      "inner fluid's inertia and the explicit exchange "
+                      "becomes unstable as the density ratio approaches 1.");
+    prm.add_parameter(
+      "virtual mass coefficient",
+      virtual_mass,
+      "c_v of the virtual mass c_v rho_f V added to each particle's inertia, "
+      "with the lagged acceleration on the load side, so that the explicit "
+      "exchange stays stable at low particle/fluid density ratios; steady "
+      "states do not depend on it. Stable while the lagged added mass stays "
+      "below the particle's mass plus twice the virtual one. Negative: four "
+      "times the potential-flow added mass (2 for spheres, 4 for disks: near "
+      "walls and other particles the added mass grows), plus 1 without inner "
+      "fluid inertia. 0: none "
+      "(stable only for density ratios well above 1).");
+    prm.add_parameter("vtu interval",
+                      vtu_interval,
+                      "Flow frames (velocity, pressure, mask) every this many "
+                      "flow steps into Output/directory; 0: none.");
+    prm.leave_subsection();
+  }
+} // namespace MeltDEM::Coupling

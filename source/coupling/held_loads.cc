@@ -1,0 +1,120 @@
+#include <meltdem/coupling/held_loads.h>
+#include <meltdem/dem/particle_store.h>
+
+#include <deal.II/base/numbers.h>
+
+#include <cstring>
+#include <unordered_set>
+
+namespace MeltDEM::Coupling
+{
+  template <int dim>
+  HeldLoads<dim>::HeldLoads(const MPI_Comm        comm,
+                            const double          virtual_mass,
+                            const double          fluid_density,
+                            const Tensor<1, dim> &gravity,
+                            const double          disk_thickness)
+    : comm(comm)
+    , virtual_mass(virtual_mass)
+    , fluid_density(fluid_density)
+    , gravity(gravity)
+    , disk_thickness(disk_thickness)
+  {
+  }
+
+
+
+  template <int dim>
+  void
+  HeldLoads<dim>::set(const std::vector<BodyId>        &ids,
+                      const std::vector<HeldLoad<dim>> &loads)
+  {
+    AssertDimension(ids.size(), loads.size());
+    held.clear();
+    held.reserve(ids.size());
+    for (std::size_t i = 0; i < ids.size(); ++i)
+      held.emplace(ids[i], loads[i]);
+  }
+
+
+
+  template <int dim>
+  void
+  HeldLoads<dim>::add_loads(const DEM::ParticleStore<dim> &particles,
+                            const double,
+                            std::vector<RigidBodyLoad<dim>> &loads)
+  {
+    const unsigned int n = particles.n_owned();
+    if (Utilities::MPI::n_mpi_processes(comm) > 1)
+      {
+        // the loads of particles that left this rank, as raw records: the
+        // id's bytes, force, torque, reference acceleration
+        constexpr unsigned int     per = 1 + 2 * dim + axial_dim<dim>;
+        std::unordered_set<BodyId> owned(particles.id.begin(),
+                                         particles.id.begin() + n);
+        std::vector<double>        left;
+        for (auto it = held.begin(); it != held.end();)
+          if (owned.count(it->first) == 0)
+            {
+              double id_bits;
+              std::memcpy(&id_bits, &it->first, sizeof(double));
+              left.push_back(id_bits);
+              for (int d = 0; d < dim; ++d)
+                left.push_back(it->second.load.force[d]);
+              for (int d = 0; d < axial_dim<dim>; ++d)
+                left.push_back(it->second.load.torque[d]);
+              for (int d = 0; d < dim; ++d)
+                left.push_back(it->second.reference_acceleration[d]);
+              it = held.erase(it);
+            }
+          else
+            ++it;
+        for (const auto &from : Utilities::MPI::all_gather(comm, left))
+          for (std::size_t k = 0; k + per <= from.size(); k += per)
+            {
+              BodyId id;
+              std::memcpy(&id, &from[k], sizeof(double));
+              if (owned.count(id) == 0)
+                continue;
+              HeldLoad<dim> h;
+              unsigned int  j = k + 1;
+              for (int d = 0; d < dim; ++d)
+                h.load.force[d] = from[j++];
+              for (int d = 0; d < axial_dim<dim>; ++d)
+                h.load.torque[d] = from[j++];
+              for (int d = 0; d < dim; ++d)
+                h.reference_acceleration[d] = from[j++];
+              held[id] = h;
+            }
+      }
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        const auto it = held.find(particles.id[i]);
+        if (it == held.end())
+          continue;
+        const HeldLoad<dim> &h = it->second;
+        loads[i].torque += h.load.torque;
+        if (virtual_mass == 0)
+          {
+            loads[i].force += h.load.force;
+            continue;
+          }
+        const double r = particles.radius[i];
+        const double volume =
+          dim == 3 ?
+            4. / 3. * numbers::PI * r * r * r :
+            numbers::PI * r * r * (disk_thickness > 0 ? disk_thickness : 2 * r);
+        const double m   = 1. / particles.inverse_mass[i];
+        const double m_v = virtual_mass * fluid_density * volume;
+        // particles.force holds the contact forces of this evaluation
+        loads[i].force += (m * (h.load.force + m_v * h.reference_acceleration) -
+                           m_v * (particles.force[i] + m * gravity)) /
+                          (m + m_v);
+      }
+  }
+
+
+
+  template class HeldLoads<2>;
+  template class HeldLoads<3>;
+} // namespace MeltDEM::Coupling
