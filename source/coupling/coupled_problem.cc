@@ -1,5 +1,6 @@
 #include <meltdem/core/exceptions.h>
 #include <meltdem/coupling/coupled_problem.h>
+#include <meltdem/flow/flow_field_output.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/mpi.h>
@@ -317,19 +318,8 @@ namespace MeltDEM::Coupling
   void
   CoupledProblem<dim>::write_frame()
   {
-    DataOut<dim>             out;
-    std::vector<std::string> names(dim, "velocity");
-    std::vector<DataComponentInterpretation::DataComponentInterpretation> kinds(
-      dim,
-      DataComponentInterpretation::component_is_part_of_vector);
-    out.attach_dof_handler(flow.velocity_dof_handler());
-    out.add_data_vector(flow.solution().block(0),
-                        names,
-                        DataOut<dim>::type_dof_data,
-                        kinds);
-    out.add_data_vector(flow.pressure_dof_handler(),
-                        flow.solution().block(1),
-                        "pressure");
+    DataOut<dim> out;
+    Flow::add_flow_fields(out, flow);
     out.build_patches(flow.mapping(), 2);
     frames.write(out, dem.time());
   }

@@ -1,5 +1,6 @@
 #include <meltdem/core/atomic_file.h>
 #include <meltdem/core/exceptions.h>
+#include <meltdem/flow/flow_field_output.h>
 #include <meltdem/flow/flow_problem.h>
 #include <meltdem/level_set/capillary_force.h>
 #include <meltdem/level_set/shapes.h>
@@ -524,19 +525,8 @@ namespace MeltDEM::Flow
           mask[cell->active_cell_index()] =
             near.empty() ? 0. : std::min(1., set.mask(c, near, us));
         }
-    DataOut<dim>             out;
-    std::vector<std::string> names(dim, "velocity");
-    std::vector<DataComponentInterpretation::DataComponentInterpretation> kinds(
-      dim,
-      DataComponentInterpretation::component_is_part_of_vector);
-    out.attach_dof_handler(solver.velocity_dof_handler());
-    out.add_data_vector(solver.solution().block(0),
-                        names,
-                        DataOut<dim>::type_dof_data,
-                        kinds);
-    out.add_data_vector(solver.pressure_dof_handler(),
-                        solver.solution().block(1),
-                        "pressure");
+    DataOut<dim> out;
+    add_flow_fields(out, solver);
     out.add_data_vector(mask, "obstacle_mask", DataOut<dim>::type_cell_data);
     out.build_patches(solver.mapping(), 2);
     frames.write(out, time);

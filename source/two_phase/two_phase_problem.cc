@@ -3,6 +3,7 @@
 #include <meltdem/core/parameter_file.h>
 #include <meltdem/core/progress_reporter.h>
 #include <meltdem/core/section_timer.h>
+#include <meltdem/flow/flow_field_output.h>
 #include <meltdem/flow/navier_stokes_solver.h>
 #include <meltdem/io/csv.h>
 #include <meltdem/level_set/level_set_solver.h>
@@ -563,20 +564,9 @@ namespace MeltDEM::TwoPhase
   void
   TwoPhaseProblem<dim, ls_degree>::write_frame()
   {
-    SectionTimer::Scope      scope(&timer, "output");
-    DataOut<dim>             out;
-    std::vector<std::string> names(dim, "velocity");
-    std::vector<DataComponentInterpretation::DataComponentInterpretation> kinds(
-      dim,
-      DataComponentInterpretation::component_is_part_of_vector);
-    out.attach_dof_handler(flow.velocity_dof_handler());
-    out.add_data_vector(flow.solution().block(0),
-                        names,
-                        DataOut<dim>::type_dof_data,
-                        kinds);
-    out.add_data_vector(flow.pressure_dof_handler(),
-                        flow.solution().block(1),
-                        "pressure");
+    SectionTimer::Scope scope(&timer, "output");
+    DataOut<dim>        out;
+    Flow::add_flow_fields(out, flow);
     out.add_data_vector(level_set.dof_handler(), level_set.solution(), "phi");
     out.build_patches(flow.mapping(), 2);
     frames.write(out, flow.time());
