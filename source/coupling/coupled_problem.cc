@@ -6,8 +6,10 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/numerics/data_out.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 
 namespace MeltDEM::Coupling
 {
@@ -184,12 +186,39 @@ namespace MeltDEM::Coupling
 
   template <int dim>
   void
+  CoupledProblem<dim>::check_resolution(
+    const std::vector<RigidBodyState<dim>> &states) const
+  {
+    double smallest = std::numeric_limits<double>::infinity();
+    for (const auto &s : states)
+      smallest = std::min(smallest, s.radius);
+    smallest = Utilities::MPI::min(smallest, comm);
+    // the mask's band lies inside the sphere: a radius below its width
+    // leaves no fully covered point, and below about a cell none at all
+    const double width = data.flow.mask_width * flow.cell_size();
+    if (smallest < width)
+      throw SimulationError(
+        "at t = " + to_string(dem.time()) + " s a particle of radius " +
+        to_string(smallest) + " m is smaller than the flow's mask width " +
+        to_string(width) +
+        " m (Flow/mask width times the cell size): the flow cannot resolve "
+        "it. Refine the flow mesh ('Coupled scene/refinements' or "
+        "'subdivisions') to at least " +
+        std::to_string(static_cast<int>(std::ceil(width / smallest))) +
+        " times as many cells per direction, or use larger particles.");
+  }
+
+
+
+  template <int dim>
+  void
   CoupledProblem<dim>::advance(const double dt)
   {
     const double t0 = dem.time();
     {
       SectionTimer::Scope scope(&timer, "flow step");
       const auto          states = owned_states();
+      check_resolution(states);
       flow.set_obstacles(exchange.distribute(states));
       // the inner fluid's momentum at the levels of the flow's BDF2 step,
       // all on the masks of this step, so that its rate is the one the

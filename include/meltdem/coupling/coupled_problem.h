@@ -158,6 +158,11 @@ namespace MeltDEM::Coupling
     std::vector<RigidBodyState<dim>>
     owned_states();
 
+    /// Stop with a message if a particle is smaller than the flow's mask
+    /// width (collective).
+    void
+    check_resolution(const std::vector<RigidBodyState<dim>> &states) const;
+
     void
     write_frame();
   };
