@@ -22,6 +22,13 @@ add_test(NAME app/print_parameters
 set_tests_properties(app/print_parameters PROPERTIES
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
+add_test(NAME input/include_cycles
+  COMMAND ${CMAKE_COMMAND} -DMELTDEM=$<TARGET_FILE:meltdem_app>
+          -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/input/include_cycles
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/include_cycles.cmake)
+set_tests_properties(input/include_cycles PROPERTIES
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
 foreach(_nproc 1 2)
   set(_name app/restart)
   if(_nproc GREATER 1)

@@ -1,7 +1,9 @@
 #include <meltdem/core/exceptions.h>
 #include <meltdem/core/parameter_file.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -46,6 +48,7 @@ namespace MeltDEM
                   "cannot be opened for reading",
                   "the path of an existing, readable .prm file");
     }
+    check_include_cycles(filename);
     try
       {
         prm.parse_input(filename, "", skip_undefined);
@@ -63,6 +66,93 @@ namespace MeltDEM
           "\n  (`meltdem --print-parameters` lists every parameter with its "
           "allowed values)");
       }
+  }
+
+
+
+  namespace
+  {
+    /// The files named by "include FILE" lines of @p filename, with their
+    /// line numbers, as deal.II's ParameterHandler reads them (a comment
+    /// after '#' removed, the keyword at the start of the line, the path
+    /// as written, relative to the working directory).
+    std::vector<std::pair<unsigned int, std::string>>
+    included_files(const std::string &filename)
+    {
+      std::vector<std::pair<unsigned int, std::string>> found;
+      std::ifstream                                     in(filename);
+      std::string                                       line;
+      for (unsigned int n = 1; std::getline(in, line); ++n)
+        {
+          line = line.substr(0, line.find('#'));
+          line.erase(0, line.find_first_not_of(" \t"));
+          if (line.rfind("include ", 0) != 0 && line.rfind("INCLUDE ", 0) != 0)
+            continue;
+          std::string path = line.substr(8);
+          path.erase(0, path.find_first_not_of(" \t"));
+          path.erase(path.find_last_not_of(" \t\r") + 1);
+          if (!path.empty())
+            found.emplace_back(n, path);
+        }
+      return found;
+    }
+
+    std::string
+    identity(const std::string &path)
+    {
+      std::error_code ec;
+      const auto      p = std::filesystem::weakly_canonical(path, ec);
+      return ec ? path : p.string();
+    }
+
+    void
+    follow_includes(const std::string        &filename,
+                    std::vector<std::string> &chain,
+                    std::vector<std::string> &names)
+    {
+      for (const auto &[line, path] : included_files(filename))
+        {
+          const std::string id = identity(path);
+          const auto        at = std::find(chain.begin(), chain.end(), id);
+          if (at != chain.end())
+            {
+              std::string cycle;
+              for (auto k = static_cast<std::size_t>(at - chain.begin());
+                   k < names.size();
+                   ++k)
+                cycle += names[k] + " -> ";
+              throw InputError(input_error_message(
+                "parameter file '" + filename + "', line " +
+                  std::to_string(line),
+                "'include " + path + "' closes a cycle of includes (" + cycle +
+                  path + ")",
+                "includes that end: a file may not include itself, directly "
+                "or through others"));
+            }
+          check_input(chain.size() < 64,
+                      "parameter file '" + filename + "', line " +
+                        std::to_string(line),
+                      "includes nested more than 64 deep",
+                      "at most 64 levels of include");
+          std::ifstream probe(path);
+          if (!probe)
+            continue; // ParameterHandler names the file it cannot open
+          chain.push_back(id);
+          names.push_back(path);
+          follow_includes(path, chain, names);
+          chain.pop_back();
+          names.pop_back();
+        }
+    }
+  } // namespace
+
+
+
+  void
+  check_include_cycles(const std::string &filename)
+  {
+    std::vector<std::string> chain = {identity(filename)}, names = {filename};
+    follow_includes(filename, chain, names);
   }
 
 

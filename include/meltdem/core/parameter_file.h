@@ -19,6 +19,14 @@ namespace MeltDEM
    * ignored (used for the first of the two passes that size the lists of
    * materials and walls).
    */
+  /**
+   * Refuse (InputError naming the file and line) a parameter file whose
+   * "include" lines form a cycle or nest deeper than 64 levels; deal.II's
+   * parser would recurse without end. Called by parse_parameter_file().
+   */
+  void
+  check_include_cycles(const std::string &filename);
+
   void
   parse_parameter_file(ParameterHandler  &prm,
                        const std::string &filename,
