@@ -4,7 +4,6 @@
 #include <deal.II/base/numbers.h>
 
 #include <cstring>
-#include <unordered_set>
 
 namespace MeltDEM::Coupling
 {
@@ -49,12 +48,14 @@ namespace MeltDEM::Coupling
       {
         // the loads of particles that left this rank, as raw records: the
         // id's bytes, force, torque, reference acceleration
-        constexpr unsigned int     per = 1 + 2 * dim + axial_dim<dim>;
-        std::unordered_set<BodyId> owned(particles.id.begin(),
-                                         particles.id.begin() + n);
-        std::vector<double>        left;
+        constexpr unsigned int per = 1 + 2 * dim + axial_dim<dim>;
+        // the store's id table answers which particles are owned here
+        const auto owned = [&](const BodyId id) {
+          return particles.find(id) >= 0;
+        };
+        std::vector<double> left;
         for (auto it = held.begin(); it != held.end();)
-          if (owned.count(it->first) == 0)
+          if (!owned(it->first))
             {
               double id_bits;
               std::memcpy(&id_bits, &it->first, sizeof(double));
@@ -74,7 +75,7 @@ namespace MeltDEM::Coupling
             {
               BodyId id;
               std::memcpy(&id, &from[k], sizeof(double));
-              if (owned.count(id) == 0)
+              if (!owned(id))
                 continue;
               HeldLoad<dim> h;
               unsigned int  j = k + 1;

@@ -234,9 +234,9 @@ namespace MeltDEM::Flow
   {
     const auto                      total = sum_partial_loads(partial);
     std::vector<RigidBodyLoad<dim>> loads(total.size());
+    // zero for a body no flow rank reached (empty mask)
     for (unsigned int i = 0; i < total.size(); ++i)
-      if (total[i].mask_volume > 0 || total[i].radius > 0)
-        loads[i] = total[i].complete();
+      loads[i] = total[i].complete();
     return loads;
   }
 
