@@ -2,6 +2,7 @@
 velocity histories per mesh against the reference extrema (right).
 usage: plot_rising_bubble.py rising_bubble.csv RUNS_DIR out.png"""
 import csv
+import os
 import sys
 
 import matplotlib
@@ -35,6 +36,13 @@ for r in rows:
                label="%s cells" % r["cells"])
 ax[1].plot([1.9], [0.9013], "k*", markersize=10, label="reference minimum")
 ax[2].plot([0.921], [0.2417], "k*", markersize=10, label="reference maximum")
+reference = os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                         "reference", "hysing_tc1_rise_velocity.csv")
+points = list(csv.DictReader(line for line in open(reference)
+                             if not line.startswith("#")))
+ax[2].plot([float(p["time"]) for p in points],
+           [float(p["rise_velocity"]) for p in points], "ko", mfc="none",
+           label="Hysing et al. (2009), read off the figure")
 ax[1].set_xlabel("t [s]")
 ax[1].set_ylabel("circularity")
 ax[2].set_xlabel("t [s]")

@@ -32,6 +32,15 @@ namespace MeltDEM::LevelSet
                       "Pseudo-time step as a fraction of the explicit "
                       "(forward Euler) limit of the normal diffusion, "
                       "2 (h_min/p)^2 / (dim c_p eps); at most 0.9.");
+    prm.add_parameter(
+      "normals",
+      normals,
+      "Normals of the reinitialisation and the curvature: level set "
+      "(grad phi/|grad phi|) or profile distance (-grad d/|grad d| of the "
+      "distance d = eps ln((1 - phi)/phi) of the tanh profile, nearly "
+      "linear across it: a static drop's curvature 0.8% rms instead of 45% "
+      "at 16 cells per diameter).",
+      Patterns::Selection("level set|profile distance"));
     prm.add_parameter("tolerance",
                       tolerance,
                       "Relative residual of the mass-matrix solves.");

@@ -499,23 +499,48 @@ namespace MeltDEM::LevelSet
       phi.update_ghost_values();
     }
 
+    /**
+     * The signed distance d = eps ln((1 - phi) / phi) of the profile phi =
+     * 1/(1 + exp(d/eps)) at the nodes (phi clamped to [1e-6, 1 - 1e-6], so
+     * |d| <= 13.8 eps), hanging nodes constrained, ghosted. Across the
+     * profile d is nearly linear, where phi changes over one or two nodes:
+     * its interpolant is far smoother than phi's.
+     */
+    Vector
+    profile_distance() const
+    {
+      Vector       d(phi);
+      const double e = epsilon();
+      for (unsigned int i = 0; i < d.locally_owned_size(); ++i)
+        {
+          const double v     = std::clamp(d.local_element(i), 1e-6, 1. - 1e-6);
+          d.local_element(i) = e * std::log((1. - v) / v);
+        }
+      constraints.distribute(d);
+      d.update_ghost_values();
+      return d;
+    }
+
     /// grad phi / |grad phi| at the quadrature points (0 where the level
-    /// set is flat).
+    /// set is flat); from the profile distance: -grad d / |grad d|.
     void
-    evaluate_normal(QVector &n) const
+    evaluate_normal(QVector &n, const bool from_distance = false) const
     {
       phi.update_ghost_values();
-      Eval         p(mf);
-      const double tiny = 1e-10 / epsilon();
+      const Vector  distance = from_distance ? profile_distance() : Vector();
+      const Vector &field    = from_distance ? distance : phi;
+      Eval          p(mf);
+      const double  tiny = from_distance ? 1e-10 : 1e-10 / epsilon();
       n.reinit(mf.n_cell_batches(), p.n_q_points);
       for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
         {
           p.reinit(cell);
-          p.gather_evaluate(phi, EvaluationFlags::gradients);
+          p.gather_evaluate(field, EvaluationFlags::gradients);
           for (unsigned int q = 0; q < p.n_q_points; ++q)
             {
-              const auto g = p.get_gradient(q);
-              n(cell, q)   = g / std::max(g.norm(), VA(tiny));
+              const auto g =
+                from_distance ? -p.get_gradient(q) : p.get_gradient(q);
+              n(cell, q) = g / std::max(g.norm(), VA(tiny));
             }
         }
     }
@@ -543,7 +568,7 @@ namespace MeltDEM::LevelSet
       const double dtau = data.reinitialization_step *
                           explicit_diffusion_limit(node_spacing(), eps);
       QVector n;
-      evaluate_normal(n);
+      evaluate_normal(n, data.normals == "profile distance");
       Vector rhs, k;
       rhs.reinit(phi);
       Eval p(mf);
@@ -610,24 +635,14 @@ namespace MeltDEM::LevelSet
       return volume_statistics<dim, degree>(mf, phi, t);
     }
 
-    std::tuple<double, double, double, double>
-    sharp_area_and_length() const
-    {
-      return sharp_phase_area_and_length(mapping, fe, dof, phi);
-    }
-
     PhaseStatistics<dim>
     phase_statistics(const Vector *u_field) const
     {
       phi.update_ghost_values();
-      QuadratureVelocity u;
-      if (u_field)
-        evaluate_velocity(u, *u_field, *u_field, 0.);
       Eval                 p(mf), pk(mf);
       PhaseStatistics<dim> s;
       double               curvature_integral = 0;
       kappa.update_ghost_values();
-      Point<dim> moment;
       for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
         {
           p.reinit(cell);
@@ -641,14 +656,7 @@ namespace MeltDEM::LevelSet
                  v < mf.n_active_entries_per_cell_batch(cell);
                  ++v)
               {
-                const double w = p.get_value(q)[v] * p.JxW(q)[v];
-                s.volume += w;
-                for (int d = 0; d < dim; ++d)
-                  {
-                    moment[d] += w * p.quadrature_point(q)[d][v];
-                    if (u_field)
-                      s.velocity[d] += w * u.cells(cell, q)[d][v];
-                  }
+                s.volume += p.get_value(q)[v] * p.JxW(q)[v];
                 double g2 = 0;
                 for (int d = 0; d < dim; ++d)
                   g2 += std::pow(p.get_gradient(q)[d][v], 2);
@@ -664,15 +672,31 @@ namespace MeltDEM::LevelSet
       s.sharp_volume =
         s.volume - numbers::PI * numbers::PI * epsilon() * epsilon() / 6. *
                      Utilities::MPI::sum(curvature_integral, comm);
-      if constexpr (dim == 2)
-        std::tie(s.sharp_volume,
-                 s.interface_area,
-                 s.interface_lowest,
-                 s.interface_highest) = sharp_area_and_length();
-      for (int d = 0; d < dim; ++d)
+      // the velocity in the ghost layout of this MatrixFree object
+      Vector velocity;
+      if (u_field)
         {
-          s.centroid[d] = Utilities::MPI::sum(moment[d], comm) / s.volume;
-          s.velocity[d] = Utilities::MPI::sum(s.velocity[d], comm) / s.volume;
+          AssertThrow(velocity_dofs,
+                      ExcMessage("LevelSetSolver: the phase's velocity needs "
+                                 "set_velocity_dof_handler() before setup()"));
+          mf.initialize_dof_vector(velocity, 1);
+          velocity.copy_locally_owned_data_from(*u_field);
+          velocity.update_ghost_values();
+        }
+      const SharpPhase<dim> sharp = sharp_phase(mapping,
+                                                fe,
+                                                dof,
+                                                phi,
+                                                velocity_dofs,
+                                                u_field ? &velocity : nullptr);
+      s.centroid                  = sharp.centroid;
+      s.velocity                  = sharp.velocity;
+      if constexpr (dim == 2)
+        {
+          s.sharp_volume      = sharp.volume;
+          s.interface_area    = sharp.length;
+          s.interface_lowest  = sharp.lowest;
+          s.interface_highest = sharp.highest;
         }
       return s;
     }
@@ -711,7 +735,7 @@ namespace MeltDEM::LevelSet
     compute_normal_and_curvature()
     {
       QVector n;
-      evaluate_normal(n);
+      evaluate_normal(n, data.normals == "profile distance");
       Eval                    p(mf);
       std::array<Vector, dim> rhs;
       for (auto &r : rhs)

@@ -44,94 +44,261 @@ namespace MeltDEM::LevelSet
 
 
 
-  template <int dim>
-  std::tuple<double, double, double, double>
-  sharp_phase_area_and_length(
-    const Mapping<dim>                               &mapping,
-    const FE_Q<dim>                                  &fe,
-    const DoFHandler<dim>                            &dof,
-    const LinearAlgebra::distributed::Vector<double> &phi)
+  namespace
   {
-    const unsigned int      m = 4 * fe.degree;
-    std::vector<Point<dim>> unit;
-    for (unsigned int j = 0; j <= m; ++j)
-      for (unsigned int i = 0; i <= m; ++i)
-        unit.emplace_back(double(i) / m, double(j) / m);
-    const Quadrature<dim> points(unit);
-    FEValues<dim>         fe_values(mapping,
+    /// Unit-cell lattice of (m + 1)^dim points, x fastest.
+    template <int dim>
+    Quadrature<dim>
+    unit_lattice(const unsigned int m)
+    {
+      std::vector<Point<dim>> unit;
+      const unsigned int      n = Utilities::pow(m + 1, dim);
+      for (unsigned int k = 0; k < n; ++k)
+        {
+          Point<dim>   p;
+          unsigned int r = k;
+          for (int d = 0; d < dim; ++d, r /= m + 1)
+            p[d] = double(r % (m + 1)) / m;
+          unit.push_back(p);
+        }
+      return Quadrature<dim>(unit);
+    }
+
+    /// Accumulates the sharp phase over the subsquares or subcubes of cells.
+    template <int dim>
+    struct SharpPhaseSums
+    {
+      double         volume = 0, length = 0;
+      double         lowest  = std::numeric_limits<double>::max();
+      double         highest = -std::numeric_limits<double>::max();
+      Tensor<1, dim> moment, momentum;
+
+      /**
+       * 2D subsquare with corners @p x (counter-clockwise), level-set values
+       * @p v and velocities @p u: the polygon {phi > 1/2} (phi linear along
+       * the edges), its area and first moment by the shoelace formulas, and
+       * int u dA = area u(c), u bilinear in the subsquare and c the
+       * polygon's centroid in the subsquare's local coordinates.
+       */
+      void
+      add_subsquare(const Point<dim> (&x)[4],
+                    const double (&v)[4],
+                    const Tensor<1, dim> (&u)[4])
+      {
+        static const double   local_corner[4][2] = {{0, 0},
+                                                    {1, 0},
+                                                    {1, 1},
+                                                    {0, 1}};
+        std::vector<Point<2>> polygon, local;
+        Point<2>              crossing[4];
+        bool                  crosses[4], inside[4];
+        for (unsigned int k = 0; k < 4; ++k)
+          inside[k] = v[k] > 0.5;
+        for (unsigned int k = 0; k < 4; ++k)
+          {
+            const unsigned int b = (k + 1) % 4;
+            const Point<2>     pa(x[k][0], x[k][1]), pb(x[b][0], x[b][1]);
+            const Point<2>     la(local_corner[k][0], local_corner[k][1]),
+              lb(local_corner[b][0], local_corner[b][1]);
+            if (inside[k])
+              {
+                polygon.push_back(pa);
+                local.push_back(la);
+              }
+            crosses[k] = inside[k] != inside[b];
+            if (crosses[k])
+              {
+                const double w = (0.5 - v[k]) / (v[b] - v[k]);
+                crossing[k]    = pa + w * (pb - pa);
+                polygon.push_back(crossing[k]);
+                local.push_back(la + w * (lb - la));
+                lowest  = std::min(lowest, crossing[k][1]);
+                highest = std::max(highest, crossing[k][1]);
+              }
+          }
+        double   area = 0, local_area = 0;
+        Point<2> first, local_first;
+        for (unsigned int k = 0; k < polygon.size(); ++k)
+          {
+            const Point<2> &p0 = polygon[k],
+                           &p1 = polygon[(k + 1) % polygon.size()];
+            const Point<2> &l0 = local[k], &l1 = local[(k + 1) % local.size()];
+            const double    c  = p0[0] * p1[1] - p1[0] * p0[1];
+            const double    cl = l0[0] * l1[1] - l1[0] * l0[1];
+            area += 0.5 * c;
+            local_area += 0.5 * cl;
+            for (unsigned int d = 0; d < 2; ++d)
+              {
+                first[d] += (p0[d] + p1[d]) * c / 6.;
+                local_first[d] += (l0[d] + l1[d]) * cl / 6.;
+              }
+          }
+        volume += area;
+        for (unsigned int d = 0; d < 2; ++d)
+          moment[d] += first[d];
+        if (local_area > 1e-14)
+          {
+            const double s = local_first[0] / local_area,
+                         t = local_first[1] / local_area;
+            momentum += area * ((1 - s) * (1 - t) * u[0] + s * (1 - t) * u[1] +
+                                s * t * u[2] + (1 - s) * t * u[3]);
+          }
+        // segments: around each inside corner whose two edges both cross
+        // (the saddle: two segments)
+        unsigned int n_crossings = 0;
+        for (unsigned int k = 0; k < 4; ++k)
+          n_crossings += crosses[k];
+        if (n_crossings == 2)
+          {
+            Point<2> ends[2];
+            for (unsigned int k = 0, e = 0; k < 4; ++k)
+              if (crosses[k])
+                ends[e++] = crossing[k];
+            length += ends[0].distance(ends[1]);
+          }
+        else if (n_crossings == 4)
+          for (unsigned int k = 0; k < 4; ++k)
+            if (inside[k])
+              length += crossing[(k + 3) % 4].distance(crossing[k]);
+      }
+
+      /**
+       * 3D subcube with corners @p x (lexicographic), values @p v and
+       * velocities @p u: the fraction f = sum (v - 1/2)^+ / sum |v - 1/2| of
+       * its volume (exact for phi linear along one axis) at its centre.
+       */
+      void
+      add_subcube(const Point<dim> (&x)[8],
+                  const double (&v)[8],
+                  const Tensor<1, dim> (&u)[8])
+      {
+        double positive = 0, total = 0;
+        for (unsigned int k = 0; k < 8; ++k)
+          {
+            positive += std::max(v[k] - 0.5, 0.);
+            total += std::abs(v[k] - 0.5);
+          }
+        if (positive == 0)
+          return;
+        const Tensor<1, dim> e0 = x[1] - x[0], e1 = x[2] - x[0],
+                             e2 = x[4] - x[0];
+        double box              = 0;
+        if constexpr (dim == 3)
+          box = std::abs(e0 * cross_product_3d(e1, e2));
+        const double   part = box * positive / total;
+        Tensor<1, dim> centre, mean_u;
+        for (unsigned int k = 0; k < 8; ++k)
+          {
+            centre += 0.125 * x[k];
+            mean_u += 0.125 * u[k];
+          }
+        volume += part;
+        moment += part * centre;
+        momentum += part * mean_u;
+      }
+    };
+  } // namespace
+
+
+
+  template <int dim>
+  SharpPhase<dim>
+  sharp_phase(const Mapping<dim>                               &mapping,
+              const FE_Q<dim>                                  &fe,
+              const DoFHandler<dim>                            &dof,
+              const LinearAlgebra::distributed::Vector<double> &phi,
+              const DoFHandler<dim>                            *velocity_dofs,
+              const LinearAlgebra::distributed::Vector<double> *velocity)
+  {
+    const unsigned int             m      = 4 * fe.degree;
+    const Quadrature<dim>          points = unit_lattice<dim>(m);
+    FEValues<dim>                  fe_values(mapping,
                             fe,
                             points,
                             update_values | update_quadrature_points);
-    std::vector<double>   values(points.size());
-    double                area = 0, length = 0;
-    double lowest = std::numeric_limits<double>::max(), highest = -lowest;
+    std::unique_ptr<FEValues<dim>> u_values;
+    if (velocity)
+      u_values = std::make_unique<FEValues<dim>>(mapping,
+                                                 velocity_dofs->get_fe(),
+                                                 points,
+                                                 update_values);
+    std::vector<double>              values(points.size());
+    std::vector<Tensor<1, dim>>      u(points.size());
+    SharpPhaseSums<dim>              sums;
+    const FEValuesExtractors::Vector all_components(0);
     for (const auto &cell : dof.active_cell_iterators())
       if (cell->is_locally_owned())
         {
           fe_values.reinit(cell);
           fe_values.get_function_values(phi, values);
-          for (unsigned int j = 0; j < m; ++j)
-            for (unsigned int i = 0; i < m; ++i)
-              {
-                // corners counter-clockwise
-                const unsigned int      c[4] = {j * (m + 1) + i,
-                                                j * (m + 1) + i + 1,
-                                                (j + 1) * (m + 1) + i + 1,
-                                                (j + 1) * (m + 1) + i};
-                std::vector<Point<dim>> polygon;
-                Point<dim>              crossing[4];
-                bool                    crosses[4], inside[4];
-                for (unsigned int k = 0; k < 4; ++k)
-                  inside[k] = values[c[k]] > 0.5;
-                for (unsigned int k = 0; k < 4; ++k)
-                  {
-                    const unsigned int a = c[k], b = c[(k + 1) % 4];
-                    const Point<dim>  &pa = fe_values.quadrature_point(a);
-                    const Point<dim>  &pb = fe_values.quadrature_point(b);
-                    if (inside[k])
-                      polygon.push_back(pa);
-                    crosses[k] = inside[k] != inside[(k + 1) % 4];
-                    if (crosses[k])
-                      {
-                        const double w =
-                          (0.5 - values[a]) / (values[b] - values[a]);
-                        crossing[k] = pa + w * (pb - pa);
-                        polygon.push_back(crossing[k]);
-                        lowest  = std::min(lowest, crossing[k][dim - 1]);
-                        highest = std::max(highest, crossing[k][dim - 1]);
-                      }
-                  }
-                // shoelace
-                for (unsigned int k = 0; k < polygon.size(); ++k)
-                  {
-                    const Point<dim> &p0 = polygon[k];
-                    const Point<dim> &p1 = polygon[(k + 1) % polygon.size()];
-                    area += 0.5 * (p0[0] * p1[1] - p1[0] * p0[1]);
-                  }
-                // segments: around each inside corner whose two edges
-                // both cross (the saddle: two segments)
-                unsigned int n_crossings = 0;
-                for (unsigned int k = 0; k < 4; ++k)
-                  n_crossings += crosses[k];
-                if (n_crossings == 2)
-                  {
-                    Point<dim> ends[2];
-                    for (unsigned int k = 0, e = 0; k < 4; ++k)
-                      if (crosses[k])
-                        ends[e++] = crossing[k];
-                    length += ends[0].distance(ends[1]);
-                  }
-                else if (n_crossings == 4)
+          if (*std::max_element(values.begin(), values.end()) <= 0.5)
+            continue;
+          if (velocity)
+            {
+              const typename DoFHandler<dim>::active_cell_iterator u_cell(
+                &dof.get_triangulation(),
+                cell->level(),
+                cell->index(),
+                velocity_dofs);
+              u_values->reinit(u_cell);
+              (*u_values)[all_components].get_function_values(*velocity, u);
+            }
+          const unsigned int n_sub = Utilities::pow(m, dim);
+          for (unsigned int s = 0; s < n_sub; ++s)
+            {
+              // the subcell's lowest lattice corner
+              unsigned int base = 0, stride = 1, r = s;
+              for (int d = 0; d < dim; ++d, r /= m, stride *= m + 1)
+                base += (r % m) * stride;
+              if constexpr (dim == 2)
+                {
+                  const unsigned int c[4] = {base,
+                                             base + 1,
+                                             base + m + 2,
+                                             base + m + 1};
+                  Point<dim>         x[4];
+                  double             v[4];
+                  Tensor<1, dim>     w[4];
                   for (unsigned int k = 0; k < 4; ++k)
-                    if (inside[k])
-                      length += crossing[(k + 3) % 4].distance(crossing[k]);
-              }
+                    {
+                      x[k] = fe_values.quadrature_point(c[k]);
+                      v[k] = values[c[k]];
+                      w[k] = u[c[k]];
+                    }
+                  sums.add_subsquare(x, v, w);
+                }
+              else
+                {
+                  Point<dim>     x[8];
+                  double         v[8];
+                  Tensor<1, dim> w[8];
+                  for (unsigned int k = 0; k < 8; ++k)
+                    {
+                      const unsigned int c = base + (k & 1) +
+                                             ((k >> 1) & 1) * (m + 1) +
+                                             ((k >> 2) & 1) * (m + 1) * (m + 1);
+                      x[k] = fe_values.quadrature_point(c);
+                      v[k] = values[c];
+                      w[k] = u[c];
+                    }
+                  sums.add_subcube(x, v, w);
+                }
+            }
         }
-    const MPI_Comm comm = phi.get_mpi_communicator();
-    return {Utilities::MPI::sum(area, comm),
-            Utilities::MPI::sum(length, comm),
-            Utilities::MPI::min(lowest, comm),
-            Utilities::MPI::max(highest, comm)};
+    const MPI_Comm  comm = phi.get_mpi_communicator();
+    SharpPhase<dim> result;
+    result.volume                 = Utilities::MPI::sum(sums.volume, comm);
+    result.length                 = Utilities::MPI::sum(sums.length, comm);
+    result.lowest                 = Utilities::MPI::min(sums.lowest, comm);
+    result.highest                = Utilities::MPI::max(sums.highest, comm);
+    const Tensor<1, dim> moment   = Utilities::MPI::sum(sums.moment, comm);
+    const Tensor<1, dim> momentum = Utilities::MPI::sum(sums.momentum, comm);
+    if (result.volume > 0)
+      {
+        result.centroid = Point<dim>(moment / result.volume);
+        result.velocity = momentum / result.volume;
+      }
+    return result;
   }
 
 
@@ -186,18 +353,20 @@ namespace MeltDEM::LevelSet
   volume_statistics<3, 2>(const MatrixFree<3, double> &,
                           const LinearAlgebra::distributed::Vector<double> &,
                           const double);
-  template std::tuple<double, double, double, double>
-  sharp_phase_area_and_length<2>(
-    const Mapping<2> &,
-    const FE_Q<2> &,
-    const DoFHandler<2> &,
-    const LinearAlgebra::distributed::Vector<double> &);
-  template std::tuple<double, double, double, double>
-  sharp_phase_area_and_length<3>(
-    const Mapping<3> &,
-    const FE_Q<3> &,
-    const DoFHandler<3> &,
-    const LinearAlgebra::distributed::Vector<double> &);
+  template SharpPhase<2>
+  sharp_phase<2>(const Mapping<2> &,
+                 const FE_Q<2> &,
+                 const DoFHandler<2> &,
+                 const LinearAlgebra::distributed::Vector<double> &,
+                 const DoFHandler<2> *,
+                 const LinearAlgebra::distributed::Vector<double> *);
+  template SharpPhase<3>
+  sharp_phase<3>(const Mapping<3> &,
+                 const FE_Q<3> &,
+                 const DoFHandler<3> &,
+                 const LinearAlgebra::distributed::Vector<double> &,
+                 const DoFHandler<3> *,
+                 const LinearAlgebra::distributed::Vector<double> *);
   template double
   sharp_shape_error<2>(const Mapping<2> &,
                        const FE_Q<2> &,

@@ -2,7 +2,7 @@
 #define meltdem_source_level_set_level_set_postprocessors_h
 
 // Measures of a level set field phi (private to source/level_set): its
-// volume and range, the sharp phase {phi > 1/2} in 2D, the area where the
+// volume and range, the sharp phase {phi > 1/2}, the area where the
 // sharp phase and a reference shape disagree. phi must be ghosted.
 #include <meltdem/level_set/level_set_solver.h>
 
@@ -13,7 +13,6 @@
 #include <deal.II/lac/la_parallel_vector.h>
 #include <deal.II/matrix_free/matrix_free.h>
 
-#include <tuple>
 
 namespace MeltDEM::LevelSet
 {
@@ -27,20 +26,41 @@ namespace MeltDEM::LevelSet
                     const LinearAlgebra::distributed::Vector<double> &phi,
                     const double                                      t);
 
+  /// The sharp phase {phi > 1/2}: its measure, boundary and moments.
+  template <int dim>
+  struct SharpPhase
+  {
+    double volume = 0; ///< area (2D) or volume (3D) [m^dim]
+    double length = 0; ///< 2D: length of the contour phi = 1/2 [m]; 3D: 0
+    /// 2D: lowest and highest point of the contour along the last
+    /// coordinate [m]
+    double         lowest = 0, highest = 0;
+    Point<dim>     centroid; ///< int_{phi > 1/2} x dx / volume [m]
+    Tensor<1, dim> velocity; ///< int_{phi > 1/2} u dx / volume [m/s]
+  };
+
   /**
-   * 2D: area and length of the sharp phase {phi > 1/2} and the lowest and
-   * highest point of its boundary, by marching squares on 4p x 4p
-   * subsquares of every cell (phi interpolated linearly along the subsquare
-   * edges): noise in the bulk, which int |grad phi| dx would count, stays
-   * out (collective).
+   * The sharp phase {phi > 1/2} on 4p x 4p (x 4p) subcells of every cell
+   * of the lattice of the unit cell: in 2D marching squares (phi linear
+   * along the subsquare edges; the polygon's area, centroid and boundary
+   * length exactly, the velocity bilinear in the subsquare at the polygon's
+   * centroid); in 3D per subcube the volume fraction sum (phi - 1/2)^+ /
+   * sum |phi - 1/2| of its corners, at its centre. Noise in the bulk, which
+   * int |grad phi| dx would count, and the outer half of the diffuse
+   * profile, which the phi-weighted moments count, stay out. The centroid
+   * and velocity are those of the bubble benchmark of Hysing et al. (IJNMF
+   * 60 (2009) 1259): means over the bubble's region. The velocity (a vector
+   * field on @p velocity_dofs, the same mesh, ghosted for the locally owned
+   * cells) is optional (collective).
    */
   template <int dim>
-  std::tuple<double, double, double, double>
-  sharp_phase_area_and_length(
-    const Mapping<dim>                               &mapping,
-    const FE_Q<dim>                                  &fe,
-    const DoFHandler<dim>                            &dof,
-    const LinearAlgebra::distributed::Vector<double> &phi);
+  SharpPhase<dim>
+  sharp_phase(const Mapping<dim>                               &mapping,
+              const FE_Q<dim>                                  &fe,
+              const DoFHandler<dim>                            &dof,
+              const LinearAlgebra::distributed::Vector<double> &phi,
+              const DoFHandler<dim>                            *velocity_dofs,
+              const LinearAlgebra::distributed::Vector<double> *velocity);
 
   /// Area (volume) where {phi > 1/2} and {d < 0} disagree, by a 6^dim
   /// midpoint rule per cell (collective).

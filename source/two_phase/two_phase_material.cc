@@ -2,6 +2,7 @@
 
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe.h>
+#include <deal.II/fe/fe_q.h>
 
 #include <algorithm>
 
@@ -13,13 +14,15 @@ namespace MeltDEM::TwoPhase
     const PhaseProperties                       &phase_1,
     const PhaseProperties                       &phase_2,
     const double                                 surface_tension,
-    const Tensor<1, dim>                        &gravity)
+    const Tensor<1, dim>                        &gravity,
+    const unsigned int                           pressure_degree)
     : level_set(level_set)
     , phase_1(phase_1)
     , phase_2(phase_2)
     , sigma(surface_tension)
     , gravity(gravity)
     , mean_density(0.5 * (phase_1.density + phase_2.density))
+    , pressure_degree(pressure_degree)
   {
   }
 
@@ -44,6 +47,44 @@ namespace MeltDEM::TwoPhase
           shape(q, j)          = fe.shape_value(j, quadrature.point(q));
           shape_gradient(q, j) = fe.shape_grad(j, quadrature.point(q));
         }
+    if (pressure_degree == 0)
+      return;
+    const FE_Q<dim>                pressure(pressure_degree);
+    const std::vector<Point<dim>> &support = pressure.get_unit_support_points();
+    support_shape.reinit(support.size(), n);
+    for (unsigned int i = 0; i < support.size(); ++i)
+      for (unsigned int j = 0; j < n; ++j)
+        support_shape(i, j) = fe.shape_value(j, support[i]);
+    pressure_gradient.reinit(n_q, support.size());
+    for (unsigned int q = 0; q < n_q; ++q)
+      for (unsigned int i = 0; i < support.size(); ++i)
+        pressure_gradient(q, i) = pressure.shape_grad(i, quadrature.point(q));
+  }
+
+  template <int dim, int degree>
+  double
+  TwoPhaseMaterial<dim, degree>::interface_curvature(const double kappa,
+                                                     const double phi) const
+  {
+    if (pressure_degree == 0)
+      return kappa;
+    // distance from the interface of the profile phi = 1/(1 + exp(d/eps))
+    const double p = std::clamp(phi, 1e-12, 1. - 1e-12);
+    const double d = level_set.epsilon() * std::log((1. - p) / p);
+    // kappa = -div n at distance d of an interface of curvature k: each of
+    // the dim - 1 principal radii grows by d
+    const double shrink = 1. - kappa * d / (dim - 1);
+    return shrink > 0.5 ? kappa / shrink : 2. * kappa;
+  }
+
+  template <int dim, int degree>
+  double
+  TwoPhaseMaterial<dim, degree>::scaled_phase(const double phi) const
+  {
+    const double h = std::clamp(phi, 0., 1.);
+    return (phase_2.density * h +
+            0.5 * (phase_1.density - phase_2.density) * h * h) /
+           mean_density;
   }
 
   template <int dim, int degree>
@@ -126,6 +167,16 @@ namespace MeltDEM::TwoPhase
     cell_values(cell, false, level_set.solution(), phi_local);
     if (sigma != 0)
       cell_values(cell, false, level_set.curvature(), kappa_local);
+    // balanced force: G(phi) at the pressure space's support points
+    std::vector<double> scaled(support_shape.size(0));
+    if (sigma != 0 && pressure_degree > 0)
+      for (unsigned int i = 0; i < scaled.size(); ++i)
+        {
+          double phi = 0;
+          for (unsigned int j = 0; j < phi_local.size(); ++j)
+            phi += support_shape(i, j) * phi_local[j];
+          scaled[i] = scaled_phase(phi);
+        }
     f.resize(x.size());
     for (unsigned int q = 0; q < x.size(); ++q)
       {
@@ -145,8 +196,16 @@ namespace MeltDEM::TwoPhase
         // the curvature of noise in phi is meaningless (and in a light gas
         // would accelerate it without bound)
         if (sigma != 0 && phi * (1. - phi) > band)
-          f[q] += sigma * kappa * rho / mean_density *
-                  (inverse_jacobian[q] * unit_gradient);
+          {
+            Tensor<1, dim> scaled_gradient; // of rho / rho_m grad phi
+            if (pressure_degree > 0)
+              for (unsigned int i = 0; i < scaled.size(); ++i)
+                scaled_gradient += pressure_gradient(q, i) * scaled[i];
+            else
+              scaled_gradient = rho / mean_density * unit_gradient;
+            f[q] += sigma * interface_curvature(kappa, phi) *
+                    (inverse_jacobian[q] * scaled_gradient);
+          }
       }
   }
 

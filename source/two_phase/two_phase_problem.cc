@@ -173,6 +173,23 @@ namespace MeltDEM::TwoPhase
                 to_string(data.time_step),
                 "0 (from the Courant and capillary limits) or a step > 0");
     positive(data.courant_number, "Time/Courant number");
+    for (const auto &item : split_list(data.pressure_points, ';'))
+      {
+        const Tensor<1, dim> p =
+          parse_vector<dim>(item, S + "Output/pressure points");
+        bool inside = true;
+        for (int d = 0; d < dim; ++d)
+          inside = inside && p[d] >= lower[d] && p[d] <= upper[d];
+        check_input(inside,
+                    "parameter '" + S + "Output/pressure points'",
+                    "a point outside the box",
+                    "points inside the box");
+        pressure_points.emplace_back(p);
+      }
+    check_input(pressure_points.empty() || pressure_points.size() == 2,
+                "parameter '" + S + "Output/pressure points'",
+                std::to_string(pressure_points.size()) + " points",
+                "none or two");
     const bool       bubble = data.shape == "bubble";
     const Point<dim> centre =
       parse_point<dim>(data.centre, S + "Interface/centre");
@@ -303,7 +320,8 @@ namespace MeltDEM::TwoPhase
       PhaseProperties{data.density_1, data.viscosity_1},
       PhaseProperties{data.density_2, data.viscosity_2},
       data.surface_tension,
-      gravity);
+      gravity,
+      data.balanced_force ? flow_data.velocity_degree - 1 : 0);
     flow.set_material_field(material);
     update_material();
   }
@@ -370,9 +388,10 @@ namespace MeltDEM::TwoPhase
         << level_set.epsilon() << " m\n  phase 1: rho " << data.density_1
         << " kg/m^3, mu " << data.viscosity_1 << " Pa s; phase 2: rho "
         << data.density_2 << ", mu " << data.viscosity_2 << "; sigma "
-        << data.surface_tension << " N/m; |g| " << gravity.norm()
-        << " m/s^2\n  capillary time-step limit " << dt_capillary
-        << " s (dx = " << spacing << " m)\n";
+        << data.surface_tension << " N/m"
+        << (data.balanced_force ? " (balanced force)" : "") << "; |g| "
+        << gravity.norm() << " m/s^2\n  capillary time-step limit "
+        << dt_capillary << " s (dx = " << spacing << " m)\n";
     if (bubble && data.radius < 1.5 * h)
       log << "  note: the bubble's radius " << data.radius
           << " m spans fewer than three cells: its curvature and shape "
@@ -402,6 +421,8 @@ namespace MeltDEM::TwoPhase
                           "max_velocity",
                           "iterations"})
       columns.push_back(c);
+    if (!pressure_points.empty())
+      columns.push_back("pressure_difference");
     if (root)
       {
         if (restarted)
@@ -563,6 +584,9 @@ namespace MeltDEM::TwoPhase
                            f.max_velocity,
                            double(step > 0 ? last_info.iterations : 0)})
       row.push_back(v);
+    if (!pressure_points.empty())
+      row.push_back(flow.pressure_at(pressure_points[0]) -
+                    flow.pressure_at(pressure_points[1]));
     statistics.add_row(row);
   }
 

@@ -72,6 +72,13 @@ namespace MeltDEM::TwoPhase
                         surface_tension,
                         "sigma [N/m] (continuum surface force).");
       prm.add_parameter("gravity", gravity, "g [m/s^2].");
+      prm.add_parameter("balanced force",
+                        balanced_force,
+                        "Surface tension sigma kappa grad G(phi) with G(phi) "
+                        "interpolated in the pressure space, so that a "
+                        "constant curvature is balanced by the pressure "
+                        "exactly (false: grad phi of the level set's "
+                        "space).");
       prm.leave_subsection();
 
       prm.enter_subsection("Time");
@@ -96,6 +103,11 @@ namespace MeltDEM::TwoPhase
                         progress_interval,
                         "Wall-clock seconds between progress lines.");
       prm.add_parameter("timer summary", timer_summary, "Print the timers.");
+      prm.add_parameter("pressure points",
+                        pressure_points,
+                        "Empty, or two points 'x_a; x_b': p(x_a) - p(x_b) "
+                        "as the column pressure_difference of "
+                        "statistics.csv [Pa].");
       prm.leave_subsection();
     }
     prm.leave_subsection();

@@ -286,6 +286,50 @@ TEST_CASE("Continuum surface force through the material field: the static "
   CHECK(std::abs(dp_field - sigma / R) < std::abs(dp_points - sigma / R));
 }
 
+TEST_CASE("Balanced force: a static drop's spurious currents with the "
+          "pressure-space gradient and the profile distance's normals",
+          "[two_phase]")
+{
+  const double R = 0.25, sigma = 1;
+  UnitSquare   mesh(5); // 16 cells per diameter
+  // steady Stokes, mu = 1: max |u| and p(centre) - p(corner) of the drop
+  const auto drop = [&](const std::string &normals, const bool balanced) {
+    LevelSet::LevelSetData ls_data;
+    ls_data.normals = normals;
+    LevelSet::LevelSetSolver<2, 2> ls(mesh, ls_data);
+    ls.setup();
+    ls.set_signed_distance(LevelSet::BallDistance<2>(Point<2>(0.5, 0.5), R));
+    ls.compute_normal_and_curvature();
+    Flow::NavierStokesData data;
+    data.viscosity = 1;
+    Flow::NavierStokesSolver<2, 2> flow(mesh, data);
+    flow.set_dirichlet(0, std::make_shared<Functions::ZeroFunction<2>>(2));
+    auto material =
+      std::make_shared<TwoPhaseMaterial<2, 2>>(ls,
+                                               PhaseProperties{1, 1},
+                                               PhaseProperties{1, 1},
+                                               sigma,
+                                               Tensor<1, 2>(),
+                                               balanced ? 1 : 0);
+    material->update();
+    flow.set_material_field(material);
+    flow.setup();
+    flow.solve();
+    return std::pair(flow.statistics().max_velocity,
+                     flow.pressure_at(Point<2>(0.5, 0.5)) -
+                       flow.pressure_at(Point<2>(0.05, 0.05)));
+  };
+  const auto [u_plain, p_plain]       = drop("level set", false);
+  const auto [u_balanced, p_balanced] = drop("profile distance", true);
+  INFO("max |u| " << u_plain << " -> " << u_balanced << ", pressure jump "
+                  << p_plain << " -> " << p_balanced << " (sigma/R = 4)");
+  // measured: max |u| 1.82e-3 -> 2.07e-5 (the curvature's rms deviation
+  // across the profile falls from 45% to 0.8%), the jump +1.2% -> -0.28%
+  CHECK(u_balanced < 0.05 * u_plain);
+  CHECK(u_balanced * 1. / sigma < 5e-5); // capillary number mu |u| / sigma
+  CHECK(std::abs(p_balanced - sigma / R) < 0.005 * sigma / R);
+}
+
 TEST_CASE("Rising bubble (Hysing et al. test case 1) on 16 x 32 cells: rise "
           "velocity, centroid and volume against the reference",
           "[two_phase]")
@@ -310,7 +354,8 @@ TEST_CASE("Rising bubble (Hysing et al. test case 1) on 16 x 32 cells: rise "
   INFO("max rise velocity " << rise << " (0.2417), centroid at t = 3 " << height
                             << " (1.0813), volume change " << volume
                             << ", min circularity " << round << " (0.9013)");
-  // measured at this resolution: 0.2102 (-13%), 1.0324 (-4.5%), -1.8%;
+  // measured at this resolution (means over {phi > 1/2}): 0.2410 (-0.3%),
+  // 1.0707 (-1.0%), -1.8% (the phi-weighted means read 0.2102 and 1.0324);
   // 32 x 64 cells: see doc/two_phase.md
   CHECK(std::abs(rise - 0.2417) < 0.15 * 0.2417);
   CHECK(std::abs(height - 1.0813) < 0.06 * 1.0813);

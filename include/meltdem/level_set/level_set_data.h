@@ -24,6 +24,10 @@ namespace MeltDEM::LevelSet
     /// Pseudo-time step as a fraction of the forward-Euler limit of the
     /// normal diffusion, 2 (h_min/p)^2 / (dim c_p eps) (c_1 = 12, c_2 = 15).
     double reinitialization_step = 0.5;
+    /// Normals of the reinitialisation and the curvature: "level set"
+    /// (grad phi / |grad phi|) or "profile distance" (-grad d / |grad d| of
+    /// d = eps ln((1 - phi) / phi), smooth across the profile).
+    std::string normals = "level set";
     /// Relative residual of the mass-matrix solves (CG, Jacobi).
     double tolerance = 1e-12;
 

@@ -28,10 +28,16 @@ namespace MeltDEM::LevelSet
   template <int dim>
   struct PhaseStatistics
   {
-    double         time   = 0; ///< t [s]
-    double         volume = 0; ///< int phi dx [m^dim]
-    Point<dim>     centroid;   ///< int x phi dx / int phi dx [m]
-    Tensor<1, dim> velocity;   ///< int u phi dx / int phi dx [m/s]
+    double time   = 0; ///< t [s]
+    double volume = 0; ///< int phi dx [m^dim]
+    /// Centroid and mean velocity of the sharp phase {phi > 1/2}:
+    /// int_{phi > 1/2} x dx / V and int_{phi > 1/2} u dx / V (subcells of
+    /// every cell, see sharp_volume) [m], [m/s]. The phi-weighted means
+    /// count the outer half of the diffuse profile, where the fluid does
+    /// not move with the phase: a bubble's rise velocity read 2 eps ln 2 / R
+    /// low (8.7% at 32 x 64 cells in the rising bubble).
+    Point<dim>     centroid;
+    Tensor<1, dim> velocity;
     /// The interface length (2D: of the contour phi = 1/2, marching
     /// squares) or area (3D: int |grad phi| dx, since |grad phi| integrates
     /// to 1 across the profile) [m^(dim-1)].
@@ -43,7 +49,8 @@ namespace MeltDEM::LevelSet
      * |grad phi| dx (in 2D the last integral is 2 pi for a closed curve: a
      * disk's int phi exceeds pi R^2 by pi^3 eps^2 / 3). Uses the curvature
      * of the last compute_normal_and_curvature(). 2D: the area inside the
-     * contour phi = 1/2 (marching squares on 4p x 4p subsquares per cell).
+     * contour phi = 1/2 (marching squares on 4p x 4p subsquares per cell;
+     * 3D subcubes give the centroid and velocity).
      */
     double sharp_volume = 0;
     /// 2D: lowest and highest point of the contour phi = 1/2 along the

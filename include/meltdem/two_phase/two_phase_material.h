@@ -38,6 +38,16 @@ namespace MeltDEM::TwoPhase
    * LevelSetSolver::level_solutions(). Call update() whenever the level set
    * (and, with surface tension, its curvature) changed, then the flow
    * solver's update_material().
+   *
+   * Balanced force (@p pressure_degree > 0): grad phi rho / rho_m is taken
+   * as grad I_p G(phi), G(phi) = int_0^phi rho(s) / rho_m ds, I_p the nodal
+   * interpolation onto the flow's pressure space Q_p of the cell. Where
+   * kappa is constant the force is then a discrete pressure gradient, which
+   * the pressure balances exactly: a drop at rest stays at rest, and what
+   * moves it is the error of kappa alone (Zahedi, Kronbichler and Kreiss,
+   * IJNMF 69 (2012) 1433, who take the level set's gradient in the pressure
+   * space for this). @p pressure_degree = 0: grad phi of the level set's own
+   * space.
    */
   template <int dim, int degree>
   class TwoPhaseMaterial : public Flow::MaterialField<dim>
@@ -47,7 +57,8 @@ namespace MeltDEM::TwoPhase
                      const PhaseProperties                       &phase_1,
                      const PhaseProperties                       &phase_2,
                      const double          surface_tension,
-                     const Tensor<1, dim> &gravity);
+                     const Tensor<1, dim> &gravity,
+                     const unsigned int    pressure_degree = 0);
 
     /// Level values of phi (after the level set changed).
     void
@@ -93,9 +104,31 @@ namespace MeltDEM::TwoPhase
     double                                       mean_density;
     /// phi (1 - phi) above which the surface tension acts.
     static constexpr double band = 1e-3;
+    /**
+     * The interface's curvature at a point of the profile with level-set
+     * value phi and field curvature kappa = -div n: -div n of the normal
+     * field varies across the profile as k / (1 + k d / (dim - 1)) at the
+     * distance d = eps ln((1 - phi) / phi) (a circle: 1/r), so that without
+     * this a drop's force would not be a gradient even at exact normals.
+     * Only with the balanced force (else kappa).
+     */
+    double
+    interface_curvature(const double kappa, const double phi) const;
+
+    /// G(phi) = int_0^phi rho(s) / rho_m ds of the clamped phi (G(1) = 1).
+    double
+    scaled_phase(const double phi) const;
+
+    /// Degree of the pressure space of the balanced force (0: none).
+    unsigned int pressure_degree;
     /// shape(q, j), shape_gradient(q, j): basis j at unit point q.
     Table<2, double>         shape;
     Table<2, Tensor<1, dim>> shape_gradient;
+    /// Balanced force: the level-set basis j at the pressure space's support
+    /// point s, support_shape(s, j), and the gradient of the pressure basis s
+    /// at unit point q, pressure_gradient(q, s).
+    Table<2, double>         support_shape;
+    Table<2, Tensor<1, dim>> pressure_gradient;
     MGLevelObject<Vector>    levels;
   };
 } // namespace MeltDEM::TwoPhase

@@ -105,6 +105,7 @@ namespace MeltDEM::TwoPhase
     std::unique_ptr<Function<dim>>                    shape;
     Tensor<1, dim>                                    gravity, up;
     Point<dim>                                        lower, upper;
+    std::vector<Point<dim>>                           pressure_points;
     std::vector<unsigned int>                         cells;
     parallel::distributed::Triangulation<dim>         mesh;
     Flow::NavierStokesSolver<dim, 2>                  flow;

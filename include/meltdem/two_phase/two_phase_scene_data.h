@@ -27,7 +27,8 @@ namespace MeltDEM::TwoPhase
    * Outputs statistics.csv (time, step, dt, phase-1 volume and its relative
    * change, its sharp volume, the volume of phase 2, centroid, mean velocity,
    * circularity (2D) or sphericity (3D), kinetic energy, divergence, linear
-   * iterations), result.csv (extremes of circularity and rise velocity with
+   * iterations, a pressure difference between two points if asked),
+   * result.csv (extremes of circularity and rise velocity with
    * their times, the final centroid), VTU frames (velocity, pressure, phi) with
    * a PVD series, progress lines and a timer summary.
    */
@@ -55,6 +56,9 @@ namespace MeltDEM::TwoPhase
     double      viscosity_2     = 10;
     double      surface_tension = 24.5;
     std::string gravity         = "0, -0.98, 0";
+    /// Surface tension as the gradient of a pressure-space field (see
+    /// TwoPhaseMaterial); false: of the level set's own space.
+    bool balanced_force = false;
 
     double end_time       = 3;
     double time_step      = 0; ///< 0: Courant and capillary limits
@@ -68,7 +72,10 @@ namespace MeltDEM::TwoPhase
     std::string  directory         = "output";
     unsigned int vtu_interval      = 0;
     double       progress_interval = 5;
-    bool         timer_summary     = true;
+    /// Two points x_a; x_b: p(x_a) - p(x_b) in statistics.csv (a drop's
+    /// pressure jump); empty: none.
+    std::string pressure_points = "";
+    bool        timer_summary   = true;
 
     /// The "Two phase scene" subsection (the solvers' are declared by the
     /// flow and level-set scenes).
