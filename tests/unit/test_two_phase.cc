@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include <catch2/catch.hpp>
@@ -98,6 +99,44 @@ namespace
         return std::stod(value);
     FAIL("no column " << name << " in " << file);
     return 0;
+  }
+  /// A static drop in steady Stokes flow (mu = 1, no slip on the unit
+  /// square), driven by the force @p set_force installs: max |u| [m/s] and
+  /// p(0.5, 0.5) - p(0.05, 0.05) [Pa].
+  std::pair<double, double>
+  static_drop_stokes(
+    UnitSquare                                                  &mesh,
+    const std::function<void(Flow::NavierStokesSolver<2, 2> &)> &set_force)
+  {
+    Flow::NavierStokesData data;
+    data.viscosity = 1;
+    Flow::NavierStokesSolver<2, 2> flow(mesh, data);
+    flow.set_dirichlet(0, std::make_shared<Functions::ZeroFunction<2>>(2));
+    set_force(flow);
+    flow.setup();
+    flow.solve();
+    return {flow.statistics().max_velocity,
+            flow.pressure_at(Point<2>(0.5, 0.5)) -
+              flow.pressure_at(Point<2>(0.05, 0.05))};
+  }
+
+  /// The two-phase material of a drop of equal phases (rho = mu = 1),
+  /// surface tension @p sigma, balanced with Q_@p pressure_degree (0: not).
+  void
+  set_drop_material(Flow::NavierStokesSolver<2, 2>       &flow,
+                    const LevelSet::LevelSetSolver<2, 2> &ls,
+                    const double                          sigma,
+                    const unsigned int                    pressure_degree)
+  {
+    auto material =
+      std::make_shared<TwoPhaseMaterial<2, 2>>(ls,
+                                               PhaseProperties{1, 1},
+                                               PhaseProperties{1, 1},
+                                               sigma,
+                                               Tensor<1, 2>(),
+                                               pressure_degree);
+    material->update();
+    flow.set_material_field(material);
   }
 } // namespace
 
@@ -250,31 +289,15 @@ TEST_CASE("Continuum surface force through the material field: the static "
   CHECK(std::abs(s.volume - M_PI * R * R) > 2e-2 * M_PI * R * R);
   CHECK(std::abs(s.sharp_volume - M_PI * R * R) < 1.5e-3 * M_PI * R * R);
   CHECK(std::abs(s.interface_area - 2 * M_PI * R) < 1.5e-3 * 2 * M_PI * R);
-  const auto jump = [&](const bool field) {
-    Flow::NavierStokesData data;
-    data.viscosity = 1;
-    Flow::NavierStokesSolver<2, 2> flow(mesh, data);
-    flow.set_dirichlet(0, std::make_shared<Functions::ZeroFunction<2>>(2));
-    if (field)
-      {
-        auto material =
-          std::make_shared<TwoPhaseMaterial<2, 2>>(ls,
-                                                   PhaseProperties{1, 1},
-                                                   PhaseProperties{1, 1},
-                                                   sigma,
-                                                   Tensor<1, 2>());
-        material->update();
-        flow.set_material_field(material);
-      }
-    else
+  const double dp_field =
+    static_drop_stokes(mesh, [&](Flow::NavierStokesSolver<2, 2> &flow) {
+      set_drop_material(flow, ls, sigma, 0);
+    }).second;
+  const double dp_points =
+    static_drop_stokes(mesh, [&](Flow::NavierStokesSolver<2, 2> &flow) {
       flow.set_body_force(
         std::make_shared<LevelSet::CapillaryForce<2, 2>>(ls, sigma));
-    flow.setup();
-    flow.solve();
-    return flow.pressure_at(Point<2>(0.5, 0.5)) -
-           flow.pressure_at(Point<2>(0.05, 0.05));
-  };
-  const double dp_field = jump(true), dp_points = jump(false);
+    }).second;
   INFO("pressure jump " << dp_field << " (field), " << dp_points
                         << " (points) vs sigma/R = " << sigma / R);
   // the field's force acts only where phi (1 - phi) > 1e-3: that drops the
@@ -300,24 +323,9 @@ TEST_CASE("Balanced force: a static drop's spurious currents with the "
     ls.setup();
     ls.set_signed_distance(LevelSet::BallDistance<2>(Point<2>(0.5, 0.5), R));
     ls.compute_normal_and_curvature();
-    Flow::NavierStokesData data;
-    data.viscosity = 1;
-    Flow::NavierStokesSolver<2, 2> flow(mesh, data);
-    flow.set_dirichlet(0, std::make_shared<Functions::ZeroFunction<2>>(2));
-    auto material =
-      std::make_shared<TwoPhaseMaterial<2, 2>>(ls,
-                                               PhaseProperties{1, 1},
-                                               PhaseProperties{1, 1},
-                                               sigma,
-                                               Tensor<1, 2>(),
-                                               balanced ? 1 : 0);
-    material->update();
-    flow.set_material_field(material);
-    flow.setup();
-    flow.solve();
-    return std::pair(flow.statistics().max_velocity,
-                     flow.pressure_at(Point<2>(0.5, 0.5)) -
-                       flow.pressure_at(Point<2>(0.05, 0.05)));
+    return static_drop_stokes(mesh, [&](Flow::NavierStokesSolver<2, 2> &flow) {
+      set_drop_material(flow, ls, sigma, balanced ? 1 : 0);
+    });
   };
   const auto [u_plain, p_plain]       = drop("level set", false);
   const auto [u_balanced, p_balanced] = drop("profile distance", true);
