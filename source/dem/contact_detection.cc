@@ -291,9 +291,8 @@ namespace MeltDEM::DEM
         list.particles.clear();
         list.springs.clear();
         Tensor<1, dim> normal;
-        double         reach = 0;
-        const bool     rotating =
-          walls[w]->get_motion().angular_velocity.norm() > 0;
+        double         reach    = 0;
+        const bool     rotating = walls[w]->get_motion().rotates();
         for (unsigned int i = 0; i < n; ++i)
           {
             if (rotating)

@@ -78,6 +78,10 @@ namespace MeltDEM::DEM
         "lower[d] < upper[d] for every d");
     data.layer.check("Layer analysis",
                      dim == 3 ? settings.domain.length(1) : 0.);
+    layer_times =
+      data.layer_density.check("Layer density",
+                               dim == 3 ? settings.domain.length(1) : 0.,
+                               data.walls.size());
     for (const auto &axis : split_list(data.periodic_directions))
       {
         const int d = axis == "x" ? 0 : (axis == "y" ? 1 : 2);
@@ -159,9 +163,7 @@ namespace MeltDEM::DEM
           (settings.domain.upper - settings.domain.lower).norm();
         for (const auto &wall : dem->walls())
           wall_speed =
-            std::max(wall_speed,
-                     wall->get_motion().velocity.norm() +
-                       wall->get_motion().angular_velocity.norm() * diagonal);
+            std::max(wall_speed, wall->get_motion().max_speed(diagonal));
         particle_speed = Utilities::MPI::max(particle_speed, comm);
         speed = std::max(2 * particle_speed, particle_speed + wall_speed);
         const double g = settings.gravity.norm();
@@ -312,6 +314,19 @@ namespace MeltDEM::DEM
       dem->initialize(start);
     output = std::make_unique<DEMOutput<dim>>(data.output, history_ids, comm);
     output->open(*dem, start, restarted ? restart_time : start, dt);
+    if (data.layer_density.enabled)
+      {
+        const auto &domain = dem->decomposition().geometry();
+        layer_meter        = std::make_unique<LayerDensityMeter<dim>>(
+          data.layer_density,
+          layer_times,
+          data.output.directory,
+          dim == 3 ? domain.lower[1] : 0.,
+          dim == 3 ? domain.upper[1] : 0.,
+          domain.upper[dim - 1],
+          restarted ? restart_time : -1.,
+          comm);
+      }
     if (!restarted)
       output->write(*dem, dt, false, &timers);
 
@@ -355,6 +370,8 @@ namespace MeltDEM::DEM
   {
     dem->step(dt);
     last_dt = dt;
+    if (layer_meter && layer_meter->due(dem->time(), dt))
+      log << layer_meter->measure(dem->particles(), dem->walls(), dem->time());
     if (dt > dt_choice.stable_limit && dt_choice.expected_speed > 0)
       check_forced_step_energy();
     if (inserter && waves_done < data.insertion.waves &&
@@ -467,6 +484,9 @@ namespace MeltDEM::DEM
   {
     if (data.layer.enabled)
       analyze_spread_layer();
+    if (layer_meter && !layer_meter->plot())
+      log << "  note: layer_density.png not written (needs /usr/bin/python3 "
+             "with matplotlib and scripts/plot_layer_density.py)\n";
     log << "  neighbour list builds: " << dem->contact_detection().n_builds()
         << ", particles lost: " << dem->n_lost() << "\n";
     if (data.output.timer_summary)

@@ -158,5 +158,9 @@ namespace MeltDEM::DEM
     prm.enter_subsection("Layer analysis");
     layer.add_parameters(prm);
     prm.leave_subsection();
+
+    prm.enter_subsection("Layer density");
+    layer_density.add_parameters(prm);
+    prm.leave_subsection();
   }
 } // namespace MeltDEM::DEM

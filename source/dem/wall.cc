@@ -2,6 +2,8 @@
 #include <meltdem/core/parameter_file.h>
 #include <meltdem/dem/wall.h>
 
+#include <deal.II/base/utilities.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -83,15 +85,32 @@ namespace MeltDEM::DEM
   void
   Wall<dim>::set_time(const double t)
   {
-    const double span = std::max(motion.end_time - motion.start_time, 0.);
-    const double tau  = std::clamp(t - motion.start_time, 0., span);
-    in_motion =
-      motion.is_moving() && t >= motion.start_time && t < motion.end_time;
-    translation = tau * motion.velocity;
-    path        = tau * motion.velocity.norm();
-    angle       = tau * motion.angular_velocity.norm();
-    rotation    = rotation_matrix<dim>(motion.angular_velocity, tau);
-    moved       = (path > 0 || angle > 0);
+    // the segments in time order: translations add up, rotations compose
+    translation = Tensor<1, dim>();
+    rotation    = unit_symmetric_tensor<dim>();
+    path        = 0;
+    angle       = 0;
+    in_motion   = false;
+    for (const MotionSegment<dim> &s : motion.segments)
+      {
+        if (t <= s.start)
+          break;
+        const double tau = std::min(t, s.end) - s.start;
+        translation += tau * s.velocity;
+        path += tau * s.velocity.norm();
+        if (s.angular_velocity.norm() > 0)
+          {
+            angle += tau * s.angular_velocity.norm();
+            rotation = rotation_matrix<dim>(s.angular_velocity, tau) * rotation;
+          }
+        if (t < s.end && s.is_moving())
+          {
+            in_motion                = true;
+            current_velocity         = s.velocity;
+            current_angular_velocity = s.angular_velocity;
+          }
+      }
+    moved = (path > 0 || angle > 0);
     update_shape(t);
   }
 
@@ -423,7 +442,79 @@ namespace MeltDEM::DEM
                       vector_pattern());
     prm.add_parameter("motion start", motion_start, "Motion starts at [s].");
     prm.add_parameter("motion end", motion_end, "Motion ends at [s].");
+    prm.add_parameter(
+      "motion segments",
+      motion_segments,
+      "Instead of velocity, angular velocity and motion start/end: a "
+      "sequence of motions 'start, end : velocity [: angular velocity]' "
+      "separated by ';', in time order and not overlapping, e.g. "
+      "'0, 0.1 : 0.1, 0, 0; 0.1, 0.12 : 0, 0, 0.05'; the wall rests between "
+      "them and after the last.");
   }
+
+
+
+  namespace
+  {
+    /// The segments of 'motion segments' (see WallData::add_parameters()).
+    template <int dim>
+    std::vector<MotionSegment<dim>>
+    parse_motion_segments(const std::string &text, const std::string &name)
+    {
+      const std::string where = "parameter '" + name + "'";
+      const std::string allowed =
+        "segments 'start, end : velocity [: angular velocity]' separated by "
+        "';', start < end, each starting at or after the previous end";
+      std::vector<MotionSegment<dim>> segments;
+      for (const std::string &item : Utilities::split_string_list(text, ';'))
+        {
+          const std::vector<std::string> parts =
+            Utilities::split_string_list(item, ':');
+          const std::string label = "segment " +
+                                    std::to_string(segments.size() + 1) + " '" +
+                                    item + "'";
+          check_input(parts.size() == 2 || parts.size() == 3,
+                      where,
+                      label + " does not have 2 or 3 parts separated by ':'",
+                      allowed);
+          const std::vector<std::string> times =
+            Utilities::split_string_list(parts[0], ',');
+          MotionSegment<dim> s;
+          bool               numbers = times.size() == 2;
+          try
+            {
+              if (numbers)
+                {
+                  std::size_t end0 = 0, end1 = 0;
+                  s.start = std::stod(times[0], &end0);
+                  s.end   = std::stod(times[1], &end1);
+                  numbers = end0 == times[0].size() && end1 == times[1].size();
+                }
+            }
+          catch (const std::exception &)
+            {
+              numbers = false;
+            }
+          check_input(numbers && std::isfinite(s.start) &&
+                        std::isfinite(s.end) && s.start < s.end,
+                      where,
+                      label + ": '" + parts[0] +
+                        "' is not two finite times start < end",
+                      allowed);
+          check_input(segments.empty() || s.start >= segments.back().end,
+                      where,
+                      label + " starts before the previous segment ends",
+                      allowed);
+          s.velocity = parse_vector<dim>(parts[1], name + " (" + label + ")");
+          if (parts.size() == 3)
+            s.angular_velocity =
+              parse_axial_vector<dim>(parts[2], name + " (" + label + ")");
+          segments.push_back(s);
+        }
+      check_input(!segments.empty(), where, "no segment given", allowed);
+      return segments;
+    }
+  } // namespace
 
 
 
@@ -441,18 +532,38 @@ namespace MeltDEM::DEM
                 "an index below 'Materials/number of materials' = " +
                   std::to_string(n_materials));
     WallMotion<dim> motion;
-    motion.velocity = parse_vector<dim>(velocity, section + "/velocity");
-    motion.angular_velocity =
-      parse_axial_vector<dim>(angular_velocity, section + "/angular velocity");
     motion.rotation_center = Point<dim>(
       parse_vector<dim>(rotation_center, section + "/rotation center"));
-    motion.start_time = motion_start;
-    motion.end_time   = motion_end;
-    check_input(motion_end >= motion_start,
-                where("motion end"),
-                "motion end " + MeltDEM::to_string(motion_end) +
-                  " is before motion start " + MeltDEM::to_string(motion_start),
-                "motion end >= motion start");
+    if (!motion_segments.empty())
+      {
+        const WallData defaults;
+        check_input(velocity == defaults.velocity &&
+                      angular_velocity == defaults.angular_velocity &&
+                      motion_start == defaults.motion_start &&
+                      motion_end == defaults.motion_end,
+                    where("motion segments"),
+                    "both 'motion segments' and velocity, angular velocity "
+                    "or motion start/end are set",
+                    "either the segments or the single motion");
+        motion.segments =
+          parse_motion_segments<dim>(motion_segments,
+                                     section + "/motion segments");
+      }
+    else
+      {
+        check_input(motion_end >= motion_start,
+                    where("motion end"),
+                    "motion end " + MeltDEM::to_string(motion_end) +
+                      " is before motion start " +
+                      MeltDEM::to_string(motion_start),
+                    "motion end >= motion start");
+        motion.segments.push_back(
+          {motion_start,
+           motion_end,
+           parse_vector<dim>(velocity, section + "/velocity"),
+           parse_axial_vector<dim>(angular_velocity,
+                                   section + "/angular velocity")});
+      }
     const WallSide wall_side =
       side == "inside" ? WallSide::inside : WallSide::outside;
 

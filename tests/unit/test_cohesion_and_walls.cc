@@ -123,11 +123,12 @@ TEST_CASE("Wall signed distances and normals", "[dem][walls]")
   }
   SECTION("translation and rotation move the distance field")
   {
-    WallMotion<3> motion;
-    motion.velocity = Tensor<1, 3>({0, 0, 1});
-    motion.angular_velocity =
-      AngularVector<3>({0, M_PI / 2, 0}); // quarter turn per second
-    motion.end_time = 1.0;
+    const auto motion =
+      WallMotion<3>::constant(Tensor<1, 3>({0, 0, 1}),
+                              AngularVector<3>(
+                                {0, M_PI / 2, 0}), // quarter turn per second
+                              0,
+                              1.0);
     PlaneWall<3> plane(Point<3>(), Tensor<1, 3>({0, 0, 1}), 0, motion);
     plane.set_time(2.0); // moved for 1 s: centre at z = 1, normal turned to +x
     CHECK(plane.distance(Point<3>(0.25, 0, 1), n) == Approx(0.25));
@@ -139,6 +140,34 @@ TEST_CASE("Wall signed distances and normals", "[dem][walls]")
     // pi/2)
     CHECK((v - Tensor<1, 3>({0, 0, 1 - M_PI / 2})).norm() < 1e-12);
   }
+  SECTION("motion segments add their translations and compose rotations")
+  {
+    // a blade: along +x at 0.1 m/s for 1 s, rests, lifts at 0.5 m/s for
+    // 0.2 s, then a quarter turn about z in 1 s
+    WallMotion<3> motion;
+    motion.segments = {{0, 1, Tensor<1, 3>({0.1, 0, 0}), {}},
+                       {2, 2.2, Tensor<1, 3>({0, 0, 0.5}), {}},
+                       {3, 4, {}, AngularVector<3>({0, 0, M_PI / 2})}};
+    CHECK(motion.max_speed(2.) == Approx(M_PI));
+    PlaneWall<3> plane(Point<3>(), Tensor<1, 3>({1, 0, 0}), 0, motion);
+    plane.set_time(0.5);
+    CHECK(plane.distance(Point<3>(0.3, 0, 0), n) == Approx(0.25));
+    CHECK((plane.velocity_at(Point<3>()) - Tensor<1, 3>({0.1, 0, 0})).norm() <
+          1e-15);
+    plane.set_time(1.5); // at rest between segments: x = 0.1
+    CHECK(plane.distance(Point<3>(0.3, 0, 0), n) == Approx(0.2));
+    CHECK(plane.velocity_at(Point<3>()).norm() == 0);
+    plane.set_time(2.1);
+    CHECK(plane.velocity_at(Point<3>())[2] == Approx(0.5));
+    CHECK(plane.current_center()[2] == Approx(0.05));
+    plane.set_time(10); // turned by pi/2 about z through (0.1, 0, 0.1)
+    CHECK(plane.current_center()[0] == Approx(0.1));
+    CHECK(plane.current_center()[2] == Approx(0.1));
+    CHECK(plane.distance(Point<3>(0.1, 0.7, 0), n) == Approx(0.7));
+    CHECK((n - Tensor<1, 3>({0, 1, 0})).norm() < 1e-12);
+    CHECK(plane.travelled_distance() == Approx(0.2));
+    CHECK(plane.turned_angle() == Approx(M_PI / 2));
+  }
 }
 
 
@@ -147,10 +176,9 @@ TEST_CASE("A moving wall pushes a particle to its own speed", "[dem][walls]")
 {
   // a piston (plane wall moving along its normal) and a free particle
   const auto properties = single_material(1e7, 0.3, 2500, pair_data(0.5, 0.3));
-  DEMSolver<3>  solver(properties, DEMSolverSettings<3>());
-  const double  R = 1e-3, V = 0.2;
-  WallMotion<3> motion;
-  motion.velocity[0] = V;
+  DEMSolver<3> solver(properties, DEMSolverSettings<3>());
+  const double R = 1e-3, V = 0.2;
+  const auto   motion = WallMotion<3>::constant(Tensor<1, 3>({V, 0, 0}));
   solver.add_wall(std::make_unique<PlaneWall<3>>(Point<3>(),
                                                  Tensor<1, 3>({1, 0, 0}),
                                                  0,

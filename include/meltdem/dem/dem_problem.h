@@ -139,19 +139,21 @@ namespace MeltDEM::DEM
     void
     check_forced_step_energy() const;
 
-    const DEMSceneData                   data;
-    std::ostream                        &log;
-    MPI_Comm                             comm;
-    std::unique_ptr<DEMSolver<dim>>      dem;
-    TimeStepChoice                       dt_choice;
-    std::vector<ParticleId>              history_ids;
-    std::unique_ptr<RandomInserter<dim>> inserter;
-    ParticleId                           next_id    = 0;
-    unsigned int                         waves_done = 1;
-    std::string                          checkpoints;
-    SectionTimer                         timers;
-    std::unique_ptr<DEMOutput<dim>>      output;
-    OutputClock                          waves, checkpoint_clock;
+    const DEMSceneData                      data;
+    std::ostream                           &log;
+    MPI_Comm                                comm;
+    std::unique_ptr<DEMSolver<dim>>         dem;
+    TimeStepChoice                          dt_choice;
+    std::vector<ParticleId>                 history_ids;
+    std::unique_ptr<RandomInserter<dim>>    inserter;
+    ParticleId                              next_id    = 0;
+    unsigned int                            waves_done = 1;
+    std::string                             checkpoints;
+    SectionTimer                            timers;
+    std::unique_ptr<DEMOutput<dim>>         output;
+    OutputClock                             waves, checkpoint_clock;
+    std::vector<double>                     layer_times;
+    std::unique_ptr<LayerDensityMeter<dim>> layer_meter;
     /// the last step's size (0 before the first)
     double last_dt = 0;
     /// read from a checkpoint: its time, and the time step of its run (0:

@@ -3,6 +3,7 @@
 
 #include <meltdem/core/checkpoint.h>
 #include <meltdem/dem/layer_analysis.h>
+#include <meltdem/dem/layer_density.h>
 #include <meltdem/dem/material.h>
 #include <meltdem/dem/particle_insertion.h>
 #include <meltdem/dem/time_step.h>
@@ -55,6 +56,7 @@ namespace MeltDEM::DEM
     DEMOutputData         output;
     CheckpointData        checkpoint;
     LayerAnalysisData     layer;
+    LayerDensityData      layer_density;
 
     /// Declare all parameters for @p n_materials materials and @p n_walls
     /// walls (the counts are read in a first pass, see

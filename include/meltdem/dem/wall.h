@@ -6,28 +6,81 @@
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/parameter_handler.h>
 
+#include <algorithm>
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace MeltDEM::DEM
 {
-  /// Prescribed rigid motion of a wall: translation at constant velocity and
-  /// rotation at constant angular velocity about a centre that moves with
-  /// the wall, both active for start <= t <= end.
+  /// One interval of a wall's motion: constant translation velocity and
+  /// angular velocity (about the wall's moving centre) for start <= t < end.
   template <int dim>
-  struct WallMotion
+  struct MotionSegment
   {
+    double             start = 0;
+    double             end   = std::numeric_limits<double>::infinity();
     Tensor<1, dim>     velocity;
     AngularVector<dim> angular_velocity;
-    Point<dim>         rotation_center;
-    double             start_time = 0;
-    double             end_time   = std::numeric_limits<double>::infinity();
 
     bool
     is_moving() const
     {
       return velocity.norm() > 0 || angular_velocity.norm() > 0;
+    }
+  };
+
+  /// Prescribed rigid motion of a wall: a sequence of segments in time order
+  /// (not overlapping; at rest between them and after the last), the
+  /// rotation about a centre that moves with the translation.
+  template <int dim>
+  struct WallMotion
+  {
+    Point<dim>                      rotation_center;
+    std::vector<MotionSegment<dim>> segments;
+
+    /// One segment: @p velocity and @p angular_velocity from @p start to
+    /// @p end.
+    static WallMotion
+    constant(const Tensor<1, dim>     &velocity,
+             const AngularVector<dim> &angular_velocity = {},
+             const double              start            = 0,
+             const double      end = std::numeric_limits<double>::infinity(),
+             const Point<dim> &rotation_center = {})
+    {
+      WallMotion m;
+      m.rotation_center = rotation_center;
+      m.segments.push_back({start, end, velocity, angular_velocity});
+      return m;
+    }
+
+    bool
+    is_moving() const
+    {
+      for (const auto &s : segments)
+        if (s.is_moving())
+          return true;
+      return false;
+    }
+
+    bool
+    rotates() const
+    {
+      for (const auto &s : segments)
+        if (s.angular_velocity.norm() > 0)
+          return true;
+      return false;
+    }
+
+    /// Largest speed of a wall point within @p reach of the centre [m/s].
+    double
+    max_speed(const double reach) const
+    {
+      double v = 0;
+      for (const auto &s : segments)
+        v = std::max(v, s.velocity.norm() + s.angular_velocity.norm() * reach);
+      return v;
     }
   };
 
@@ -70,15 +123,15 @@ namespace MeltDEM::DEM
     {
       if (!in_motion)
         return Tensor<1, dim>();
-      return motion.velocity +
-             cross<dim>(motion.angular_velocity, x - current_center());
+      return current_velocity +
+             cross<dim>(current_angular_velocity, x - current_center());
     }
 
     /// Angular velocity of the wall now.
     AngularVector<dim>
     angular_velocity() const
     {
-      return in_motion ? motion.angular_velocity : AngularVector<dim>();
+      return in_motion ? current_angular_velocity : AngularVector<dim>();
     }
 
     bool
@@ -143,6 +196,9 @@ namespace MeltDEM::DEM
     double          angle     = 0;
     bool            moved     = false;
     bool            in_motion = false;
+    /// of the segment active now (valid while in_motion)
+    Tensor<1, dim>     current_velocity;
+    AngularVector<dim> current_angular_velocity;
   };
 
   /// phi = (x - p) . n, n the unit normal pointing to the particles.
@@ -301,6 +357,7 @@ namespace MeltDEM::DEM
     std::string  rotation_center  = "0, 0, 0";
     double       motion_start     = 0;
     double       motion_end       = 1e300;
+    std::string  motion_segments;
 
     void
     add_parameters(ParameterHandler &prm);
