@@ -38,12 +38,17 @@ if os.path.exists(reference):
     cum = [sum(mean[1:i + 1]) / i for i in range(1, len(mean))]
     axes[1].plot(k[1:], cum, "s", color="k", ms=4,
                  label="experiment, layers 2..k")
+    axes[0].set_xlim(0, max(k) + 1)
 axes[0].plot(layers, [float(r["layer_relative_density"]) for r in rows],
              "-o", ms=4, label=label)
 axes[0].set_ylabel("layer relative density")
-axes[1].plot(layers, [float(r["cumulative_density"]) for r in rows], "-o",
-             ms=4, label=label + ", layers 1..k")
-axes[1].set_ylabel("cumulative density")
+# cumulative density as the study defines it: layers 2..k, (V_k - V_1) /
+# ((k - 1) thickness area), the mean of LRD_2 .. LRD_k
+lrd = [float(r["layer_relative_density"]) for r in rows]
+if len(lrd) > 1:
+    axes[1].plot(layers[1:], [sum(lrd[1:i + 1]) / i for i in range(1, len(lrd))],
+                 "-o", ms=4, label=label + ", layers 2..k")
+axes[1].set_ylabel("cumulative density (layers 2..k)")
 axes[1].set_xlabel("layer")
 for a in axes:
     a.grid(True, alpha=0.3)

@@ -8,6 +8,8 @@
 #include <meltdem/io/csv.h>
 #include <meltdem/io/particle_vtu_writer.h>
 
+#include <deal.II/base/utilities.h>
+
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -500,27 +502,36 @@ namespace MeltDEM::DEM
   DEMProblem<dim>::insert_wave()
   {
     // the particles near the region, from all ranks, so that every rank
-    // draws the same wave
+    // draws the same wave; with their periodic images, as a region that
+    // reaches a periodic face meets the particles beyond it
     const auto  &p = dem->particles();
     const double margin =
       inserter->max_diameter() + 2 * dem->contact_detection().skin();
+    const auto         &domain = dem->decomposition().geometry();
     std::vector<double> local;
     for (unsigned int i = 0; i < p.n_owned(); ++i)
-      {
-        bool near = true;
-        for (int d = 0; d < dim; ++d)
-          near = near &&
-                 p.position[i][d] >
-                   inserter->region_lower()[d] - margin - p.radius[i] &&
-                 p.position[i][d] <
-                   inserter->region_upper()[d] + margin + p.radius[i];
-        if (near)
-          {
-            for (int d = 0; d < dim; ++d)
-              local.push_back(p.position[i][d]);
-            local.push_back(p.radius[i]);
-          }
-      }
+      for (int image = 0; image < Utilities::pow(3, dim); ++image)
+        {
+          Point<dim> x    = p.position[i];
+          bool       near = true;
+          for (int d = 0, rest = image; d < dim; ++d, rest /= 3)
+            {
+              const int shift = rest % 3 - 1;
+              if (shift != 0 && !domain.periodic[d])
+                near = false;
+              x[d] += shift * domain.length(d);
+              near =
+                near &&
+                x[d] > inserter->region_lower()[d] - margin - p.radius[i] &&
+                x[d] < inserter->region_upper()[d] + margin + p.radius[i];
+            }
+          if (near)
+            {
+              for (int d = 0; d < dim; ++d)
+                local.push_back(x[d]);
+              local.push_back(p.radius[i]);
+            }
+        }
     std::vector<std::pair<Point<dim>, double>> existing;
     for (const auto &part : Utilities::MPI::all_gather(comm, local))
       for (std::size_t k = 0; k + dim < part.size() + 1; k += dim + 1)
