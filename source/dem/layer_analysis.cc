@@ -1,4 +1,5 @@
 #include <meltdem/core/exceptions.h>
+#include <meltdem/dem/column_grid.h>
 #include <meltdem/dem/layer_analysis.h>
 #include <meltdem/io/csv.h>
 
@@ -111,6 +112,7 @@ namespace MeltDEM::DEM
     const unsigned int nz = std::max(1, static_cast<int>(std::round(top / h)));
     const double       hx = (data.x_max - data.x_min) / nx,
                  hy = (width_upper - width_lower) / ny, hz = top / nz;
+    const ColumnGrid           grid{data.x_min, hx, nx, width_lower, hy, ny};
     std::vector<float>         height(nx * ny, 0.f);
     std::vector<unsigned char> solid(static_cast<std::size_t>(nx) * ny * nz, 0);
     for (const auto &part : parts)
@@ -119,47 +121,25 @@ namespace MeltDEM::DEM
           ++m.particles;
           const double x = part[k], z = part[k + up], r = part[k + dim];
           const double y = dim == 3 ? part[k + 1] : 0;
-          const int    i0 =
-            std::max(0,
-                     static_cast<int>(std::floor((x - r - data.x_min) / hx)));
-          const int i1 = std::min<int>(nx - 1,
-                                       static_cast<int>(std::floor(
-                                         (x + r - data.x_min) / hx)));
-          // periodic across the width: footprint wrapped into the band
-          const int j0 =
-            dim == 3 ?
-              static_cast<int>(std::floor((y - r - width_lower) / hy)) :
-              0;
-          const int j1 =
-            dim == 3 ?
-              static_cast<int>(std::floor((y + r - width_lower) / hy)) :
-              0;
-          for (int i = i0; i <= i1; ++i)
-            for (int jj = j0; jj <= j1; ++jj)
-              {
-                const double cx = data.x_min + (i + 0.5) * hx;
-                const double cy = dim == 3 ? width_lower + (jj + 0.5) * hy : 0;
-                const double rho2 =
-                  (cx - x) * (cx - x) + (dim == 3 ? (cy - y) * (cy - y) : 0.);
-                if (rho2 >= r * r)
-                  continue;
-                const int         j   = ((jj % int(ny)) + int(ny)) % int(ny);
-                const double      cap = std::sqrt(r * r - rho2);
-                const std::size_t col = static_cast<std::size_t>(i) * ny + j;
-                height[col]           = std::max<float>(height[col], z + cap);
-
-                const int k0 =
-                  std::max(0, static_cast<int>(std::floor((z - cap) / hz)));
-                const int k1 =
-                  std::min<int>(nz - 1,
-                                static_cast<int>(std::floor((z + cap) / hz)));
-                for (int kk = k0; kk <= k1; ++kk)
-                  {
-                    const double cz = (kk + 0.5) * hz;
-                    if (std::abs(cz - z) < cap)
-                      solid[col * nz + kk] = 1;
-                  }
-              }
+          grid.for_each_under<dim>(
+            x,
+            y,
+            r,
+            [&](const std::size_t col, const double rho2) {
+              const double cap = std::sqrt(r * r - rho2);
+              height[col]      = std::max<float>(height[col], z + cap);
+              const int k0 =
+                std::max(0, static_cast<int>(std::floor((z - cap) / hz)));
+              const int k1 =
+                std::min<int>(nz - 1,
+                              static_cast<int>(std::floor((z + cap) / hz)));
+              for (int kk = k0; kk <= k1; ++kk)
+                {
+                  const double cz = (kk + 0.5) * hz;
+                  if (std::abs(cz - z) < cap)
+                    solid[col * nz + kk] = 1;
+                }
+            });
         }
 
     // profile per bin, and the totals

@@ -1,5 +1,6 @@
 #include <meltdem/core/exceptions.h>
 #include <meltdem/core/parameter_file.h>
+#include <meltdem/dem/column_grid.h>
 #include <meltdem/dem/layer_density.h>
 
 #include <deal.II/base/mpi.h>
@@ -150,6 +151,7 @@ namespace MeltDEM::DEM
                  1;
     const double hx = (x_max - x_min) / nx,
                  hy = dim == 3 ? (width_upper - width_lower) / ny : 0;
+    const ColumnGrid grid{x_min, hx, nx, width_lower, hy, ny};
     // plate top under each column: probe_height - phi(column at probe_height)
     std::vector<double> height(nx * ny);
     for (unsigned int i = 0; i < nx; ++i)
@@ -169,33 +171,13 @@ namespace MeltDEM::DEM
           ++m.particles;
           const double x = part[k], z = part[k + up], r = part[k + dim];
           const double y = dim == 3 ? part[k + 1] : 0;
-          const int    i0 =
-            std::max(0, static_cast<int>(std::floor((x - r - x_min) / hx)));
-          const int i1 =
-            std::min<int>(nx - 1,
-                          static_cast<int>(std::floor((x + r - x_min) / hx)));
-          const int j0 =
-            dim == 3 ?
-              static_cast<int>(std::floor((y - r - width_lower) / hy)) :
-              0;
-          const int j1 =
-            dim == 3 ?
-              static_cast<int>(std::floor((y + r - width_lower) / hy)) :
-              0;
-          for (int i = i0; i <= i1; ++i)
-            for (int jj = j0; jj <= j1; ++jj)
-              {
-                const double cx = x_min + (i + 0.5) * hx;
-                const double cy = dim == 3 ? width_lower + (jj + 0.5) * hy : 0;
-                const double rho2 =
-                  (cx - x) * (cx - x) + (dim == 3 ? (cy - y) * (cy - y) : 0.);
-                if (rho2 >= r * r)
-                  continue;
-                // periodic across the width: wrap into the band
-                const int j = ((jj % int(ny)) + int(ny)) % int(ny);
-                double   &h = height[static_cast<std::size_t>(i) * ny + j];
-                h           = std::max(h, z + std::sqrt(r * r - rho2));
-              }
+          grid.for_each_under<dim>(
+            x,
+            y,
+            r,
+            [&](const std::size_t col, const double rho2) {
+              height[col] = std::max(height[col], z + std::sqrt(r * r - rho2));
+            });
         }
     const double n = double(nx) * ny;
     for (const double h : height)
