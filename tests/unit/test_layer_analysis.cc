@@ -96,17 +96,21 @@ TEST_CASE("Layer density of a rig: two monolayers stacked on a lowered plate",
   LayerDensityMeter<3>
     meter(data, {0.5, 2.}, dir, 0., W, 10 * R, -1., MPI_COMM_SELF);
 
+  const auto measure = [&]() {
+    return measure_plate(store,
+                         *walls[0],
+                         0.,
+                         L,
+                         0.,
+                         W,
+                         data.resolution,
+                         10 * R,
+                         MPI_COMM_SELF);
+  };
+
   // the plate at rest with its top at z = 0: an empty plate first
   walls[0]->set_time(0.);
-  const PlateMeasure empty = measure_plate(store,
-                                           *walls[0],
-                                           0.,
-                                           L,
-                                           0.,
-                                           W,
-                                           data.resolution,
-                                           10 * R,
-                                           MPI_COMM_SELF);
+  const PlateMeasure empty = measure();
   CHECK(empty.volume == 0);
   CHECK(std::abs(empty.mean_height) < 1e-12);
   CHECK(empty.roughness < 1e-12);
@@ -114,15 +118,7 @@ TEST_CASE("Layer density of a rig: two monolayers stacked on a lowered plate",
   add_layer(R, 0);
   CHECK(meter.due(0.5, 1e-3));
   meter.measure(store, walls, 0.5);
-  const PlateMeasure base = measure_plate(store,
-                                          *walls[0],
-                                          0.,
-                                          L,
-                                          0.,
-                                          W,
-                                          data.resolution,
-                                          10 * R,
-                                          MPI_COMM_SELF);
+  const PlateMeasure base = measure();
   CHECK(relative_error(base.mean_height, 5 * M_PI * R / 12) < 0.01);
   // heights R + sqrt(R^2 - rho^2) on the discs, 0 between them: mean square
   // 17 pi R^2 / 24 over a cell of 4 R^2
@@ -140,15 +136,7 @@ TEST_CASE("Layer density of a rig: two monolayers stacked on a lowered plate",
   add_layer(R, 200);
   CHECK(meter.due(2., 1e-3));
   meter.measure(store, walls, 2.);
-  const PlateMeasure top = measure_plate(store,
-                                         *walls[0],
-                                         0.,
-                                         L,
-                                         0.,
-                                         W,
-                                         data.resolution,
-                                         10 * R,
-                                         MPI_COMM_SELF);
+  const PlateMeasure top = measure();
   CHECK(top.particles == 400);
   CHECK(relative_error(top.volume, 400 * 4. / 3. * M_PI * R * R * R) < 1e-12);
   // the second layer's caps above the first, the plate (now z = -2R)
