@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <iomanip>
 #include <limits>
 
@@ -34,6 +35,22 @@ namespace MeltDEM::Coupling
       f.directory    = data.dem.output.directory;
       return f;
     }
+
+    /// The DEM scene inside the coupling: its checkpoints are the
+    /// coupling's, which reads them itself.
+    DEM::DEMSceneData
+    inner_dem_scene(const CoupledSceneData &data)
+    {
+      DEM::DEMSceneData d  = data.dem;
+      d.checkpoint.restart = false;
+      return d;
+    }
+
+    /// Bytes of the velocity history: per particle its id and its
+    /// velocities at the last two flow steps.
+    template <int dim>
+    constexpr std::size_t history_record = sizeof(BodyId) +
+                                           2 * dim * sizeof(double);
   } // namespace
 
 
@@ -46,7 +63,7 @@ namespace MeltDEM::Coupling
     , log(log)
     , comm(comm)
     , root(Utilities::MPI::this_mpi_process(comm) == 0)
-    , dem(data.dem, log, comm)
+    , dem(inner_dem_scene(data), log, comm)
     , flow_scene(flow_scene_of(data))
     , mesh(comm,
            Triangulation<dim>::limit_level_difference_at_vertices,
@@ -55,6 +72,7 @@ namespace MeltDEM::Coupling
     , flow(mesh, data.flow)
     , exchange(comm)
     , frames(data.dem.output.directory, "flow", comm)
+    , checkpoints(data.dem.checkpoint.location(data.dem.output.directory))
   {
     check_input(data.flow_time_step > 0 && std::isfinite(data.flow_time_step),
                 "parameter 'Coupled scene/flow time step'",
@@ -64,19 +82,35 @@ namespace MeltDEM::Coupling
                 "parameter 'Flow/velocity degree'",
                 std::to_string(data.flow.velocity_degree),
                 "2 (coupled scenes use Taylor-Hood Q2/Q1)");
-    check_input(data.dem.checkpoint.interval == 0 &&
-                  !data.dem.checkpoint.restart,
-                "subsection 'Checkpoint'",
-                "coupled scenes do not write or read checkpoints yet",
-                "interval = 0 and restart = false");
     geometry = std::make_unique<Flow::FlowGeometry<dim>>(flow_scene);
     geometry->create_coarse_mesh(mesh);
-    check_mesh_memory(mesh.n_global_active_cells() *
-                        std::pow(2., dim * data.refinements),
-                      dim,
-                      "parameter 'Coupled scene/refinements'",
-                      comm);
-    mesh.refine_global(data.refinements);
+    const double n_cells =
+      mesh.n_global_active_cells() * std::pow(2., dim * data.refinements);
+    std::unique_ptr<CheckpointReader> reader;
+    if (data.dem.checkpoint.restart)
+      {
+        reader =
+          std::make_unique<CheckpointReader>(checkpoints, "coupled", dim, comm);
+        check_input(reader->get_unsigned("degree") == 2,
+                    "checkpoint '" + reader->path() + "'",
+                    "written with velocity degree " + reader->get("degree"),
+                    "2, the degree of coupled scenes");
+        check_input(reader->get_double("flow_cells") == n_cells,
+                    "checkpoint '" + reader->path() + "'",
+                    "its flow mesh has " + reader->get("flow_cells") +
+                      " cells, this scene's " + to_string(n_cells),
+                    "'Coupled scene/subdivisions' and 'refinements' of the "
+                    "interrupted run");
+        load_mesh(*reader, mesh);
+      }
+    else
+      {
+        check_mesh_memory(n_cells,
+                          dim,
+                          "parameter 'Coupled scene/refinements'",
+                          comm);
+        mesh.refine_global(data.refinements);
+      }
     for (const auto id : geometry->walls)
       flow.set_dirichlet(id,
                          std::make_shared<Functions::ZeroFunction<dim>>(dim));
@@ -104,6 +138,107 @@ namespace MeltDEM::Coupling
                                             geometry->gravity,
                                             data.dem.disk_thickness);
     dem.solver().add_load_source(*held);
+    if (reader)
+      load_checkpoint(*reader);
+  }
+
+
+
+  template <int dim>
+  void
+  CoupledProblem<dim>::load_checkpoint(CheckpointReader &reader)
+  {
+    dem.load_state(reader);
+    Flow::FlowTimeHistory history;
+    history.time     = reader.get_double("flow_time");
+    history.last_dt  = reader.get_double("flow_last_dt");
+    history.have_old = reader.get_unsigned("have_old") == 1;
+    flow.setup_from_serialization(history);
+    step            = reader.get_unsigned("flow_step");
+    last_dt         = reader.get_double("last_dt");
+    last_substeps   = reader.get_unsigned("last_substeps");
+    last_iterations = reader.get_unsigned("last_iterations");
+    // the velocity histories: on the writer's ranks each rank's own (a
+    // particle that changed rank in the last sub-steps starts with fewer
+    // levels, as it would have), on others every rank reads all
+    std::string problem;
+    const auto  take = [&](const unsigned int r) {
+      const std::string bytes = reader.read_part("velocity_history", r);
+      if (bytes.size() % history_record<dim> != 0)
+        {
+          problem = "velocity history, part " + std::to_string(r) + ": " +
+                    std::to_string(bytes.size()) +
+                    " bytes, not a whole number of records";
+          return;
+        }
+      for (std::size_t k = 0; k < bytes.size(); k += history_record<dim>)
+        {
+          BodyId id;
+          std::memcpy(&id, bytes.data() + k, sizeof(BodyId));
+          auto       &levels = past_velocities[id];
+          const char *cursor = bytes.data() + k + sizeof(BodyId);
+          for (auto &v : levels)
+            for (int d = 0; d < dim; ++d, cursor += sizeof(double))
+              std::memcpy(&v[d], cursor, sizeof(double));
+        }
+    };
+    if (reader.n_ranks() == Utilities::MPI::n_mpi_processes(comm))
+      take(Utilities::MPI::this_mpi_process(comm));
+    else
+      for (unsigned int r = 0; r < reader.n_ranks() && problem.empty(); ++r)
+        take(r);
+    reader.check_all();
+    for (const std::string &found : Utilities::MPI::all_gather(comm, problem))
+      check_input(found.empty(),
+                  "checkpoint '" + reader.path() + "'",
+                  found,
+                  "a complete checkpoint written by MeltDEM");
+    restarted = true;
+  }
+
+
+
+  template <int dim>
+  bool
+  CoupledProblem<dim>::checkpoint_due(const bool final)
+  {
+    return data.dem.checkpoint.interval > 0 &&
+           (checkpoint_clock.due(dem.time(),
+                                 last_dt > 0 ? last_dt : data.flow_time_step) ||
+            final);
+  }
+
+
+
+  template <int dim>
+  void
+  CoupledProblem<dim>::save()
+  {
+    SectionTimer::Scope scope(&timer, "checkpoint");
+    CheckpointWriter    writer(checkpoints, step, kind(), dim, comm);
+    dem.save_state(writer);
+    const Flow::FlowTimeHistory history = flow.time_history();
+    writer.set("flow_time", history.time);
+    writer.set("flow_last_dt", history.last_dt);
+    writer.set("have_old", static_cast<unsigned long>(history.have_old));
+    writer.set("flow_step", step);
+    writer.set("degree", 2ul);
+    writer.set("flow_cells", static_cast<double>(mesh.n_global_active_cells()));
+    writer.set("last_dt", last_dt);
+    writer.set("last_substeps", static_cast<unsigned long>(last_substeps));
+    writer.set("last_iterations", static_cast<unsigned long>(last_iterations));
+    writer.write_part("velocity_history", [&](std::ostream &out) {
+      for (const auto &[id, levels] : past_velocities)
+        {
+          out.write(reinterpret_cast<const char *>(&id), sizeof(BodyId));
+          for (const auto &v : levels)
+            for (int d = 0; d < dim; ++d)
+              out.write(reinterpret_cast<const char *>(&v[d]), sizeof(double));
+        }
+    });
+    flow.prepare_serialization();
+    save_mesh(writer, mesh);
+    writer.commit(data.dem.checkpoint.keep);
   }
 
 
@@ -126,12 +261,14 @@ namespace MeltDEM::Coupling
     dem.start();
     {
       SectionTimer::Scope scope(&timer, "flow setup");
-      flow.setup();
+      if (!restarted)
+        flow.setup();
       exchange.set_flow_regions(Flow::cell_region_boxes(mesh));
     }
     const double dem_dt = dem.time_step().time_step;
-    last_substeps       = static_cast<unsigned int>(
-      std::ceil(data.flow_time_step / dem_dt * (1 - 1e-12)));
+    if (!restarted)
+      last_substeps = static_cast<unsigned int>(
+        std::ceil(data.flow_time_step / dem_dt * (1 - 1e-12)));
     log << "Coupling\n"
         << "  flow mesh: " << mesh.n_global_active_cells()
         << " cells (Q2/Q1), h = " << flow.cell_size() << " m; boundaries: ";
@@ -151,20 +288,36 @@ namespace MeltDEM::Coupling
         << " DEM sub-steps per flow step; inner fluid inertia "
         << (data.inner_fluid_inertia ? "on" : "off")
         << ", virtual mass coefficient " << virtual_mass << "\n";
+    if (restarted)
+      log << "  restarted from " << checkpoints << " at t = " << dem.time()
+          << " s, flow step " << step << "\n";
+    std::vector<std::string> columns = {"time",
+                                        "step",
+                                        "dem_substeps",
+                                        "flow_iterations",
+                                        "fluid_kinetic_energy",
+                                        "fluid_max_velocity",
+                                        "particles"};
+    for (int d = 0; d < dim; ++d)
+      columns.push_back("hydrodynamic_force_" + std::string(1, "xyz"[d]));
+    const std::string file = data.dem.output.directory + "/coupling.csv";
     if (root)
-      csv.open(data.dem.output.directory + "/coupling.csv", [] {
-        std::vector<std::string> c = {"time",
-                                      "step",
-                                      "dem_substeps",
-                                      "flow_iterations",
-                                      "fluid_kinetic_energy",
-                                      "fluid_max_velocity",
-                                      "particles"};
-        for (int d = 0; d < dim; ++d)
-          c.push_back("hydrodynamic_force_" + std::string(1, "xyz"[d]));
-        return c;
-      }());
-    postprocess(false);
+      {
+        if (restarted)
+          csv.resume(file, columns, dem.time());
+        else
+          csv.open(file, columns);
+      }
+    const double start_time = data.dem.time.start_time;
+    checkpoint_clock = OutputClock(start_time + data.dem.checkpoint.interval,
+                                   data.dem.checkpoint.interval);
+    if (restarted)
+      {
+        frames.resume(dem.time());
+        checkpoint_clock.due(dem.time(), last_dt);
+      }
+    else
+      postprocess(false);
   }
 
 

@@ -31,6 +31,10 @@ namespace MeltDEM::DEM
       }
     writer.write_part("particles",
                       [&](std::ostream &out) { solver.write_particles(out); });
+    if (solver.has_load_sources())
+      writer.write_part("external_loads", [&](std::ostream &out) {
+        solver.write_external_loads(out);
+      });
   }
 
 
@@ -94,6 +98,34 @@ namespace MeltDEM::DEM
                   build_time,
                   same_ranks ? &cuts : nullptr);
     solver.set_n_lost(reader.get_unsigned("lost"));
+    // the loads of the load sources (a coupling's), keyed by particle id:
+    // on other ranks than the writer's every rank takes its own from all
+    if (reader.has_part("external_loads", 0))
+      {
+        const auto take = [&](const unsigned int r) {
+          try
+            {
+              solver.read_external_loads(reader.read_part("external_loads", r));
+            }
+          catch (const std::exception &e)
+            {
+              problem =
+                "external loads, part " + std::to_string(r) + ": " + e.what();
+            }
+        };
+        if (same_ranks)
+          take(rank);
+        else
+          for (unsigned int r = 0; r < reader.n_ranks() && problem.empty(); ++r)
+            take(r);
+        reader.check_all();
+        for (const std::string &found :
+             Utilities::MPI::all_gather(comm, problem))
+          check_input(found.empty(),
+                      "checkpoint '" + reader.path() + "'",
+                      found,
+                      "a complete checkpoint written by MeltDEM");
+      }
     return header;
   }
 

@@ -198,7 +198,11 @@ namespace MeltDEM::DEM
 
     checkpoints = data.checkpoint.location(data.output.directory);
     if (data.checkpoint.restart)
-      load_checkpoint();
+      {
+        dem->particles().remove(
+          std::vector<bool>(dem->particles().n_owned(), true));
+        resume_scene(read_checkpoint<dim>(checkpoints, *dem));
+      }
   }
 
 
@@ -269,15 +273,10 @@ namespace MeltDEM::DEM
 
   template <int dim>
   void
-  DEMProblem<dim>::load_checkpoint()
+  DEMProblem<dim>::resume_scene(const CheckpointHeader &header)
   {
-    // the scene's own particles only fixed the time step; the checkpoint
-    // brings the particles of the interrupted run
-    dem->particles().remove(
-      std::vector<bool>(dem->particles().n_owned(), true));
-    const CheckpointHeader header = read_checkpoint<dim>(checkpoints, *dem);
-    next_id                       = header.next_id;
-    waves_done                    = std::max(header.waves_done, 1u);
+    next_id    = header.next_id;
+    waves_done = std::max(header.waves_done, 1u);
     if (inserter && !header.random_state.empty())
       {
         std::istringstream state(header.random_state);
@@ -286,6 +285,19 @@ namespace MeltDEM::DEM
     restart_time = header.time;
     previous_dt  = header.time_step;
     restarted    = true;
+  }
+
+
+
+  template <int dim>
+  void
+  DEMProblem<dim>::load_state(CheckpointReader &reader)
+  {
+    // the scene's own particles only fixed the time step; the checkpoint
+    // brings the particles of the interrupted run
+    dem->particles().remove(
+      std::vector<bool>(dem->particles().n_owned(), true));
+    resume_scene(load_dem_state<dim>(reader, *dem));
   }
 
 
@@ -461,11 +473,10 @@ namespace MeltDEM::DEM
 
 
   template <int dim>
-  void
-  DEMProblem<dim>::save()
+  CheckpointHeader
+  DEMProblem<dim>::scene_header() const
   {
-    SectionTimer::Scope scope(&timers, "checkpoint");
-    CheckpointHeader    header;
+    CheckpointHeader header;
     header.next_id    = next_id;
     header.waves_done = waves_done;
     header.time_step  = dt_choice.time_step;
@@ -475,7 +486,29 @@ namespace MeltDEM::DEM
         state << inserter->random_engine();
         header.random_state = state.str();
       }
-    write_checkpoint<dim>(checkpoints, *dem, header, data.checkpoint.keep);
+    return header;
+  }
+
+
+
+  template <int dim>
+  void
+  DEMProblem<dim>::save()
+  {
+    SectionTimer::Scope scope(&timers, "checkpoint");
+    write_checkpoint<dim>(checkpoints,
+                          *dem,
+                          scene_header(),
+                          data.checkpoint.keep);
+  }
+
+
+
+  template <int dim>
+  void
+  DEMProblem<dim>::save_state(CheckpointWriter &writer) const
+  {
+    save_dem_state<dim>(writer, *dem, scene_header());
   }
 
 

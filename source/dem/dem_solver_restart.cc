@@ -6,6 +6,7 @@
 #include <meltdem/dem/particle_serialization.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <sstream>
 
@@ -146,6 +147,59 @@ namespace MeltDEM::DEM
       }
     restored_references.clear();
     initialized = true;
+  }
+
+
+
+  template <int dim>
+  void
+  DEMSolver<dim>::write_external_loads(std::ostream &out) const
+  {
+    const std::size_t n =
+      std::min<std::size_t>(external_loads.size(), store.n_owned());
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        out.write(reinterpret_cast<const char *>(&store.id[i]),
+                  sizeof(ParticleId));
+        for (int d = 0; d < dim; ++d)
+          out.write(reinterpret_cast<const char *>(&external_loads[i].force[d]),
+                    sizeof(double));
+        for (int d = 0; d < axial_dim<dim>; ++d)
+          out.write(reinterpret_cast<const char *>(
+                      &external_loads[i].torque[d]),
+                    sizeof(double));
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  DEMSolver<dim>::read_external_loads(const std::string &bytes)
+  {
+    constexpr std::size_t record =
+      sizeof(ParticleId) + (dim + axial_dim<dim>)*sizeof(double);
+    if (bytes.size() % record != 0)
+      throw std::runtime_error("external loads of " +
+                               std::to_string(bytes.size()) +
+                               " bytes, not a whole number of records");
+    external_loads.resize(store.n_owned());
+    for (std::size_t k = 0; k < bytes.size(); k += record)
+      {
+        ParticleId id;
+        std::memcpy(&id, bytes.data() + k, sizeof(ParticleId));
+        const int i = store.find(id);
+        if (i < 0 || static_cast<unsigned int>(i) >= store.n_owned())
+          continue;
+        const char *cursor = bytes.data() + k + sizeof(ParticleId);
+        for (int d = 0; d < dim; ++d, cursor += sizeof(double))
+          std::memcpy(&external_loads[i].force[d], cursor, sizeof(double));
+        for (int d = 0; d < axial_dim<dim>; ++d, cursor += sizeof(double))
+          std::memcpy(&external_loads[i].torque[d], cursor, sizeof(double));
+        if (!std::isfinite(external_loads[i].force.norm()))
+          throw std::runtime_error("a non-finite external load of particle " +
+                                   std::to_string(id));
+      }
   }
 
 

@@ -1,6 +1,7 @@
 #ifndef meltdem_coupling_coupled_problem_h
 #define meltdem_coupling_coupled_problem_h
 
+#include <meltdem/core/checkpoint.h>
 #include <meltdem/core/problem.h>
 #include <meltdem/core/section_timer.h>
 #include <meltdem/coupling/coupled_scene_data.h>
@@ -95,17 +96,21 @@ namespace MeltDEM::Coupling
     void
     postprocess(const bool final) override;
 
-    /// Coupled scenes do not checkpoint yet (refused at construction).
+    /// Every Checkpoint/interval of simulated time, at the end of a flow
+    /// step, and after the last step.
     bool
-    checkpoint_due(const bool) override
-    {
-      return false;
-    }
+    checkpoint_due(const bool final) override;
 
+    /**
+     * One checkpoint of the whole coupled state (collective): the DEM's
+     * (particles, contact histories, the held hydrodynamic loads as the DEM
+     * applied them), the flow mesh with its velocity and pressure at the
+     * last two steps and its time history, and the coupling's (flow steps,
+     * each particle's velocities at the last two flow steps). On the same
+     * ranks the continuation equals the uninterrupted run bit for bit.
+     */
     void
-    save() override
-    {
-    }
+    save() override;
 
     void
     finish() override;
@@ -154,7 +159,10 @@ namespace MeltDEM::Coupling
     IO::CSVWriter                                             csv;
     IO::MeshFrames<dim>                                       frames;
     SectionTimer                                              timer;
-    unsigned long                                             step          = 0;
+    std::string                                               checkpoints;
+    OutputClock                                               checkpoint_clock;
+    bool                                                      restarted = false;
+    unsigned long                                             step      = 0;
     unsigned int                                              last_substeps = 0;
     unsigned int                    last_iterations                         = 0;
     double                          last_dt                                 = 0;
@@ -172,6 +180,11 @@ namespace MeltDEM::Coupling
 
     void
     write_frame();
+
+    /// Continue from the checkpoint of @p reader: the DEM, the flow (on the
+    /// mesh already loaded) and the coupling's state (constructor).
+    void
+    load_checkpoint(CheckpointReader &reader);
   };
 
   /// Build the coupled problem of @p data and run it (@p before_output once

@@ -102,6 +102,20 @@ namespace MeltDEM::DEM
     unsigned int
     advance_to(const double t);
 
+    /// Put the DEM's state (solver and scene) into a checkpoint that
+    /// another problem writes, a coupling's (collective).
+    void
+    save_state(CheckpointWriter &writer) const;
+
+    /**
+     * Read the DEM's state from a checkpoint that another problem reads, in
+     * place of the scene's own particles (before start(); collective).
+     * Checkpoint/restart of the DEM's data is for its own checkpoints: a
+     * problem that holds the DEM reads them through this instead.
+     */
+    void
+    load_state(CheckpointReader &reader);
+
     DEMSolver<dim> &
     solver()
     {
@@ -161,10 +175,13 @@ namespace MeltDEM::DEM
     bool   restarted    = false;
     double restart_time = 0, previous_dt = 0;
 
-    /// Read the latest checkpoint in place of the scene's own particles
-    /// (constructor, with Checkpoint/restart).
+    /// The scene's part of a checkpoint header.
+    CheckpointHeader
+    scene_header() const;
+
+    /// Take the scene's state of a checkpoint just read (@p header).
     void
-    load_checkpoint();
+    resume_scene(const CheckpointHeader &header);
 
     /// The scene's description: materials, pairs, walls, time step.
     void

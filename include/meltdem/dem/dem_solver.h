@@ -228,6 +228,29 @@ namespace MeltDEM::DEM
     void
     read_particles(const std::string &bytes);
 
+    /// Whether load sources are attached (add_load_source()).
+    bool
+    has_load_sources() const
+    {
+      return !load_sources.empty();
+    }
+
+    /**
+     * Write what the load sources added to each owned particle at the last
+     * force evaluation, as records (id, force, torque), binary. The forces
+     * write_particles() stores include it; a checkpoint needs it apart so
+     * that refresh_external_loads() after a restart takes off the same load
+     * the interrupted run would.
+     */
+    void
+    write_external_loads(std::ostream &out) const;
+
+    /// Take the external loads of the particles owned here from records of
+    /// write_external_loads() (of any rank; the others are skipped); call
+    /// after resume(). Throws std::runtime_error for damaged data.
+    void
+    read_external_loads(const std::string &bytes);
+
     /**
      * Continue from read particles at @p time after @p step steps and
      * @p builds list builds, the last at @p build_time. With the ranks'

@@ -104,6 +104,12 @@ namespace MeltDEM::DEM
       return rng;
     }
 
+    const std::mt19937_64 &
+    random_engine() const
+    {
+      return rng;
+    }
+
   private:
     const InsertionData &data;
     SizeDistribution     distribution;
