@@ -46,11 +46,6 @@ namespace MeltDEM::Coupling
       return d;
     }
 
-    /// Bytes of the velocity history: per particle its id and its
-    /// velocities at the last two flow steps.
-    template <int dim>
-    constexpr std::size_t history_record = sizeof(BodyId) +
-                                           2 * dim * sizeof(double);
   } // namespace
 
 
@@ -132,11 +127,7 @@ namespace MeltDEM::Coupling
                 "parameter 'Coupled scene/virtual mass coefficient'",
                 to_string(data.virtual_mass),
                 "a finite number (negative: automatic)");
-    held = std::make_unique<HeldLoads<dim>>(comm,
-                                            virtual_mass,
-                                            data.flow.density,
-                                            geometry->gravity,
-                                            data.dem.disk_thickness);
+    held = std::make_unique<HeldLoads<dim>>(comm, geometry->gravity);
     dem.solver().add_load_source(*held);
     if (reader)
       load_checkpoint(*reader);
@@ -149,37 +140,28 @@ namespace MeltDEM::Coupling
   CoupledProblem<dim>::load_checkpoint(CheckpointReader &reader)
   {
     dem.load_state(reader);
-    Flow::FlowTimeHistory history;
-    history.time     = reader.get_double("flow_time");
-    history.last_dt  = reader.get_double("flow_last_dt");
-    history.have_old = reader.get_unsigned("have_old") == 1;
-    flow.setup_from_serialization(history);
+    Flow::FlowTimeHistory levels;
+    levels.time     = reader.get_double("flow_time");
+    levels.last_dt  = reader.get_double("flow_last_dt");
+    levels.have_old = reader.get_unsigned("have_old") == 1;
+    flow.setup_from_serialization(levels);
     step            = reader.get_unsigned("flow_step");
     last_dt         = reader.get_double("last_dt");
     last_substeps   = reader.get_unsigned("last_substeps");
     last_iterations = reader.get_unsigned("last_iterations");
-    // the velocity histories: on the writer's ranks each rank's own (a
+    // the flow-step histories: on the writer's ranks each rank's own (a
     // particle that changed rank in the last sub-steps starts with fewer
     // levels, as it would have), on others every rank reads all
     std::string problem;
     const auto  take = [&](const unsigned int r) {
-      const std::string bytes = reader.read_part("velocity_history", r);
-      if (bytes.size() % history_record<dim> != 0)
+      try
         {
-          problem = "velocity history, part " + std::to_string(r) + ": " +
-                    std::to_string(bytes.size()) +
-                    " bytes, not a whole number of records";
-          return;
+          history.read(reader.read_part("flow_step_history", r));
         }
-      for (std::size_t k = 0; k < bytes.size(); k += history_record<dim>)
+      catch (const std::exception &e)
         {
-          BodyId id;
-          std::memcpy(&id, bytes.data() + k, sizeof(BodyId));
-          auto       &levels = past_velocities[id];
-          const char *cursor = bytes.data() + k + sizeof(BodyId);
-          for (auto &v : levels)
-            for (int d = 0; d < dim; ++d, cursor += sizeof(double))
-              std::memcpy(&v[d], cursor, sizeof(double));
+          problem =
+            "flow-step history, part " + std::to_string(r) + ": " + e.what();
         }
     };
     if (reader.n_ranks() == Utilities::MPI::n_mpi_processes(comm))
@@ -217,25 +199,18 @@ namespace MeltDEM::Coupling
     SectionTimer::Scope scope(&timer, "checkpoint");
     CheckpointWriter    writer(checkpoints, step, kind(), dim, comm);
     dem.save_state(writer);
-    const Flow::FlowTimeHistory history = flow.time_history();
-    writer.set("flow_time", history.time);
-    writer.set("flow_last_dt", history.last_dt);
-    writer.set("have_old", static_cast<unsigned long>(history.have_old));
+    const Flow::FlowTimeHistory levels = flow.time_history();
+    writer.set("flow_time", levels.time);
+    writer.set("flow_last_dt", levels.last_dt);
+    writer.set("have_old", static_cast<unsigned long>(levels.have_old));
     writer.set("flow_step", step);
     writer.set("degree", 2ul);
     writer.set("flow_cells", static_cast<double>(mesh.n_global_active_cells()));
     writer.set("last_dt", last_dt);
     writer.set("last_substeps", static_cast<unsigned long>(last_substeps));
     writer.set("last_iterations", static_cast<unsigned long>(last_iterations));
-    writer.write_part("velocity_history", [&](std::ostream &out) {
-      for (const auto &[id, levels] : past_velocities)
-        {
-          out.write(reinterpret_cast<const char *>(&id), sizeof(BodyId));
-          for (const auto &v : levels)
-            for (int d = 0; d < dim; ++d)
-              out.write(reinterpret_cast<const char *>(&v[d]), sizeof(double));
-        }
-    });
+    writer.write_part("flow_step_history",
+                      [&](std::ostream &out) { history.write(out); });
     flow.prepare_serialization();
     save_mesh(writer, mesh);
     writer.commit(data.dem.checkpoint.keep);
@@ -287,7 +262,9 @@ namespace MeltDEM::Coupling
         << dem_dt << " s: " << last_substeps
         << " DEM sub-steps per flow step; inner fluid inertia "
         << (data.inner_fluid_inertia ? "on" : "off")
-        << ", virtual mass coefficient " << virtual_mass << "\n";
+        << ", virtual mass coefficient " << virtual_mass
+        << "; damping mass where the fluid's response to a particle's "
+           "velocity is too stiff for the explicit exchange\n";
     if (restarted)
       log << "  restarted from " << checkpoints << " at t = " << dem.time()
           << " s, flow step " << step << "\n";
@@ -300,6 +277,7 @@ namespace MeltDEM::Coupling
                                         "particles"};
     for (int d = 0; d < dim; ++d)
       columns.push_back("hydrodynamic_force_" + std::string(1, "xyz"[d]));
+    columns.push_back("largest_damping_mass_coefficient");
     const std::string file = data.dem.output.directory + "/coupling.csv";
     if (root)
       {
@@ -383,10 +361,10 @@ namespace MeltDEM::Coupling
       // the inner fluid's momentum at the levels of the flow's BDF2 step,
       // all on the masks of this step, so that its rate is the one the
       // penalty imposes on that fluid (BDF1 for the first step)
-      const auto   history = flow.time_history();
-      const bool   bdf2    = history.have_old && history.last_dt > 0;
-      const double w       = bdf2 ? dt / history.last_dt : 0.;
-      const double c0      = bdf2 ? (1 + 2 * w) / (1 + w) : 1.,
+      const auto   levels = flow.time_history();
+      const bool   bdf2   = levels.have_old && levels.last_dt > 0;
+      const double w      = bdf2 ? dt / levels.last_dt : 0.;
+      const double c0     = bdf2 ? (1 + 2 * w) / (1 + w) : 1.,
                    c1 = bdf2 ? 1 + w : 1., c2 = bdf2 ? w * w / (1 + w) : 0.;
       std::vector<Flow::PartialLoad<dim>> at_n, at_n1;
       if (data.inner_fluid_inertia)
@@ -410,7 +388,11 @@ namespace MeltDEM::Coupling
       const auto  total = exchange.sum_partial_loads(partial);
       const auto &p     = dem.solver().particles();
       loads.resize(total.size());
-      std::vector<HeldLoad<dim>> to_hold(total.size());
+      std::vector<HeldLoad<dim>>  to_hold(total.size());
+      std::vector<Tensor<1, dim>> velocities(total.size()),
+        forces(total.size());
+      std::vector<double> masses(total.size());
+      largest_damping = 0;
       for (std::size_t i = 0; i < total.size(); ++i)
         {
           loads[i] = total[i].complete();
@@ -432,26 +414,45 @@ namespace MeltDEM::Coupling
           // the acceleration the flow step saw: its BDF formula applied to
           // the obstacle velocities of this and the earlier steps
           to_hold[i].load            = loads[i];
-          const auto            past = past_velocities.find(ids[i]);
           const Tensor<1, dim> &v    = p.velocity[i];
-          if (past != past_velocities.end())
+          const auto           *past = history.find(ids[i]);
+          if (past)
             to_hold[i].reference_acceleration =
-              (c0 * v - c1 * past->second[0] +
-               (bdf2 ? c2 * past->second[1] : Tensor<1, dim>())) /
+              (c0 * v - c1 * past->velocity[0] +
+               (bdf2 ? c2 * past->velocity[1] : Tensor<1, dim>())) /
               dt;
+          const double r = p.radius[i];
+          const double volume =
+            dim == 3 ? 4. / 3. * numbers::PI * r * r * r :
+                       numbers::PI * r * r *
+                         (p.disk_thickness() > 0 ? p.disk_thickness() : 2 * r);
+          const double rho_V      = data.flow.density * volume;
+          to_hold[i].virtual_mass = virtual_mass * rho_V;
+          to_hold[i].damping_mass =
+            history.damping_mass(ids[i],
+                                 1. / p.inverse_mass[i],
+                                 to_hold[i].virtual_mass,
+                                 v,
+                                 loads[i].force,
+                                 geometry->gravity,
+                                 dt);
+          velocities[i]   = v;
+          forces[i]       = loads[i].force;
+          masses[i]       = to_hold[i].damping_mass;
+          largest_damping = std::max(largest_damping, masses[i] / rho_V);
         }
-      // the velocities of this step become the history of the next
-      std::unordered_map<BodyId, std::array<Tensor<1, dim>, 2>> next;
-      next.reserve(ids.size());
-      for (std::size_t i = 0; i < ids.size(); ++i)
+      // this step becomes the history of the next
+      history.advance(ids, velocities, forces, masses);
+      largest_damping = Utilities::MPI::max(largest_damping, comm);
+      if (largest_damping > 2 * largest_reported)
         {
-          const auto past   = past_velocities.find(ids[i]);
-          auto      &levels = next[ids[i]];
-          levels[0]         = p.velocity[i];
-          levels[1] =
-            past != past_velocities.end() ? past->second[0] : p.velocity[i];
+          log << "  t = " << t0 + dt << " s: damping mass up to "
+              << largest_damping
+              << " rho_f V (a stiff response of the fluid to a particle's "
+                 "velocity, such as an unresolved gap to a wall or another "
+                 "particle)\n";
+          largest_reported = largest_damping;
         }
-      past_velocities.swap(next);
       held->set(ids, to_hold);
       dem.solver().refresh_external_loads();
     }
@@ -495,6 +496,7 @@ namespace MeltDEM::Coupling
                                    double(n_particles)};
         for (int d = 0; d < dim; ++d)
           row.push_back(total[d]);
+        row.push_back(largest_damping);
         csv.add_row(row);
       }
     if (data.vtu_interval > 0 && (step % data.vtu_interval == 0 || final))

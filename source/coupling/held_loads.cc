@@ -8,16 +8,9 @@
 namespace MeltDEM::Coupling
 {
   template <int dim>
-  HeldLoads<dim>::HeldLoads(const MPI_Comm        comm,
-                            const double          virtual_mass,
-                            const double          fluid_density,
-                            const Tensor<1, dim> &gravity,
-                            const double          disk_thickness)
+  HeldLoads<dim>::HeldLoads(const MPI_Comm comm, const Tensor<1, dim> &gravity)
     : comm(comm)
-    , virtual_mass(virtual_mass)
-    , fluid_density(fluid_density)
     , gravity(gravity)
-    , disk_thickness(disk_thickness)
   {
   }
 
@@ -48,7 +41,7 @@ namespace MeltDEM::Coupling
       {
         // the loads of particles that left this rank, as raw records: the
         // id's bytes, force, torque, reference acceleration
-        constexpr unsigned int per = 1 + 2 * dim + axial_dim<dim>;
+        constexpr unsigned int per = 3 + 2 * dim + axial_dim<dim>;
         // the store's id table answers which particles are owned here
         const auto owned = [&](const BodyId id) {
           return particles.find(id) >= 0;
@@ -66,6 +59,8 @@ namespace MeltDEM::Coupling
                 left.push_back(it->second.load.torque[d]);
               for (int d = 0; d < dim; ++d)
                 left.push_back(it->second.reference_acceleration[d]);
+              left.push_back(it->second.virtual_mass);
+              left.push_back(it->second.damping_mass);
               it = held.erase(it);
             }
           else
@@ -85,7 +80,9 @@ namespace MeltDEM::Coupling
                 h.load.torque[d] = from[j++];
               for (int d = 0; d < dim; ++d)
                 h.reference_acceleration[d] = from[j++];
-              held[id] = h;
+              h.virtual_mass = from[j++];
+              h.damping_mass = from[j++];
+              held[id]       = h;
             }
       }
     for (unsigned int i = 0; i < n; ++i)
@@ -95,22 +92,17 @@ namespace MeltDEM::Coupling
           continue;
         const HeldLoad<dim> &h = it->second;
         loads[i].torque += h.load.torque;
-        if (virtual_mass == 0)
+        const double m_v = h.virtual_mass, D = h.damping_mass;
+        if (m_v == 0 && D == 0)
           {
             loads[i].force += h.load.force;
             continue;
           }
-        const double r = particles.radius[i];
-        const double volume =
-          dim == 3 ?
-            4. / 3. * numbers::PI * r * r * r :
-            numbers::PI * r * r * (disk_thickness > 0 ? disk_thickness : 2 * r);
-        const double m   = 1. / particles.inverse_mass[i];
-        const double m_v = virtual_mass * fluid_density * volume;
+        const double m = 1. / particles.inverse_mass[i];
         // particles.force holds the contact forces of this evaluation
         loads[i].force += (m * (h.load.force + m_v * h.reference_acceleration) -
-                           m_v * (particles.force[i] + m * gravity)) /
-                          (m + m_v);
+                           (m_v + D) * (particles.force[i] + m * gravity)) /
+                          (m + m_v + D);
       }
   }
 

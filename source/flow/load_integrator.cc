@@ -128,13 +128,15 @@ namespace MeltDEM::Flow
         loads[i].id     = states[i].id;
         loads[i].radius = states[i].radius;
       }
+    // the copy exchanges ghost values with the neighbouring ranks: every
+    // rank makes it, also one whose cells no obstacle reaches
+    const DistributedVector<double> plain = discretization.plain_copy(velocity);
     if (states.empty())
       return loads;
     FEEvaluation<dim, degree, degree + 1, dim, double> u(
       discretization.mf,
       Discretization::u_plain);
-    std::vector<unsigned int>       near;
-    const DistributedVector<double> plain = discretization.plain_copy(velocity);
+    std::vector<unsigned int> near;
     dealii::Vector<double>          body_value(dim);
     for (unsigned int cell = 0; cell < discretization.mf.n_cell_batches();
          ++cell)

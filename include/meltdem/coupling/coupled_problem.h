@@ -5,6 +5,7 @@
 #include <meltdem/core/problem.h>
 #include <meltdem/core/section_timer.h>
 #include <meltdem/coupling/coupled_scene_data.h>
+#include <meltdem/coupling/flow_step_history.h>
 #include <meltdem/coupling/held_loads.h>
 #include <meltdem/dem/dem_problem.h>
 #include <meltdem/flow/flow_geometry.h>
@@ -106,7 +107,7 @@ namespace MeltDEM::Coupling
      * (particles, contact histories, the held hydrodynamic loads as the DEM
      * applied them), the flow mesh with its velocity and pressure at the
      * last two steps and its time history, and the coupling's (flow steps,
-     * each particle's velocities at the last two flow steps). On the same
+     * FlowStepHistory). On the same
      * ranks the continuation equals the uninterrupted run bit for bit.
      */
     void
@@ -154,18 +155,24 @@ namespace MeltDEM::Coupling
     Flow::ObstacleExchange<dim>               exchange;
     std::unique_ptr<HeldLoads<dim>>           held;
     double                                    virtual_mass = 0;
-    /// per particle id: its velocities at the last two flow steps
-    std::unordered_map<BodyId, std::array<Tensor<1, dim>, 2>> past_velocities;
-    IO::CSVWriter                                             csv;
-    IO::MeshFrames<dim>                                       frames;
-    SectionTimer                                              timer;
-    std::string                                               checkpoints;
-    OutputClock                                               checkpoint_clock;
-    bool                                                      restarted = false;
-    unsigned long                                             step      = 0;
-    unsigned int                                              last_substeps = 0;
-    unsigned int                    last_iterations                         = 0;
-    double                          last_dt                                 = 0;
+    /// per particle id: velocities, force and damping mass of the last
+    /// flow steps
+    FlowStepHistory<dim> history;
+    /// the largest damping mass D / (rho_f V) of the last flow step (all
+    /// ranks)
+    double largest_damping = 0;
+    /// the largest damping mass the log has reported
+    double                          largest_reported = 0;
+    IO::CSVWriter                   csv;
+    IO::MeshFrames<dim>             frames;
+    SectionTimer                    timer;
+    std::string                     checkpoints;
+    OutputClock                     checkpoint_clock;
+    bool                            restarted       = false;
+    unsigned long                   step            = 0;
+    unsigned int                    last_substeps   = 0;
+    unsigned int                    last_iterations = 0;
+    double                          last_dt         = 0;
     std::vector<BodyId>             ids;
     std::vector<RigidBodyLoad<dim>> loads;
 

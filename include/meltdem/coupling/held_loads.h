@@ -22,6 +22,10 @@ namespace MeltDEM::Coupling
     /// the particle's acceleration as the last flow step saw it (BDF2 of
     /// its velocities at the flow steps) [m/s^2]
     Tensor<1, dim> reference_acceleration;
+    /// the particle's virtual mass m_v = c_v rho_f V [kg]; 0: none
+    double virtual_mass = 0;
+    /// its damping mass D [kg] (FlowStepHistory); 0: none
+    double damping_mass = 0;
   };
 
   /**
@@ -33,17 +37,18 @@ namespace MeltDEM::Coupling
    * (the fluid around it is accelerated by the obstacle of the previous
    * step): about -m_a a^{n-1} with the added mass m_a = C_a rho_f V. Held
    * explicitly, this makes the exchange unstable once m_a exceeds about
-   * the particle's mass. With a virtual mass m_v = c_v rho_f V the
-   * particle moves as
-   *   (m + m_v) a = F_c + m g + F_h + m_v a_ref,
+   * the particle's mass. With a virtual mass m_v = c_v rho_f V, and the
+   * damping mass D of a stiff response to the velocity (FlowStepHistory),
+   * the particle moves as
+   *   (m + m_v + D) a = F_c + m g + F_h + m_v a_ref,
    * a_ref the lagged acceleration: the lagged parts cancel (exactly for
    * m_v = m_a), steady states are unchanged (a = a_ref = 0), and the
    * amplification of the lag is (m_v - m_a) / (m + m_v) instead of
    * -m_a / m. Since the DEM integrates with the mass m, the external load
    * handed to it is
-   *   F_ext = (m (F_h + m_v a_ref) - m_v (F_c + m g)) / (m + m_v),
+   *   F_ext = (m (F_h + m_v a_ref) - (m_v + D) (F_c + m g)) / (m + m_v + D),
    * F_c the contact forces of the same evaluation (the load source runs
-   * after them). c_v = 0 gives F_ext = F_h.
+   * after them). m_v = D = 0 gives F_ext = F_h.
    *
    * A particle that moves to another rank during the sub-steps takes its
    * load along: after every sub-step the loads of the particles a rank no
@@ -54,13 +59,8 @@ namespace MeltDEM::Coupling
   class HeldLoads : public DEM::ParticleLoadSource<dim>
   {
   public:
-    /// @p virtual_mass c_v, @p fluid_density rho_f, @p gravity g (of the
-    /// DEM), @p disk_thickness the 2D disks' (0: their diameter).
-    HeldLoads(const MPI_Comm        comm,
-              const double          virtual_mass,
-              const double          fluid_density,
-              const Tensor<1, dim> &gravity,
-              const double          disk_thickness);
+    /// @p gravity g of the DEM.
+    HeldLoads(const MPI_Comm comm, const Tensor<1, dim> &gravity);
 
     /// The loads of the particles @p ids (this rank's owned ones).
     void
@@ -74,9 +74,7 @@ namespace MeltDEM::Coupling
 
   private:
     MPI_Comm                                  comm;
-    double                                    virtual_mass, fluid_density;
     Tensor<1, dim>                            gravity;
-    double                                    disk_thickness;
     std::unordered_map<BodyId, HeldLoad<dim>> held;
   };
 } // namespace MeltDEM::Coupling

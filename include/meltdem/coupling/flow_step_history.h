@@ -1,0 +1,105 @@
+#ifndef meltdem_coupling_flow_step_history_h
+#define meltdem_coupling_flow_step_history_h
+
+#include <meltdem/core/rigid_body.h>
+
+#include <deal.II/base/tensor.h>
+
+#include <array>
+#include <ostream>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace MeltDEM::Coupling
+{
+  using namespace dealii;
+
+  /**
+   * What the coupling keeps of each particle from one flow step to the next,
+   * keyed by particle id on the rank that owned it: its velocities at the
+   * last two flow steps (for the acceleration the flow step saw), the
+   * hydrodynamic force of the last step and its damping mass.
+   *
+   * The flow's load answers the particle's velocity one step late,
+   * F_h^{n+1} = F_0 - K v^n. Held explicitly over the next step, this
+   * multiplies a disturbance by 1 - K dt / m: unstable once K dt > 2 m,
+   * which the virtual mass (HeldLoads) only shifts to K dt > 2 m + 4 m_v.
+   * Near a wall or another particle that the mesh does not resolve, the
+   * fluid trapped in the gap makes K dt hundreds of times rho_f V. The
+   * response is therefore measured from the last two steps,
+   *   K dt = -dt (dF . dv) / |dv|^2,  dF = F^{n+1} - F^n, dv = v^n - v^{n-1},
+   * and where it exceeds what the explicit exchange bears (m + 2 m_v), the
+   * particle is given the damping mass D = K dt: it moves with
+   *   (m + m_v + D) (v^{n+1} - v^n) / dt = F_c + m g + F_h + m_v a_ref,
+   * the linearly implicit (backward Euler) treatment of that response, so
+   * that a disturbance decays by m / (m + K dt) per step instead of
+   * growing. Steady states and steady motion do not depend on D; D decays
+   * by the factor damping_mass_decay per flow step once the response
+   * softens (the gap opens).
+   */
+  template <int dim>
+  class FlowStepHistory
+  {
+  public:
+    /// Per flow step a damping mass keeps this fraction of its value when
+    /// no larger response is measured (half-life about 7 flow steps).
+    static constexpr double damping_mass_decay = 0.9;
+
+    /// A velocity change below this fraction of the particle's velocity
+    /// scale (|v|, |g| dt) is solver noise: no response is measured from it.
+    static constexpr double velocity_noise = 1e-6;
+
+    struct Entry
+    {
+      /// velocities at the last and the one before [m/s]
+      std::array<Tensor<1, dim>, 2> velocity;
+      /// hydrodynamic force of the last flow step [N]; valid if has_force
+      Tensor<1, dim> force;
+      bool           has_force = false;
+      /// damping mass of the last flow step [kg]
+      double damping_mass = 0;
+    };
+
+    /// The entry of @p id, or nullptr (a particle new here).
+    const Entry *
+    find(const BodyId id) const;
+
+    /**
+     * The damping mass D [kg] for particle @p id of mass @p mass [kg] and
+     * virtual mass @p virtual_mass [kg], from its velocity @p v at the flow
+     * step just taken, the force @p force [N] that step gave, the step @p dt
+     * [s] and gravity @p gravity (its velocity scale).
+     */
+    double
+    damping_mass(const BodyId          id,
+                 const double          mass,
+                 const double          virtual_mass,
+                 const Tensor<1, dim> &v,
+                 const Tensor<1, dim> &force,
+                 const Tensor<1, dim> &gravity,
+                 const double          dt) const;
+
+    /// Replace the history by that of the flow step just taken: for each of
+    /// @p ids its velocity, force and damping mass there.
+    void
+    advance(const std::vector<BodyId>         &ids,
+            const std::vector<Tensor<1, dim>> &velocities,
+            const std::vector<Tensor<1, dim>> &forces,
+            const std::vector<double>         &damping_masses);
+
+    /// Binary records for a checkpoint.
+    void
+    write(std::ostream &out) const;
+
+    /// Add the records of @p bytes (write()); throws std::runtime_error for
+    /// damaged data.
+    void
+    read(const std::string &bytes);
+
+  private:
+    std::unordered_map<BodyId, Entry> entries;
+  };
+} // namespace MeltDEM::Coupling
+
+#endif

@@ -1,0 +1,144 @@
+#include <meltdem/coupling/flow_step_history.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace MeltDEM::Coupling
+{
+  namespace
+  {
+    /// doubles per record after the id: two velocities, the force, the
+    /// damping mass and the force flag
+    template <int dim>
+    constexpr std::size_t record_doubles = 3 * dim + 2;
+
+    template <int dim>
+    constexpr std::size_t record_bytes = sizeof(BodyId) + record_doubles<dim> *
+                                                            sizeof(double);
+  } // namespace
+
+
+
+  template <int dim>
+  const typename FlowStepHistory<dim>::Entry *
+  FlowStepHistory<dim>::find(const BodyId id) const
+  {
+    const auto it = entries.find(id);
+    return it == entries.end() ? nullptr : &it->second;
+  }
+
+
+
+  template <int dim>
+  double
+  FlowStepHistory<dim>::damping_mass(const BodyId          id,
+                                     const double          mass,
+                                     const double          virtual_mass,
+                                     const Tensor<1, dim> &v,
+                                     const Tensor<1, dim> &force,
+                                     const Tensor<1, dim> &gravity,
+                                     const double          dt) const
+  {
+    const Entry *past = find(id);
+    if (!past)
+      return 0;
+    double               D  = damping_mass_decay * past->damping_mass;
+    const Tensor<1, dim> dv = v - past->velocity[0];
+    const double         scale =
+      std::max({v.norm(), past->velocity[0].norm(), gravity.norm() * dt});
+    if (past->has_force && dv.norm() > velocity_noise * scale)
+      {
+        const double response = -dt * ((force - past->force) * dv) / (dv * dv);
+        if (std::isfinite(response) && response > mass + 2 * virtual_mass)
+          D = std::max(D, response);
+      }
+    return D;
+  }
+
+
+
+  template <int dim>
+  void
+  FlowStepHistory<dim>::advance(const std::vector<BodyId>         &ids,
+                                const std::vector<Tensor<1, dim>> &velocities,
+                                const std::vector<Tensor<1, dim>> &forces,
+                                const std::vector<double> &damping_masses)
+  {
+    std::unordered_map<BodyId, Entry> next;
+    next.reserve(ids.size());
+    for (std::size_t i = 0; i < ids.size(); ++i)
+      {
+        const Entry *past = find(ids[i]);
+        Entry       &e    = next[ids[i]];
+        e.velocity[0]     = velocities[i];
+        e.velocity[1]     = past ? past->velocity[0] : velocities[i];
+        e.force           = forces[i];
+        e.has_force       = true;
+        e.damping_mass    = damping_masses[i];
+      }
+    entries.swap(next);
+  }
+
+
+
+  template <int dim>
+  void
+  FlowStepHistory<dim>::write(std::ostream &out) const
+  {
+    for (const auto &[id, e] : entries)
+      {
+        out.write(reinterpret_cast<const char *>(&id), sizeof(BodyId));
+        std::array<double, record_doubles<dim>> values;
+        std::size_t                             k = 0;
+        for (const auto &v : e.velocity)
+          for (int d = 0; d < dim; ++d)
+            values[k++] = v[d];
+        for (int d = 0; d < dim; ++d)
+          values[k++] = e.force[d];
+        values[k++] = e.damping_mass;
+        values[k++] = e.has_force ? 1. : 0.;
+        out.write(reinterpret_cast<const char *>(values.data()),
+                  sizeof(double) * values.size());
+      }
+  }
+
+
+
+  template <int dim>
+  void
+  FlowStepHistory<dim>::read(const std::string &bytes)
+  {
+    if (bytes.size() % record_bytes<dim> != 0)
+      throw std::runtime_error(std::to_string(bytes.size()) +
+                               " bytes, not a whole number of records");
+    for (std::size_t k = 0; k < bytes.size(); k += record_bytes<dim>)
+      {
+        BodyId id;
+        std::memcpy(&id, bytes.data() + k, sizeof(BodyId));
+        std::array<double, record_doubles<dim>> values;
+        std::memcpy(values.data(),
+                    bytes.data() + k + sizeof(BodyId),
+                    sizeof(double) * values.size());
+        Entry      &e = entries[id];
+        std::size_t j = 0;
+        for (auto &v : e.velocity)
+          for (int d = 0; d < dim; ++d)
+            v[d] = values[j++];
+        for (int d = 0; d < dim; ++d)
+          e.force[d] = values[j++];
+        e.damping_mass = values[j++];
+        e.has_force    = values[j++] != 0;
+        if (!std::isfinite(e.damping_mass) || e.damping_mass < 0)
+          throw std::runtime_error("a damping mass of " +
+                                   std::to_string(e.damping_mass) +
+                                   " kg for particle " + std::to_string(id));
+      }
+  }
+
+
+
+  template class FlowStepHistory<2>;
+  template class FlowStepHistory<3>;
+} // namespace MeltDEM::Coupling
