@@ -44,17 +44,19 @@ namespace MeltDEM::Coupling
     const Entry *past = find(id);
     if (!past)
       return 0;
-    double               D  = damping_mass_decay * past->damping_mass;
+    // Without a measurable change (a steady particle) D is kept: letting it
+    // lapse there would let the explicit instability regrow to the noise
+    // level and be caught again, a limit cycle of small bursts.
     const Tensor<1, dim> dv = v - past->velocity[0];
     const double         scale =
       std::max({v.norm(), past->velocity[0].norm(), gravity.norm() * dt});
-    if (past->has_force && dv.norm() > velocity_noise * scale)
-      {
-        const double response = -dt * ((force - past->force) * dv) / (dv * dv);
-        if (std::isfinite(response) && response > mass + 2 * virtual_mass)
-          D = std::max(D, response);
-      }
-    return D;
+    if (!past->has_force || !(dv.norm() > velocity_noise * scale))
+      return past->damping_mass;
+    const double response = -dt * ((force - past->force) * dv) / (dv * dv);
+    const double measured =
+      std::isfinite(response) && response > mass + 2 * virtual_mass ? response :
+                                                                      0.;
+    return std::max(measured, damping_mass_decay * past->damping_mass);
   }
 
 

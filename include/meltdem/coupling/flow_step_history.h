@@ -34,16 +34,17 @@ namespace MeltDEM::Coupling
    *   (m + m_v + D) (v^{n+1} - v^n) / dt = F_c + m g + F_h + m_v a_ref,
    * the linearly implicit (backward Euler) treatment of that response, so
    * that a disturbance decays by m / (m + K dt) per step instead of
-   * growing. Steady states and steady motion do not depend on D; D decays
-   * by the factor damping_mass_decay per flow step once the response
-   * softens (the gap opens).
+   * growing. Steady states and steady motion do not depend on D. Where the
+   * measured response softens (the gap opens) D decays by the factor
+   * damping_mass_decay per flow step; while the particle's velocity does
+   * not change measurably it is kept.
    */
   template <int dim>
   class FlowStepHistory
   {
   public:
     /// Per flow step a damping mass keeps this fraction of its value when
-    /// no larger response is measured (half-life about 7 flow steps).
+    /// a smaller response is measured (half-life about 7 flow steps).
     static constexpr double damping_mass_decay = 0.9;
 
     /// A velocity change below this fraction of the particle's velocity
