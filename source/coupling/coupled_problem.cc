@@ -12,6 +12,7 @@
 #include <cstring>
 #include <iomanip>
 #include <limits>
+#include <optional>
 
 namespace MeltDEM::Coupling
 {
@@ -28,7 +29,8 @@ namespace MeltDEM::Coupling
       f.upper        = data.dem.domain_upper;
       f.subdivisions = data.subdivisions;
       f.refinements  = data.refinements;
-      f.inflow       = "none";
+      f.inflow       = data.shear_rate != 0 ? "shear" : "none";
+      f.shear_rate   = data.shear_rate;
       f.periodic     = data.dem.periodic_directions;
       f.gravity      = data.dem.gravity;
       f.flow         = data.flow;
@@ -109,6 +111,8 @@ namespace MeltDEM::Coupling
     for (const auto id : geometry->walls)
       flow.set_dirichlet(id,
                          std::make_shared<Functions::ZeroFunction<dim>>(dim));
+    for (const auto id : geometry->inflow_ids)
+      flow.set_dirichlet(id, geometry->inflow());
     for (const auto d : geometry->periodic_directions)
       flow.set_periodic(2 * d, 2 * d + 1, d);
     if (geometry->gravity.norm() > 0)
@@ -237,7 +241,11 @@ namespace MeltDEM::Coupling
     {
       SectionTimer::Scope scope(&timer, "flow setup");
       if (!restarted)
-        flow.setup();
+        {
+          flow.setup();
+          if (data.shear_rate != 0)
+            flow.set_initial_velocity(*geometry->inflow(), dem.time());
+        }
       exchange.set_flow_regions(Flow::cell_region_boxes(mesh));
     }
     const double dem_dt = dem.time_step().time_step;
@@ -249,7 +257,15 @@ namespace MeltDEM::Coupling
         << " cells (Q2/Q1), h = " << flow.cell_size() << " m; boundaries: ";
     for (const auto id : geometry->walls)
       log << id << " ";
-    log << "no slip";
+    if (!geometry->walls.empty())
+      log << "no slip";
+    if (!geometry->inflow_ids.empty())
+      {
+        for (const auto id : geometry->inflow_ids)
+          log << " " << id;
+        log << " sheared, u = (" << data.shear_rate
+            << " (y - y_c), 0), the fluid starting in that Couette flow";
+      }
     if (!geometry->periodic_directions.empty())
       log << ", periodic directions " << data.dem.periodic_directions;
     log << "\n  fluid: rho " << data.flow.density << " kg/m^3, mu "
@@ -354,8 +370,15 @@ namespace MeltDEM::Coupling
   {
     const double t0 = dem.time();
     {
-      SectionTimer::Scope scope(&timer, "flow step");
-      const auto          states = owned_states();
+      // the sections of the step one after another: the cost split of
+      // benchmarks/run_coupled_cost.sh
+      std::optional<SectionTimer::Scope> section;
+      const auto                         enter = [&](const char *name) {
+        section.reset();
+        section.emplace(&timer, name);
+      };
+      enter("exchange");
+      const auto states = owned_states();
       check_resolution(states);
       flow.set_obstacles(exchange.distribute(states));
       // the inner fluid's momentum at the levels of the flow's BDF2 step,
@@ -367,14 +390,17 @@ namespace MeltDEM::Coupling
       const double c0     = bdf2 ? (1 + 2 * w) / (1 + w) : 1.,
                    c1 = bdf2 ? 1 + w : 1., c2 = bdf2 ? w * w / (1 + w) : 0.;
       std::vector<Flow::PartialLoad<dim>> at_n, at_n1;
+      enter("load integrals");
       if (data.inner_fluid_inertia)
         {
           at_n = flow.obstacle_partial_loads();
           if (bdf2)
             at_n1 = flow.obstacle_partial_loads(&flow.previous_solution());
         }
+      enter("flow solve");
       last_iterations = flow.advance(dt).iterations;
-      auto partial    = flow.obstacle_partial_loads();
+      enter("load integrals");
+      auto partial = flow.obstacle_partial_loads();
       if (data.inner_fluid_inertia)
         for (std::size_t k = 0; k < partial.size(); ++k)
           {
@@ -385,13 +411,15 @@ namespace MeltDEM::Coupling
               c0 * partial[k].angular_momentum - c1 * at_n[k].angular_momentum +
               (bdf2 ? c2 * at_n1[k].angular_momentum : AngularVector<dim>());
           }
+      enter("exchange");
       const auto  total = exchange.sum_partial_loads(partial);
       const auto &p     = dem.solver().particles();
       loads.resize(total.size());
       std::vector<HeldLoad<dim>>  to_hold(total.size());
       std::vector<Tensor<1, dim>> velocities(total.size()),
         forces(total.size());
-      std::vector<double> masses(total.size());
+      std::vector<double>             masses(total.size());
+      std::vector<AngularVector<dim>> spins(total.size());
       largest_damping = 0;
       for (std::size_t i = 0; i < total.size(); ++i)
         {
@@ -413,14 +441,22 @@ namespace MeltDEM::Coupling
             }
           // the acceleration the flow step saw: its BDF formula applied to
           // the obstacle velocities of this and the earlier steps
-          to_hold[i].load            = loads[i];
-          const Tensor<1, dim> &v    = p.velocity[i];
-          const auto           *past = history.find(ids[i]);
+          to_hold[i].load                 = loads[i];
+          const Tensor<1, dim>     &v     = p.velocity[i];
+          const AngularVector<dim> &omega = p.angular_velocity[i];
+          const auto               *past  = history.find(ids[i]);
           if (past)
-            to_hold[i].reference_acceleration =
-              (c0 * v - c1 * past->velocity[0] +
-               (bdf2 ? c2 * past->velocity[1] : Tensor<1, dim>())) /
-              dt;
+            {
+              to_hold[i].reference_acceleration =
+                (c0 * v - c1 * past->velocity[0] +
+                 (bdf2 ? c2 * past->velocity[1] : Tensor<1, dim>())) /
+                dt;
+              to_hold[i].reference_angular_acceleration =
+                (c0 * omega - c1 * past->angular_velocity[0] +
+                 (bdf2 ? c2 * past->angular_velocity[1] :
+                         AngularVector<dim>())) /
+                dt;
+            }
           const double r = p.radius[i];
           const double volume =
             dim == 3 ? 4. / 3. * numbers::PI * r * r * r :
@@ -428,6 +464,10 @@ namespace MeltDEM::Coupling
                          (p.disk_thickness() > 0 ? p.disk_thickness() : 2 * r);
           const double rho_V      = data.flow.density * volume;
           to_hold[i].virtual_mass = virtual_mass * rho_V;
+          // the displaced fluid's moment of inertia: a sphere's 2/5 M R^2,
+          // a disk's 1/2 M R^2
+          to_hold[i].virtual_inertia =
+            virtual_mass * rho_V * (dim == 3 ? 0.4 : 0.5) * r * r;
           to_hold[i].damping_mass =
             history.damping_mass(ids[i],
                                  1. / p.inverse_mass[i],
@@ -437,12 +477,13 @@ namespace MeltDEM::Coupling
                                  geometry->gravity,
                                  dt);
           velocities[i]   = v;
+          spins[i]        = omega;
           forces[i]       = loads[i].force;
           masses[i]       = to_hold[i].damping_mass;
           largest_damping = std::max(largest_damping, masses[i] / rho_V);
         }
       // this step becomes the history of the next
-      history.advance(ids, velocities, forces, masses);
+      history.advance(ids, velocities, spins, forces, masses);
       largest_damping = Utilities::MPI::max(largest_damping, comm);
       if (largest_damping > 2 * largest_reported)
         {

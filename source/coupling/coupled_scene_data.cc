@@ -42,6 +42,13 @@ namespace MeltDEM::Coupling
                       vtu_interval,
                       "Flow frames (velocity, pressure, mask) every this many "
                       "flow steps into Output/directory; 0: none.");
+    prm.add_parameter(
+      "shear rate",
+      shear_rate,
+      "G [1/s]: the box faces outside the periodic directions move as "
+      "u = (G (y - y_c), 0, 0), y_c the centre of the Domain box, and the "
+      "fluid starts in that Couette flow (an exact solution without "
+      "particles). 0: walls and fluid at rest.");
     prm.leave_subsection();
   }
 } // namespace MeltDEM::Coupling

@@ -9,10 +9,10 @@ namespace MeltDEM::Coupling
 {
   namespace
   {
-    /// doubles per record after the id: two velocities, the force, the
-    /// damping mass and the force flag
+    /// doubles per record after the id: two velocities, two angular
+    /// velocities, the force, the damping mass and the force flag
     template <int dim>
-    constexpr std::size_t record_doubles = 3 * dim + 2;
+    constexpr std::size_t record_doubles = 3 * dim + 2 * axial_dim<dim> + 2;
 
     template <int dim>
     constexpr std::size_t record_bytes = sizeof(BodyId) + record_doubles<dim> *
@@ -63,22 +63,27 @@ namespace MeltDEM::Coupling
 
   template <int dim>
   void
-  FlowStepHistory<dim>::advance(const std::vector<BodyId>         &ids,
-                                const std::vector<Tensor<1, dim>> &velocities,
-                                const std::vector<Tensor<1, dim>> &forces,
-                                const std::vector<double> &damping_masses)
+  FlowStepHistory<dim>::advance(
+    const std::vector<BodyId>             &ids,
+    const std::vector<Tensor<1, dim>>     &velocities,
+    const std::vector<AngularVector<dim>> &angular_velocities,
+    const std::vector<Tensor<1, dim>>     &forces,
+    const std::vector<double>             &damping_masses)
   {
     std::unordered_map<BodyId, Entry> next;
     next.reserve(ids.size());
     for (std::size_t i = 0; i < ids.size(); ++i)
       {
-        const Entry *past = find(ids[i]);
-        Entry       &e    = next[ids[i]];
-        e.velocity[0]     = velocities[i];
-        e.velocity[1]     = past ? past->velocity[0] : velocities[i];
-        e.force           = forces[i];
-        e.has_force       = true;
-        e.damping_mass    = damping_masses[i];
+        const Entry *past     = find(ids[i]);
+        Entry       &e        = next[ids[i]];
+        e.velocity[0]         = velocities[i];
+        e.velocity[1]         = past ? past->velocity[0] : velocities[i];
+        e.angular_velocity[0] = angular_velocities[i];
+        e.angular_velocity[1] =
+          past ? past->angular_velocity[0] : angular_velocities[i];
+        e.force        = forces[i];
+        e.has_force    = true;
+        e.damping_mass = damping_masses[i];
       }
     entries.swap(next);
   }
@@ -97,6 +102,9 @@ namespace MeltDEM::Coupling
         for (const auto &v : e.velocity)
           for (int d = 0; d < dim; ++d)
             values[k++] = v[d];
+        for (const auto &w : e.angular_velocity)
+          for (int d = 0; d < axial_dim<dim>; ++d)
+            values[k++] = w[d];
         for (int d = 0; d < dim; ++d)
           values[k++] = e.force[d];
         values[k++] = e.damping_mass;
@@ -128,6 +136,9 @@ namespace MeltDEM::Coupling
         for (auto &v : e.velocity)
           for (int d = 0; d < dim; ++d)
             v[d] = values[j++];
+        for (auto &w : e.angular_velocity)
+          for (int d = 0; d < axial_dim<dim>; ++d)
+            w[d] = values[j++];
         for (int d = 0; d < dim; ++d)
           e.force[d] = values[j++];
         e.damping_mass = values[j++];

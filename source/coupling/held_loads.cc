@@ -41,7 +41,7 @@ namespace MeltDEM::Coupling
       {
         // the loads of particles that left this rank, as raw records: the
         // id's bytes, force, torque, reference acceleration
-        constexpr unsigned int per = 3 + 2 * dim + axial_dim<dim>;
+        constexpr unsigned int per = 4 + 2 * dim + 2 * axial_dim<dim>;
         // the store's id table answers which particles are owned here
         const auto owned = [&](const BodyId id) {
           return particles.find(id) >= 0;
@@ -61,6 +61,9 @@ namespace MeltDEM::Coupling
                 left.push_back(it->second.reference_acceleration[d]);
               left.push_back(it->second.virtual_mass);
               left.push_back(it->second.damping_mass);
+              for (int d = 0; d < axial_dim<dim>; ++d)
+                left.push_back(it->second.reference_angular_acceleration[d]);
+              left.push_back(it->second.virtual_inertia);
               it = held.erase(it);
             }
           else
@@ -82,7 +85,10 @@ namespace MeltDEM::Coupling
                 h.reference_acceleration[d] = from[j++];
               h.virtual_mass = from[j++];
               h.damping_mass = from[j++];
-              held[id]       = h;
+              for (int d = 0; d < axial_dim<dim>; ++d)
+                h.reference_angular_acceleration[d] = from[j++];
+              h.virtual_inertia = from[j++];
+              held[id]          = h;
             }
       }
     for (unsigned int i = 0; i < n; ++i)
@@ -90,8 +96,19 @@ namespace MeltDEM::Coupling
         const auto it = held.find(particles.id[i]);
         if (it == held.end())
           continue;
-        const HeldLoad<dim> &h = it->second;
-        loads[i].torque += h.load.torque;
+        const HeldLoad<dim> &h   = it->second;
+        const double         J_v = h.virtual_inertia;
+        if (J_v == 0)
+          loads[i].torque += h.load.torque;
+        else
+          {
+            // particles.torque holds the contact torques of this evaluation
+            const double J = 1. / particles.inverse_inertia[i];
+            loads[i].torque +=
+              (J * (h.load.torque + J_v * h.reference_angular_acceleration) -
+               J_v * particles.torque[i]) /
+              (J + J_v);
+          }
         const double m_v = h.virtual_mass, D = h.damping_mass;
         if (m_v == 0 && D == 0)
           {

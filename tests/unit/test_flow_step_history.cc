@@ -46,7 +46,7 @@ namespace
           with_damping ? history.damping_mass(7, m, m_v, v, F, g, dt) : 0.;
         run.largest_damping      = std::max(run.largest_damping, D);
         const Tensor<1, 2> a_ref = n > 0 ? (v - v_old) / dt : Tensor<1, 2>();
-        history.advance({7}, {v}, {F}, {D});
+        history.advance({7}, {v}, {AngularVector<2>()}, {F}, {D});
         v_old = v;
         v += dt * (m * g + F + m_v * a_ref) / (m + m_v + D);
         if (2 * n >= steps)

@@ -17,9 +17,9 @@ namespace MeltDEM::Coupling
    * Contact, Walls, Insertion, Output, ...), the flow solver's "Flow"
    * subsection, and "Coupled scene" for the mesh and the exchange. The
    * flow domain is the DEM's Domain box (one definition): its faces are
-   * no-slip walls except in the DEM's periodic directions, which are
-   * periodic for the flow too; gravity is the DEM's Body force/gravity,
-   * acting on the fluid as rho_f g.
+   * no-slip walls (at rest, or sheared with shear_rate) except in the DEM's
+   * periodic directions, which are periodic for the flow too; gravity is the
+   * DEM's Body force/gravity, acting on the fluid as rho_f g.
    */
   struct CoupledSceneData
   {
@@ -39,6 +39,10 @@ namespace MeltDEM::Coupling
     /// inertia.
     double       virtual_mass = -1;
     unsigned int vtu_interval = 0; ///< flow frames every n steps
+    /// G [1/s]: the box faces outside the periodic directions move as
+    /// u = (G (y - y_c), 0, 0), y_c the box's centre, and the fluid starts
+    /// in that Couette flow; 0: walls and fluid at rest.
+    double shear_rate = 0;
 
     /// Declare "Coupled scene" (the other sections are declared by their
     /// modules).

@@ -2,6 +2,7 @@
 #define meltdem_coupling_flow_step_history_h
 
 #include <meltdem/core/rigid_body.h>
+#include <meltdem/core/tensor_utilities.h>
 
 #include <deal.II/base/tensor.h>
 
@@ -17,8 +18,9 @@ namespace MeltDEM::Coupling
 
   /**
    * What the coupling keeps of each particle from one flow step to the next,
-   * keyed by particle id on the rank that owned it: its velocities at the
-   * last two flow steps (for the acceleration the flow step saw), the
+   * keyed by particle id on the rank that owned it: its velocities and
+   * angular velocities at the last two flow steps (for the accelerations
+   * the flow step saw), the
    * hydrodynamic force of the last step and its damping mass.
    *
    * The flow's load answers the particle's velocity one step late,
@@ -55,6 +57,8 @@ namespace MeltDEM::Coupling
     {
       /// velocities at the last and the one before [m/s]
       std::array<Tensor<1, dim>, 2> velocity;
+      /// angular velocities at the last and the one before [1/s]
+      std::array<AngularVector<dim>, 2> angular_velocity;
       /// hydrodynamic force of the last flow step [N]; valid if has_force
       Tensor<1, dim> force;
       bool           has_force = false;
@@ -82,12 +86,13 @@ namespace MeltDEM::Coupling
                  const double          dt) const;
 
     /// Replace the history by that of the flow step just taken: for each of
-    /// @p ids its velocity, force and damping mass there.
+    /// @p ids its velocity, angular velocity, force and damping mass there.
     void
-    advance(const std::vector<BodyId>         &ids,
-            const std::vector<Tensor<1, dim>> &velocities,
-            const std::vector<Tensor<1, dim>> &forces,
-            const std::vector<double>         &damping_masses);
+    advance(const std::vector<BodyId>             &ids,
+            const std::vector<Tensor<1, dim>>     &velocities,
+            const std::vector<AngularVector<dim>> &angular_velocities,
+            const std::vector<Tensor<1, dim>>     &forces,
+            const std::vector<double>             &damping_masses);
 
     /// Binary records for a checkpoint.
     void

@@ -2,6 +2,7 @@
 #define meltdem_coupling_held_loads_h
 
 #include <meltdem/core/rigid_body.h>
+#include <meltdem/core/tensor_utilities.h>
 #include <meltdem/dem/particle_load_source.h>
 
 #include <deal.II/base/mpi.h>
@@ -26,6 +27,11 @@ namespace MeltDEM::Coupling
     double virtual_mass = 0;
     /// its damping mass D [kg] (FlowStepHistory); 0: none
     double damping_mass = 0;
+    /// the particle's angular acceleration as the last flow step saw it
+    /// [1/s^2], and its virtual moment of inertia J_v = c_v J_f [kg m^2]
+    /// (J_f that of the displaced fluid); 0: none
+    AngularVector<dim> reference_angular_acceleration;
+    double             virtual_inertia = 0;
   };
 
   /**
@@ -48,7 +54,14 @@ namespace MeltDEM::Coupling
    * handed to it is
    *   F_ext = (m (F_h + m_v a_ref) - (m_v + D) (F_c + m g)) / (m + m_v + D),
    * F_c the contact forces of the same evaluation (the load source runs
-   * after them). m_v = D = 0 gives F_ext = F_h.
+   * after them). m_v = D = 0 gives F_ext = F_h. The rotation is treated
+   * alike: a spinning particle drags the fluid inside and around it along,
+   * and the lagged torque, held explicitly, makes a free particle's spin
+   * grow without bound at density ratios near 1 (measured: a neutrally
+   * buoyant disk in shear, x4 per two flow steps). With the virtual moment
+   * of inertia J_v,
+   *   (J + J_v) alpha = T_c + T_h + J_v alpha_ref,
+   *   T_ext = (J (T_h + J_v alpha_ref) - J_v T_c) / (J + J_v).
    *
    * A particle that moves to another rank during the sub-steps takes its
    * load along: after every sub-step the loads of the particles a rank no
