@@ -281,6 +281,22 @@ namespace MeltDEM::Coupling
         << ", virtual mass coefficient " << virtual_mass
         << "; damping mass where the fluid's response to a particle's "
            "velocity is too stiff for the explicit exchange\n";
+    {
+      // particles resolved by only a few cells: their load is measurably
+      // off (doc/coupling.md, doc/flow_solver.md)
+      double      smallest = std::numeric_limits<double>::infinity();
+      const auto &p        = dem.solver().particles();
+      for (unsigned int i = 0; i < p.n_owned(); ++i)
+        smallest = std::min(smallest, p.radius[i]);
+      smallest       = Utilities::MPI::min(smallest, comm);
+      const double h = flow.cell_size();
+      if (std::isfinite(smallest) && smallest < 4 * h)
+        log << "  note: the smallest particle (radius " << smallest
+            << " m) spans " << smallest / h
+            << " cells per radius; at 3.2 (6.4) cells per radius the drag "
+               "of a sphere array is 5.5% (2.7%) low: refine the flow mesh "
+               "where the loads must be accurate\n";
+    }
     if (restarted)
       log << "  restarted from " << checkpoints << " at t = " << dem.time()
           << " s, flow step " << step << "\n";
