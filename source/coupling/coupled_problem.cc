@@ -310,6 +310,7 @@ namespace MeltDEM::Coupling
     for (int d = 0; d < dim; ++d)
       columns.push_back("hydrodynamic_force_" + std::string(1, "xyz"[d]));
     columns.push_back("largest_damping_mass_coefficient");
+    columns.push_back("obstacle_courant_number");
     const std::string file = data.dem.output.directory + "/coupling.csv";
     if (root)
       {
@@ -396,6 +397,21 @@ namespace MeltDEM::Coupling
       enter("exchange");
       const auto states = owned_states();
       check_resolution(states);
+      // cells a particle crosses in this step at its present speed
+      double fastest = 0;
+      for (const auto &state : states)
+        fastest = std::max(fastest, state.velocity.norm());
+      obstacle_courant =
+        Utilities::MPI::max(fastest, comm) * dt / flow.cell_size();
+      if (obstacle_courant > 1 && !courant_reported)
+        {
+          log << "  warning: at t = " << t0 << " s a particle crosses "
+              << obstacle_courant
+              << " cells in one flow step: its mask jumps and its load "
+                 "loses accuracy; keep 'Coupled scene/flow time step' below "
+              << dt / obstacle_courant << " s\n";
+          courant_reported = true;
+        }
       flow.set_obstacles(exchange.distribute(states));
       // the inner fluid's momentum at the levels of the flow's BDF2 step,
       // all on the masks of this step, so that its rate is the one the
@@ -414,7 +430,25 @@ namespace MeltDEM::Coupling
             at_n1 = flow.obstacle_partial_loads(&flow.previous_solution());
         }
       enter("flow solve");
-      last_iterations = flow.advance(dt).iterations;
+      try
+        {
+          last_iterations = flow.advance(dt).iterations;
+        }
+      catch (const SimulationError &e)
+        {
+          throw SimulationError(
+            std::string(e.what()) + " In this coupled step (flow time step " +
+            to_string(dt) + " s) the fastest particle crossed " +
+            to_string(obstacle_courant) + " cells" +
+            (obstacle_courant > 1 ?
+               ": reduce 'Coupled scene/flow time step' to at most " +
+                 to_string(dt / obstacle_courant) +
+                 " s, so that no particle crosses more than one cell per "
+                 "step." :
+               "; particles in contact with walls or each other also "
+               "stiffen the system: a shorter 'Coupled scene/flow time "
+               "step' helps there too."));
+        }
       enter("load integrals");
       auto partial = flow.obstacle_partial_loads();
       if (data.inner_fluid_inertia)
@@ -554,6 +588,7 @@ namespace MeltDEM::Coupling
         for (int d = 0; d < dim; ++d)
           row.push_back(total[d]);
         row.push_back(largest_damping);
+        row.push_back(obstacle_courant);
         csv.add_row(row);
       }
     if (data.vtu_interval > 0 && (step % data.vtu_interval == 0 || final))

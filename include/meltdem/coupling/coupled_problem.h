@@ -162,7 +162,11 @@ namespace MeltDEM::Coupling
     /// ranks)
     double largest_damping = 0;
     /// the largest damping mass the log has reported
-    double                          largest_reported = 0;
+    double largest_reported = 0;
+    /// the largest |v| dt / h of the particles entering the last flow step
+    double obstacle_courant = 0;
+    /// whether the log has warned of an obstacle Courant number above 1
+    bool                            courant_reported = false;
     IO::CSVWriter                   csv;
     IO::MeshFrames<dim>             frames;
     SectionTimer                    timer;
