@@ -540,31 +540,23 @@ namespace MeltDEM::DEM
     const auto  &p = dem->particles();
     const double margin =
       inserter->max_diameter() + 2 * dem->contact_detection().skin();
-    const auto         &domain = dem->decomposition().geometry();
-    std::vector<double> local;
-    for (unsigned int i = 0; i < p.n_owned(); ++i)
-      for (int image = 0; image < Utilities::pow(3, dim); ++image)
-        {
-          Point<dim> x    = p.position[i];
-          bool       near = true;
-          for (int d = 0, rest = image; d < dim; ++d, rest /= 3)
-            {
-              const int shift = rest % 3 - 1;
-              if (shift != 0 && !domain.periodic[d])
-                near = false;
-              x[d] += shift * domain.length(d);
-              near =
-                near &&
-                x[d] > inserter->region_lower()[d] - margin - p.radius[i] &&
-                x[d] < inserter->region_upper()[d] + margin + p.radius[i];
-            }
-          if (near)
-            {
-              for (int d = 0; d < dim; ++d)
-                local.push_back(x[d]);
-              local.push_back(p.radius[i]);
-            }
-        }
+    const std::vector<Point<dim>> positions(p.position.begin(),
+                                            p.position.begin() + p.n_owned());
+    const std::vector<double>     radii(p.radius.begin(),
+                                    p.radius.begin() + p.n_owned());
+    std::vector<double>           local;
+    for (const auto &[x, r] :
+         particles_near_region<dim>(positions,
+                                    radii,
+                                    dem->decomposition().geometry(),
+                                    inserter->region_lower(),
+                                    inserter->region_upper(),
+                                    margin))
+      {
+        for (int d = 0; d < dim; ++d)
+          local.push_back(x[d]);
+        local.push_back(r);
+      }
     std::vector<std::pair<Point<dim>, double>> existing;
     for (const auto &part : Utilities::MPI::all_gather(comm, local))
       for (std::size_t k = 0; k + dim < part.size() + 1; k += dim + 1)

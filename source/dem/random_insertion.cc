@@ -348,6 +348,57 @@ namespace MeltDEM::DEM
 
 
 
+  template <int dim>
+  std::vector<std::pair<Point<dim>, double>>
+  particles_near_region(const std::vector<Point<dim>> &positions,
+                        const std::vector<double>     &radii,
+                        const DomainGeometry<dim>     &domain,
+                        const Point<dim>              &lower,
+                        const Point<dim>              &upper,
+                        const double                   margin)
+  {
+    AssertDimension(positions.size(), radii.size());
+    std::vector<std::pair<Point<dim>, double>> near;
+    int                                        images = 1;
+    for (int d = 0; d < dim; ++d)
+      images *= 3;
+    for (std::size_t i = 0; i < positions.size(); ++i)
+      for (int image = 0; image < images; ++image)
+        {
+          // image: a shift of -1, 0 or +1 periods per direction
+          Point<dim> x      = positions[i];
+          bool       inside = true;
+          for (int d = 0, rest = image; d < dim && inside; ++d, rest /= 3)
+            {
+              const int shift = rest % 3 - 1;
+              if (shift != 0 && !domain.periodic[d])
+                inside = false;
+              x[d] += shift * domain.length(d);
+              inside = inside && x[d] > lower[d] - margin - radii[i] &&
+                       x[d] < upper[d] + margin + radii[i];
+            }
+          if (inside)
+            near.emplace_back(x, radii[i]);
+        }
+    return near;
+  }
+
+
+
   template class RandomInserter<2>;
   template class RandomInserter<3>;
+  template std::vector<std::pair<Point<2>, double>>
+  particles_near_region<2>(const std::vector<Point<2>> &,
+                           const std::vector<double> &,
+                           const DomainGeometry<2> &,
+                           const Point<2> &,
+                           const Point<2> &,
+                           const double);
+  template std::vector<std::pair<Point<3>, double>>
+  particles_near_region<3>(const std::vector<Point<3>> &,
+                           const std::vector<double> &,
+                           const DomainGeometry<3> &,
+                           const Point<3> &,
+                           const Point<3> &,
+                           const double);
 } // namespace MeltDEM::DEM

@@ -190,3 +190,68 @@ TEST_CASE("Random insertion reaches its volume fraction without overlaps, "
   CHECK_THAT(why, Catch::Contains("volume fraction"));
   INFO(why);
 }
+
+TEST_CASE("Insertion into a region at a periodic face avoids the particles "
+          "beyond it",
+          "[dem][insertion]")
+{
+  // a 2D domain [0, 1] x [0, 2], periodic in x; particles near the faces
+  DomainGeometry<2> domain;
+  domain.lower                        = Point<2>(0, 0);
+  domain.upper                        = Point<2>(1, 2);
+  domain.periodic[0]                  = true;
+  const std::vector<Point<2>> centres = {Point<2>(0.02, 0.5), // by x = 0
+                                         Point<2>(0.5, 0.5),  // inside
+                                         Point<2>(0.5, 1.98), // by y = 2
+                                         Point<2>(0.5, 1.6)}; // far away
+  const std::vector<double>   radii(4, 0.05);
+  // the region x in [0.8, 1], y in [0.3, 0.7], margin 0.1
+  const auto near = particles_near_region<2>(centres,
+                                             radii,
+                                             domain,
+                                             Point<2>(0.8, 0.3),
+                                             Point<2>(1, 0.7),
+                                             0.1);
+  // the first particle's image across x = 1 at 1.02 is what the region must
+  // avoid; the second is 0.3 from the region (beyond margin + radius); y is
+  // not periodic, so the third has no image at y = -0.02
+  REQUIRE(near.size() == 1);
+  CHECK(near[0].first[0] == Approx(1.02).epsilon(1e-14));
+  CHECK(near[0].first[1] == Approx(0.5).epsilon(1e-14));
+  CHECK(near[0].second == 0.05);
+
+  // an insertion that is given it places nothing over the image: fill the
+  // region densely with disks of the same size
+  const ContactProperties properties = single_material(1e8, 0.3, 4430);
+  InsertionData           data;
+  data.method          = "random";
+  data.distribution    = "uniform";
+  data.min_diameter    = 0.1;
+  data.max_diameter    = 0.1;
+  data.lower           = "0.8, 0.3";
+  data.upper           = "1, 0.7";
+  data.volume_fraction = 0.45;
+  data.attempts        = 20000;
+  data.seed            = 3;
+  RandomInserter<2>                           inserter(data, properties);
+  const std::vector<std::unique_ptr<Wall<2>>> no_walls;
+  std::string                                 shortfall;
+  const auto placed = inserter.insert(near, no_walls, shortfall);
+  REQUIRE(placed.size() > 3);
+  const auto periodic_gap = [&](const ParticleSpec<2> &p) {
+    Tensor<1, 2> d = p.position - centres[0];
+    d[0] -= std::round(d[0]);
+    return d.norm() - p.radius - radii[0];
+  };
+  for (const auto &p : placed)
+    CHECK(periodic_gap(p) >= -1e-14);
+  // without the image the same insertion overlaps the particle across the
+  // face (the bug this guards against): the test can fail
+  RandomInserter<2> blind(data, properties);
+  std::string       s2;
+  const auto        unaware = blind.insert({}, no_walls, s2);
+  double            worst   = 0;
+  for (const auto &p : unaware)
+    worst = std::min(worst, periodic_gap(p));
+  CHECK(worst < -0.01);
+}

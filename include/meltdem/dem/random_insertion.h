@@ -1,6 +1,7 @@
 #ifndef meltdem_dem_random_insertion_h
 #define meltdem_dem_random_insertion_h
 
+#include <meltdem/dem/domain_decomposition.h>
 #include <meltdem/dem/particle_insertion.h>
 
 #include <random>
@@ -120,6 +121,21 @@ namespace MeltDEM::DEM
     std::mt19937_64      rng;
     unsigned int         waves_done = 0;
   };
+  /**
+   * What an insertion into the box [@p lower, @p upper] must avoid: the
+   * particles (centres @p positions, radii @p radii) within @p margin plus
+   * their radius of the box, each together with those of its periodic images
+   * in the periodic directions of @p domain that are (a region reaching a
+   * periodic face meets the particles beyond it).
+   */
+  template <int dim>
+  std::vector<std::pair<Point<dim>, double>>
+  particles_near_region(const std::vector<Point<dim>> &positions,
+                        const std::vector<double>     &radii,
+                        const DomainGeometry<dim>     &domain,
+                        const Point<dim>              &lower,
+                        const Point<dim>              &upper,
+                        const double                   margin);
 } // namespace MeltDEM::DEM
 
 #endif
