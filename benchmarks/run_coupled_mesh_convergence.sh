@@ -33,6 +33,6 @@ for k in $refinements; do
   cells=$(grep -m1 "flow mesh:" "$dir/log.txt" | sed 's/.*flow mesh: \([0-9]*\) cells.*/\1/')
   echo "$((1 << k)),$cells,$vy,$y,$(( (end - start) / 1000000 ))e-3" | tee -a "$csv"
 done
-/usr/bin/python3 "$here/plot_coupled_mesh_convergence.py" "$csv" \
+/usr/bin/python3 "$here/plot_coupled_convergence.py" mesh "$csv" \
   "$out/coupled_mesh_convergence.csv" "$out/coupled_mesh_convergence.png"
 cat "$out/coupled_mesh_convergence.csv"

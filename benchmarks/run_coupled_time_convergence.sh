@@ -29,6 +29,6 @@ for dt in 0.02 0.01 0.005 0.0025 0.00125 0.000625; do
   y=$(echo "$last" | cut -d, -f4)
   echo "$dt,$sub,$vy,$y,$(( (end - start) / 1000000 ))e-3" >> "$csv"
 done
-/usr/bin/python3 "$here/plot_coupled_time_convergence.py" "$csv" \
+/usr/bin/python3 "$here/plot_coupled_convergence.py" time "$csv" \
   "$out/coupled_time_convergence.csv" "$out/coupled_time_convergence.png"
 cat "$out/coupled_time_convergence.csv"

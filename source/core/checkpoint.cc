@@ -556,6 +556,27 @@ namespace MeltDEM
 
 
 
+  void
+  CheckpointReader::parse_part(
+    const std::string                              &name,
+    const unsigned int                              rank,
+    const std::function<void(const std::string &)> &parse)
+  {
+    const std::string bytes = read_part(name, rank);
+    if (!problem.empty())
+      return;
+    try
+      {
+        parse(bytes);
+      }
+    catch (const std::exception &e)
+      {
+        problem = name + ", part " + std::to_string(rank) + ": " + e.what();
+      }
+  }
+
+
+
   std::string
   CheckpointReader::read_shared(const std::string &file)
   {

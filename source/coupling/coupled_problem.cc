@@ -156,29 +156,17 @@ namespace MeltDEM::Coupling
     // the flow-step histories: on the writer's ranks each rank's own (a
     // particle that changed rank in the last sub-steps starts with fewer
     // levels, as it would have), on others every rank reads all
-    std::string problem;
-    const auto  take = [&](const unsigned int r) {
-      try
-        {
-          history.read(reader.read_part("flow_step_history", r));
-        }
-      catch (const std::exception &e)
-        {
-          problem =
-            "flow-step history, part " + std::to_string(r) + ": " + e.what();
-        }
+    const auto take = [&](const unsigned int r) {
+      reader.parse_part("flow_step_history", r, [&](const std::string &bytes) {
+        history.read(bytes);
+      });
     };
     if (reader.n_ranks() == Utilities::MPI::n_mpi_processes(comm))
       take(Utilities::MPI::this_mpi_process(comm));
     else
-      for (unsigned int r = 0; r < reader.n_ranks() && problem.empty(); ++r)
+      for (unsigned int r = 0; r < reader.n_ranks(); ++r)
         take(r);
     reader.check_all();
-    for (const std::string &found : Utilities::MPI::all_gather(comm, problem))
-      check_input(found.empty(),
-                  "checkpoint '" + reader.path() + "'",
-                  found,
-                  "a complete checkpoint written by MeltDEM");
     restarted = true;
   }
 

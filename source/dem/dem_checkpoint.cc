@@ -66,32 +66,19 @@ namespace MeltDEM::DEM
     const bool same_ranks =
       reader.n_ranks() == solver.decomposition().n_ranks();
     // A part that is missing or damaged is found by the rank reading it
-    // only: every rank learns of it and stops with the same message.
-    std::string problem;
-    const auto  read_part = [&](const unsigned int r) {
-      const std::string bytes = reader.read_part("particles", r);
-      if (bytes.empty())
-        return;
-      try
-        {
+    // only: check_all() stops every rank with the same message.
+    const auto read_part = [&](const unsigned int r) {
+      reader.parse_part("particles", r, [&](const std::string &bytes) {
+        if (!bytes.empty())
           solver.read_particles(bytes);
-        }
-      catch (const std::exception &e)
-        {
-          problem = "part " + std::to_string(r) + ": " + e.what();
-        }
+      });
     };
     if (same_ranks)
       read_part(rank);
     else if (rank == 0)
-      for (unsigned int r = 0; r < reader.n_ranks() && problem.empty(); ++r)
+      for (unsigned int r = 0; r < reader.n_ranks(); ++r)
         read_part(r);
     reader.check_all();
-    for (const std::string &found : Utilities::MPI::all_gather(comm, problem))
-      check_input(found.empty(),
-                  "checkpoint '" + reader.path() + "'",
-                  found,
-                  "a complete checkpoint written by MeltDEM");
     solver.resume(header.time,
                   header.step,
                   builds,
@@ -103,28 +90,16 @@ namespace MeltDEM::DEM
     if (reader.has_part("external_loads", 0))
       {
         const auto take = [&](const unsigned int r) {
-          try
-            {
-              solver.read_external_loads(reader.read_part("external_loads", r));
-            }
-          catch (const std::exception &e)
-            {
-              problem =
-                "external loads, part " + std::to_string(r) + ": " + e.what();
-            }
+          reader.parse_part("external_loads", r, [&](const std::string &b) {
+            solver.read_external_loads(b);
+          });
         };
         if (same_ranks)
           take(rank);
         else
-          for (unsigned int r = 0; r < reader.n_ranks() && problem.empty(); ++r)
+          for (unsigned int r = 0; r < reader.n_ranks(); ++r)
             take(r);
         reader.check_all();
-        for (const std::string &found :
-             Utilities::MPI::all_gather(comm, problem))
-          check_input(found.empty(),
-                      "checkpoint '" + reader.path() + "'",
-                      found,
-                      "a complete checkpoint written by MeltDEM");
       }
     return header;
   }

@@ -155,6 +155,18 @@ namespace MeltDEM
     std::string
     read_part(const std::string &name, const unsigned int rank);
 
+    /**
+     * Hand the verified bytes of rank @p rank's part @p name to @p parse
+     * (nothing if the part is missing or damaged: that is recorded). A
+     * std::exception that @p parse throws is recorded as a problem of the
+     * checkpoint, "<name>, part <rank>: <what>". Not collective: call
+     * check_all() after reading.
+     */
+    void
+    parse_part(const std::string                              &name,
+               const unsigned int                              rank,
+               const std::function<void(const std::string &)> &parse);
+
     /// The verified bytes of the shared file @p name (rank 0 wrote it).
     std::string
     read_shared(const std::string &name);
