@@ -272,12 +272,8 @@ namespace MeltDEM::Coupling
     {
       // particles resolved by only a few cells: their load is measurably
       // off (doc/coupling.md, doc/flow_solver.md)
-      double      smallest = std::numeric_limits<double>::infinity();
-      const auto &p        = dem.solver().particles();
-      for (unsigned int i = 0; i < p.n_owned(); ++i)
-        smallest = std::min(smallest, p.radius[i]);
-      smallest       = Utilities::MPI::min(smallest, comm);
-      const double h = flow.cell_size();
+      const double smallest = smallest_radius();
+      const double h        = flow.cell_size();
       if (std::isfinite(smallest) && smallest < 4 * h)
         log << "  note: the smallest particle (radius " << smallest
             << " m) spans " << smallest / h
@@ -344,14 +340,23 @@ namespace MeltDEM::Coupling
 
 
   template <int dim>
-  void
-  CoupledProblem<dim>::check_resolution(
-    const std::vector<RigidBodyState<dim>> &states) const
+  double
+  CoupledProblem<dim>::smallest_radius() const
   {
-    double smallest = std::numeric_limits<double>::infinity();
-    for (const auto &s : states)
-      smallest = std::min(smallest, s.radius);
-    smallest = Utilities::MPI::min(smallest, comm);
+    const auto &p        = dem.solver().particles();
+    double      smallest = std::numeric_limits<double>::infinity();
+    for (unsigned int i = 0; i < p.n_owned(); ++i)
+      smallest = std::min(smallest, p.radius[i]);
+    return Utilities::MPI::min(smallest, comm);
+  }
+
+
+
+  template <int dim>
+  void
+  CoupledProblem<dim>::check_resolution() const
+  {
+    const double smallest = smallest_radius();
     // the mask's band lies inside the sphere: a radius below its width
     // leaves no fully covered point, and below about a cell none at all
     const double width = data.flow.mask_width * flow.cell_size();
@@ -384,7 +389,7 @@ namespace MeltDEM::Coupling
       };
       enter("exchange");
       const auto states = owned_states();
-      check_resolution(states);
+      check_resolution();
       // cells a particle crosses in this step at its present speed
       double fastest = 0;
       for (const auto &state : states)
@@ -468,12 +473,13 @@ namespace MeltDEM::Coupling
               loads[i].force += s * total[i].momentum;
               loads[i].torque += s * total[i].angular_momentum;
             }
+          const double r = p.radius[i];
+          // 2D: the DEM's disks have a thickness, the flow's loads are per
+          // unit depth
+          const double depth =
+            p.disk_thickness() > 0 ? p.disk_thickness() : 2 * r;
           if constexpr (dim == 2)
             {
-              // the flow's loads are per unit depth; the DEM's disks have
-              // a thickness
-              const double depth =
-                p.disk_thickness() > 0 ? p.disk_thickness() : 2 * p.radius[i];
               loads[i].force *= depth;
               loads[i].torque *= depth;
             }
@@ -495,12 +501,9 @@ namespace MeltDEM::Coupling
                          AngularVector<dim>())) /
                 dt;
             }
-          const double r = p.radius[i];
-          const double volume =
-            dim == 3 ? 4. / 3. * numbers::PI * r * r * r :
-                       numbers::PI * r * r *
-                         (p.disk_thickness() > 0 ? p.disk_thickness() : 2 * r);
-          const double rho_V      = data.flow.density * volume;
+          const double volume = dim == 3 ? 4. / 3. * numbers::PI * r * r * r :
+                                           numbers::PI * r * r * depth;
+          const double rho_V  = data.flow.density * volume;
           to_hold[i].virtual_mass = virtual_mass * rho_V;
           // the displaced fluid's moment of inertia: a sphere's 2/5 M R^2,
           // a disk's 1/2 M R^2

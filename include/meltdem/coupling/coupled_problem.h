@@ -187,7 +187,11 @@ namespace MeltDEM::Coupling
     /// Stop with a message if a particle is smaller than the flow's mask
     /// width (collective).
     void
-    check_resolution(const std::vector<RigidBodyState<dim>> &states) const;
+    check_resolution() const;
+
+    /// The smallest radius of all particles (collective; inf without any).
+    double
+    smallest_radius() const;
 
     void
     write_frame();
