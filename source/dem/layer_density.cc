@@ -8,10 +8,35 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 namespace MeltDEM::DEM
 {
+  namespace
+  {
+    /// The number @p item spells in full, or NaN.
+    double
+    to_number(const std::string &item)
+    {
+      std::size_t used  = 0;
+      double      value = 0;
+      try
+        {
+          value = std::stod(item, &used);
+        }
+      catch (const std::exception &)
+        {
+          used = 0;
+        }
+      return used == item.size() && !item.empty() ?
+               value :
+               std::numeric_limits<double>::quiet_NaN();
+    }
+  } // namespace
+
+
+
   void
   LayerDensityData::add_parameters(ParameterHandler &prm)
   {
@@ -41,6 +66,12 @@ namespace MeltDEM::DEM
     prm.add_parameter("resolution",
                       resolution,
                       "Spacing of the surface sampling grid [m].");
+    prm.add_parameter(
+      "measured densities",
+      measured_densities,
+      "Measured layer relative densities LRD_1, LRD_2, ... of the rig the "
+      "scene models (comma separated, may be empty), printed beside the "
+      "run's; e.g. 0.552, 0.601 for the first layers of Gaboriault et al.");
     prm.add_parameter(
       "plot",
       plot,
@@ -84,18 +115,8 @@ namespace MeltDEM::DEM
     std::vector<double> times;
     for (const std::string &item : split_list(measure_times))
       {
-        double      t    = 0;
-        std::size_t used = 0;
-        try
-          {
-            t = std::stod(item, &used);
-          }
-        catch (const std::exception &)
-          {
-            used = 0;
-          }
-        check_input(used == item.size() && std::isfinite(t) &&
-                      (times.empty() || t > times.back()),
+        const double t = to_number(item);
+        check_input(std::isfinite(t) && (times.empty() || t > times.back()),
                     name("measure times"),
                     "'" + item + "' is not a finite time after the previous",
                     "increasing times t_0, t_1, ... [s]");
@@ -105,7 +126,27 @@ namespace MeltDEM::DEM
                 name("measure times"),
                 std::to_string(times.size()) + " time(s) given",
                 "t_0 after the base layer and at least one layer time");
+    measured(section);
     return times;
+  }
+
+
+
+  std::vector<double>
+  LayerDensityData::measured(const std::string &section) const
+  {
+    std::vector<double> values;
+    for (const std::string &item : split_list(measured_densities))
+      {
+        const double value = to_number(item);
+        check_input(value > 0 && value <= 1,
+                    "parameter '" + section + "/measured densities'",
+                    "'" + item + "' is not a density in (0, 1]",
+                    "measured layer relative densities 0 < LRD <= 1 of "
+                    "layers 1, 2, ..., comma separated");
+        values.push_back(value);
+      }
+    return values;
   }
 
 
@@ -216,6 +257,7 @@ namespace MeltDEM::DEM
                                             const MPI_Comm     comm)
     : data(data)
     , times(times)
+    , measured(data.measured("Layer density"))
     , width_lower(width_lower)
     , width_upper(width_upper)
     , probe_height(probe_height)
@@ -326,7 +368,12 @@ namespace MeltDEM::DEM
     if (k == 0)
       line << "base layer, " << m.particles << " particles over the plate";
     else
-      line << "layer relative density " << lrd << ", cumulative " << cumulative;
+      {
+        line << "layer relative density " << lrd;
+        if (k <= measured.size())
+          line << " (measured " << measured[k - 1] << ")";
+        line << ", cumulative " << cumulative;
+      }
     line << ", surface roughness " << m.roughness << " m ("
          << "layer_density.csv)\n";
     return line.str();

@@ -41,6 +41,13 @@ namespace MeltDEM::LevelSet
       "linear across it: a static drop's curvature 0.8% rms instead of 45% "
       "at 16 cells per diameter).",
       Patterns::Selection("level set|profile distance"));
+    prm.add_parameter(
+      "volume correction",
+      volume_correction,
+      "After every step add lambda phi (1 - phi) to phi, lambda such that int "
+      "phi dx keeps its initial value: the tanh profile moves by lambda eps "
+      "along its normal, the same everywhere on the interface. For closed "
+      "domains (no inflow or outflow of either phase).");
     prm.add_parameter("tolerance",
                       tolerance,
                       "Relative residual of the mass-matrix solves.");

@@ -188,9 +188,10 @@ namespace MeltDEM::LevelSet
                     "'Level set/degree' of the interrupted run");
         load_mesh(reader, mesh);
         LevelSetHistory history;
-        history.time    = reader.get_double("time");
-        history.steps   = reader.get_unsigned("solver_steps");
-        history.epsilon = reader.get_double("epsilon");
+        history.time          = reader.get_double("time");
+        history.steps         = reader.get_unsigned("solver_steps");
+        history.epsilon       = reader.get_double("epsilon");
+        history.target_volume = reader.get_double("target_volume");
         solver.setup_from_serialization(history);
         step         = reader.get_unsigned("step");
         mesh_changes = reader.get_unsigned("mesh_changes");
@@ -416,6 +417,7 @@ namespace MeltDEM::LevelSet
     writer.set("time", history.time);
     writer.set("solver_steps", history.steps);
     writer.set("epsilon", history.epsilon);
+    writer.set("target_volume", history.target_volume);
     writer.set("step", step);
     writer.set("degree", static_cast<unsigned long>(degree));
     writer.set("mesh_changes", mesh_changes);

@@ -65,14 +65,15 @@ namespace MeltDEM::LevelSet
     s.phi.update_ghost_values();
     s.phi_inflow = s.phi;
     s.phi_inflow.update_ghost_values();
-    s.t = t0;
+    s.t             = t0;
+    s.target_volume = s.integral(s.phi);
   }
 
   template <int dim, int degree>
   LevelSetHistory
   LevelSetSolver<dim, degree>::time_history() const
   {
-    return {impl->t, impl->n_steps, impl->epsilon()};
+    return {impl->t, impl->n_steps, impl->epsilon(), impl->target_volume};
   }
 
   template <int dim, int degree>
@@ -106,6 +107,7 @@ namespace MeltDEM::LevelSet
     s.fixed_epsilon                            = history.epsilon;
     s.t                                        = history.time;
     s.n_steps                                  = history.steps;
+    s.target_volume                            = history.target_volume;
     typename Implementation::Vector *fields[2] = {&s.phi, &s.phi_inflow};
     for (unsigned int i = 0; i < 2; ++i)
       {

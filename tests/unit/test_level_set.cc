@@ -102,6 +102,77 @@ TEST_CASE("Reinitialisation keeps a resolved disk: mass to round-off, shape "
   CHECK(s.max < 1 + 1e-6);
 }
 
+namespace
+{
+  /// u = c (x - x0): a uniform expansion (div u = 2 c), which carries a
+  /// disk of radius R0 to R0 e^{c t} and does not conserve int phi.
+  class Expansion : public Function<2>
+  {
+  public:
+    Expansion(const Point<2> &x0, const double c)
+      : Function<2>(2)
+      , x0(x0)
+      , c(c)
+    {
+    }
+    void
+    vector_value(const Point<2> &p, Vector<double> &u) const override
+    {
+      for (unsigned int d = 0; d < 2; ++d)
+        u[d] = c * (p[d] - x0[d]);
+    }
+
+  private:
+    const Point<2> x0;
+    const double   c;
+  };
+} // namespace
+
+TEST_CASE("Volume correction: a disk in an expanding flow keeps int phi to "
+          "round-off and its radius, and stays round",
+          "[level_set]")
+{
+  const Point<2> centre(0.5, 0.5);
+  const double   R0 = 0.2, c = 0.5, T = 0.2; // e^{cT} R0 = 0.221
+  for (const bool correction : {false, true})
+    {
+      parallel::distributed::Triangulation<2> mesh(MPI_COMM_WORLD);
+      GridGenerator::hyper_cube(mesh, 0, 1);
+      mesh.refine_global(5);
+      LevelSetData data;
+      data.volume_correction = correction;
+      LevelSetSolver<2, 2> ls(mesh, data);
+      ls.setup();
+      ls.set_signed_distance(Ball<2>(centre, R0));
+      const double V0 = ls.statistics().volume;
+      Expansion    u(centre, c);
+      const double dt = 0.01;
+      for (double t = 0; t < T - 1e-12; t += dt)
+        ls.advance(dt, u);
+      const PhaseStatistics<2> s = ls.phase_statistics();
+      // the sharp disk {phi > 1/2}: radius from its area, roundness
+      const double R = std::sqrt(s.sharp_volume / M_PI);
+      const double circularity =
+        2 * std::sqrt(M_PI * s.sharp_volume) / s.interface_area;
+      INFO("correction " << correction << ": int phi change "
+                         << s.volume / V0 - 1 << ", radius " << R << " (R0 = "
+                         << R0 << ", advected " << R0 * std::exp(c * T)
+                         << "), circularity " << circularity);
+      if (correction)
+        {
+          CHECK(std::abs(s.volume / V0 - 1) < 1e-12);
+          // the interface moved back uniformly by about R0 (e^{cT} - 1);
+          // measured -1.8e-3: the stretched profile holds more of int phi
+          // outside phi = 1/2 than at t = 0 (that excess is pi^2 eps^2 /
+          // (6 R) = 1% of R for eps = h/2)
+          CHECK(std::abs(R / R0 - 1) < 2e-3);
+          CHECK(circularity > 0.999); // measured 0.99965
+        }
+      else // the flow itself: int phi grows about as e^{2cT} (+22%)
+        CHECK(std::abs(R / (R0 * std::exp(c * T)) - 1) < 2e-3); // 4e-4
+    }
+}
+
 TEST_CASE("Curvature of a disk (1/R) and a sphere (2/R) from the level set",
           "[level_set]")
 {

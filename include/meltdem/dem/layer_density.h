@@ -31,6 +31,8 @@ namespace MeltDEM::DEM
     unsigned int plate_wall = 0;    ///< index of the measuring plate's wall
     double       resolution = 5e-6; ///< surface sampling grid spacing [m]
     bool         plot       = true; ///< PNG (needs python3-matplotlib)
+    /// measured LRD_1, LRD_2, ... to print beside the run's (may be empty)
+    std::string measured_densities;
 
     void
     add_parameters(ParameterHandler &prm);
@@ -46,6 +48,13 @@ namespace MeltDEM::DEM
     check(const std::string &section,
           const double       width,
           const unsigned int n_walls) const;
+
+    /**
+     * The values of 'measured densities' (each in (0, 1]); throws
+     * InputError naming the parameter of @p section otherwise.
+     */
+    std::vector<double>
+    measured(const std::string &section) const;
   };
 
   /// What is measured over the plate at one time.
@@ -129,6 +138,7 @@ namespace MeltDEM::DEM
   private:
     LayerDensityData    data;
     std::vector<double> times;
+    std::vector<double> measured; ///< LRD_1, LRD_2, ... measured
     double              width_lower, width_upper, probe_height;
     MPI_Comm            comm;
     std::string         csv_name;

@@ -28,6 +28,9 @@ namespace MeltDEM::LevelSet
     /// (grad phi / |grad phi|) or "profile distance" (-grad d / |grad d| of
     /// d = eps ln((1 - phi) / phi), smooth across the profile).
     std::string normals = "level set";
+    /// After every step, shift the interface along its normal so that
+    /// int phi dx keeps its value of set_signed_distance() (closed domains).
+    bool volume_correction = false;
     /// Relative residual of the mass-matrix solves (CG, Jacobi).
     double tolerance = 1e-12;
 

@@ -100,6 +100,8 @@ namespace MeltDEM::LevelSet
     double        time    = 0; ///< t [s]
     unsigned long steps   = 0; ///< time steps taken (reinitialisation rhythm)
     double        epsilon = 0; ///< the interface thickness in use [m]
+    /// int phi dx the volume correction keeps (LevelSetData::volume_correction)
+    double target_volume = 0;
   };
 
   template <int dim, int degree>
