@@ -33,6 +33,7 @@
 #include <tuple>
 
 #include "level_set_postprocessors.h"
+#include "volume_correction.h"
 
 namespace MeltDEM::LevelSet
 {
@@ -499,50 +500,8 @@ namespace MeltDEM::LevelSet
       if (++n_steps % data.reinitialization_interval == 0)
         reinitialize(data.reinitialization_steps);
       if (data.volume_correction)
-        correct_volume();
+        correct_volume<dim, degree>(mf, constraints, phi, target_volume);
       phi.update_ghost_values();
-    }
-
-    /// int f dx of a level-set field.
-    double
-    integral(const Vector &f) const
-    {
-      f.update_ghost_values();
-      Eval   p(mf);
-      double sum = 0;
-      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
-        {
-          p.reinit(cell);
-          p.gather_evaluate(f, EvaluationFlags::values);
-          for (unsigned int q = 0; q < p.n_q_points; ++q)
-            for (unsigned int v = 0;
-                 v < mf.n_active_entries_per_cell_batch(cell);
-                 ++v)
-              sum += p.get_value(q)[v] * p.JxW(q)[v];
-        }
-      return Utilities::MPI::sum(sum, mesh.get_communicator());
-    }
-
-    /**
-     * phi += lambda g, g the interpolant of phi (1 - phi) (phi clamped to
-     * [0, 1]), lambda = (V_target - int phi) / int g: afterwards int phi =
-     * V_target exactly (the update is linear in lambda). For the profile
-     * phi = 1/(1 + exp(d/eps)), g = eps |grad phi|, so the update moves the
-     * interface by lambda eps along its normal, uniformly.
-     */
-    void
-    correct_volume()
-    {
-      Vector g(phi);
-      for (unsigned int i = 0; i < g.locally_owned_size(); ++i)
-        {
-          const double v     = std::clamp(g.local_element(i), 0., 1.);
-          g.local_element(i) = v * (1. - v);
-        }
-      constraints.distribute(g);
-      const double g_integral = integral(g);
-      if (g_integral > 0)
-        phi.add((target_volume - integral(phi)) / g_integral, g);
     }
 
     /**

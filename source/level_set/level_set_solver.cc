@@ -66,7 +66,7 @@ namespace MeltDEM::LevelSet
     s.phi_inflow = s.phi;
     s.phi_inflow.update_ghost_values();
     s.t             = t0;
-    s.target_volume = s.integral(s.phi);
+    s.target_volume = volume_statistics<dim, degree>(s.mf, s.phi, t0).volume;
   }
 
   template <int dim, int degree>
