@@ -470,6 +470,9 @@ namespace MeltDEM::LevelSet
         << "/statistics.csv, result.csv, level_set.pvd (VTU frames)\n";
     if (data.timer_summary)
       timer.print_summary(log, comm);
+    // result.csv is written by rank 0 alone: no rank returns before it is
+    // in place, so a caller on any rank may read it
+    MPI_Barrier(comm);
   }
 
 

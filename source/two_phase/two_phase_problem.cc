@@ -700,6 +700,9 @@ namespace MeltDEM::TwoPhase
         << "/statistics.csv, result.csv, two_phase.pvd (VTU frames)\n";
     if (data.timer_summary)
       timer.print_summary(log, comm);
+    // result.csv is written by rank 0 alone: no rank returns before it is
+    // in place, so a caller on any rank may read it
+    MPI_Barrier(comm);
   }
 
 
