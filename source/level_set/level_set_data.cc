@@ -2,6 +2,7 @@
 #include <meltdem/level_set/level_set_data.h>
 
 #include <cmath>
+#include <utility>
 
 namespace MeltDEM::LevelSet
 {
@@ -48,6 +49,20 @@ namespace MeltDEM::LevelSet
       "phi dx keeps its initial value: the tanh profile moves by lambda eps "
       "along its normal, the same everywhere on the interface. For closed "
       "domains (no inflow or outflow of either phase).");
+    prm.add_parameter(
+      "normal filter",
+      normal_filter,
+      "Length l of the Helmholtz filter (M + l^2 K) n = int w n_q of the "
+      "normals, in node spacings h_min/degree (0: none). With l > 0 the "
+      "reinitialisation uses these continuous normals instead of those at "
+      "the quadrature points.",
+      Patterns::Double(0));
+    prm.add_parameter("curvature filter",
+                      curvature_filter,
+                      "Length l of the Helmholtz filter (M + l^2 K) kappa = "
+                      "int grad w . n of the curvature, in node spacings "
+                      "(0: none).",
+                      Patterns::Double(0));
     prm.add_parameter("tolerance",
                       tolerance,
                       "Relative residual of the mass-matrix solves.");
@@ -67,6 +82,13 @@ namespace MeltDEM::LevelSet
                 "parameter '" + section + "/reinitialization step'",
                 to_string(reinitialization_step),
                 "0 < factor <= 0.9 (explicit stability)");
+    for (const auto &[name, value] :
+         {std::pair<const char *, double>{"normal filter", normal_filter},
+          {"curvature filter", curvature_filter}})
+      check_input(value >= 0 && value <= 100 && std::isfinite(value),
+                  "parameter '" + section + "/" + name + "'",
+                  to_string(value),
+                  "a filter length 0 <= l <= 100 node spacings");
     check_input(tolerance > 0 && tolerance < 1,
                 "parameter '" + section + "/tolerance'",
                 to_string(tolerance),

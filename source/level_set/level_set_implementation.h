@@ -32,6 +32,7 @@
 #include <limits>
 #include <tuple>
 
+#include "filtered_projection.h"
 #include "level_set_postprocessors.h"
 #include "volume_correction.h"
 
@@ -74,6 +75,8 @@ namespace MeltDEM::LevelSet
     /// The initial level set: the inflow value at the boundary.
     Vector                  phi_inflow;
     std::array<Vector, dim> normals;
+    /// the projections of the normals and the curvature (setup())
+    HelmholtzFilter<dim, degree> normal_filter, curvature_filter;
     /// The flow's velocity DoFs (set_velocity_dof_handler()), MatrixFree
     /// index 1.
     const DoFHandler<dim>    *velocity_dofs = nullptr;
@@ -236,6 +239,12 @@ namespace MeltDEM::LevelSet
       MatrixFreeTools::compute_diagonal(mf, mass_inverse, mass);
       for (auto &m : mass_inverse)
         m = m > 0 ? 1. / m : 1.;
+      normal_filter.reinit(mf,
+                           constraints,
+                           data.normal_filter * node_spacing());
+      curvature_filter.reinit(mf,
+                              constraints,
+                              data.curvature_filter * node_spacing());
     }
 
     double
@@ -573,7 +582,10 @@ namespace MeltDEM::LevelSet
       const double dtau = data.reinitialization_step *
                           explicit_diffusion_limit(node_spacing(), eps);
       QVector n;
-      evaluate_normal(n, data.normals == "profile distance");
+      if (data.normal_filter > 0)
+        project_normals(&n);
+      else
+        evaluate_normal(n, data.normals == "profile distance");
       Vector rhs, k;
       rhs.reinit(phi);
       Eval p(mf);
@@ -736,56 +748,31 @@ namespace MeltDEM::LevelSet
       return sharp_shape_error(mapping, fe, dof, phi, d);
     }
 
+    /// The projected (filtered) normals into normals[]; with @p at_points
+    /// also their unit vectors at the quadrature points.
     void
-    compute_normal_and_curvature()
+    project_normals(QVector *at_points = nullptr)
     {
       QVector n;
       evaluate_normal(n, data.normals == "profile distance");
-      Eval                    p(mf);
-      std::array<Vector, dim> rhs;
-      for (auto &r : rhs)
-        {
-          r.reinit(phi);
-          r = 0;
-        }
-      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
-        for (int c = 0; c < dim; ++c)
-          {
-            p.reinit(cell);
-            for (unsigned int q = 0; q < p.n_q_points; ++q)
-              p.submit_value(n(cell, q)[c], q);
-            p.integrate_scatter(EvaluationFlags::values, rhs[c]);
-          }
-      for (int c = 0; c < dim; ++c)
-        {
-          rhs[c].compress(VectorOperation::add);
-          solve_mass(normals[c], rhs[c]);
-          normals[c].update_ghost_values();
-        }
-      // kappa = -div n: int w kappa = int grad w . n (boundary terms dropped)
-      Vector k_rhs;
-      k_rhs.reinit(phi);
-      std::vector<Eval> pn(dim, Eval(mf));
-      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
-        {
-          p.reinit(cell);
-          for (int c = 0; c < dim; ++c)
-            {
-              pn[c].reinit(cell);
-              pn[c].gather_evaluate(normals[c], EvaluationFlags::values);
-            }
-          for (unsigned int q = 0; q < p.n_q_points; ++q)
-            {
-              Tensor<1, dim, VA> nq;
-              for (int c = 0; c < dim; ++c)
-                nq[c] = pn[c].get_value(q);
-              p.submit_gradient(nq, q);
-            }
-          p.integrate_scatter(EvaluationFlags::gradients, k_rhs);
-        }
-      k_rhs.compress(VectorOperation::add);
-      solve_mass(kappa, k_rhs);
-      kappa.update_ghost_values();
+      project_vector_field<dim, degree>(mf,
+                                        normal_filter,
+                                        n,
+                                        normals,
+                                        data.tolerance);
+      if (at_points)
+        *at_points = unit_vectors_at_points<dim, degree>(mf, normals);
+    }
+
+    void
+    compute_normal_and_curvature()
+    {
+      project_normals();
+      project_negative_divergence<dim, degree>(mf,
+                                               curvature_filter,
+                                               normals,
+                                               kappa,
+                                               data.tolerance);
     }
   };
 } // namespace MeltDEM::LevelSet

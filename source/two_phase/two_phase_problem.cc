@@ -563,6 +563,12 @@ namespace MeltDEM::TwoPhase
         max_rise   = rise;
         t_max_rise = s.time;
       }
+    // collective: every rank evaluates it (a root-only call deadlocked 2
+    // ranks)
+    const double pressure_difference = pressure_points.empty() ?
+                                         0. :
+                                         flow.pressure_at(pressure_points[0]) -
+                                           flow.pressure_at(pressure_points[1]);
     if (!root)
       return;
     std::vector<double> row = {s.time,
@@ -586,8 +592,7 @@ namespace MeltDEM::TwoPhase
                            double(step > 0 ? last_info.iterations : 0)})
       row.push_back(v);
     if (!pressure_points.empty())
-      row.push_back(flow.pressure_at(pressure_points[0]) -
-                    flow.pressure_at(pressure_points[1]));
+      row.push_back(pressure_difference);
     statistics.add_row(row);
   }
 

@@ -3,6 +3,7 @@
 // velocity field, the continuum surface force through the material field,
 // and the rising bubble of Hysing et al. (test case 1).
 #include <meltdem/flow/navier_stokes_solver.h>
+#include <meltdem/io/csv.h>
 #include <meltdem/level_set/capillary_force.h>
 #include <meltdem/level_set/level_set_solver.h>
 #include <meltdem/level_set/shapes.h>
@@ -84,22 +85,33 @@ namespace
     const double omega, dt;
   };
 
-  /// Column @p name of the one data row of a CSV file.
-  double
-  csv_value(const std::string &file, const std::string &name)
+  /// Run the scene @p data quietly in the directory @p name + "_npN" (one
+  /// per rank count: ctest may run both at once); that directory.
+  std::string
+  run_quietly(TwoPhase::TwoPhaseSceneData data, const std::string &name)
   {
-    std::ifstream in(file);
-    std::string   header, row;
-    std::getline(in, header);
-    std::getline(in, row);
-    std::stringstream h(header), r(row);
-    std::string       key, value;
-    while (std::getline(h, key, ',') && std::getline(r, value, ','))
-      if (key == name)
-        return std::stod(value);
-    FAIL("no column " << name << " in " << file);
-    return 0;
+    data.directory =
+      name + "_np" +
+      std::to_string(Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD));
+    data.timer_summary     = false;
+    data.progress_interval = 1e9;
+    std::ostringstream log;
+    TwoPhase::run_two_phase_scene<2>(data, log, MPI_COMM_WORLD);
+    return data.directory;
   }
+
+  /// Column @p name of a statistics table, all rows.
+  std::vector<double>
+  column(const IO::CSVTable &table, const std::string &name)
+  {
+    const int i = table.column(name);
+    REQUIRE(i >= 0);
+    std::vector<double> values;
+    for (const auto &row : table.rows)
+      values.push_back(row[i]);
+    return values;
+  }
+
   /// A static drop in steady Stokes flow (mu = 1, no slip on the unit
   /// square), driven by the force @p set_force installs: max |u| [m/s] and
   /// p(0.5, 0.5) - p(0.05, 0.05) [Pa].
@@ -338,6 +350,56 @@ TEST_CASE("Balanced force: a static drop's spurious currents with the "
   CHECK(std::abs(p_balanced - sigma / R) < 0.005 * sigma / R);
 }
 
+TEST_CASE("Filtered normals and curvature: a static drop's spurious "
+          "currents over 80 steps of reinitialised two-phase flow",
+          "[two_phase]")
+{
+  // parameter_files/two_phase_static_drop.prm at 16 cells per diameter to
+  // t = 0.0625 s: every velocity is a spurious current, the pressure jump
+  // is sigma/R = 4 Pa
+  const auto run = [](const double filter) {
+    TwoPhase::TwoPhaseSceneData data;
+    data.lower                            = "0, 0";
+    data.upper                            = "1, 1";
+    data.subdivisions                     = "1, 1";
+    data.refinements                      = 5;
+    data.no_slip                          = "0, 1, 2, 3";
+    data.free_slip                        = "";
+    data.centre                           = "0.5, 0.5";
+    data.density_1                        = 1;
+    data.viscosity_1                      = 0.1;
+    data.density_2                        = 1;
+    data.viscosity_2                      = 0.1;
+    data.surface_tension                  = 1;
+    data.gravity                          = "0, 0";
+    data.balanced_force                   = true;
+    data.end_time                         = 0.0625;
+    data.level_set.degree                 = 2;
+    data.level_set.reinitialization_steps = 3;
+    data.level_set.normals                = "profile distance";
+    data.level_set.normal_filter          = filter;
+    data.level_set.curvature_filter       = filter;
+    data.pressure_points                  = "0.5, 0.5; 0.02, 0.02";
+    const auto table                      = IO::read_csv(run_quietly(data,
+                                                "two_phase_static_drop_filter" +
+                                                  std::to_string(int(filter))) +
+                                    "/statistics.csv");
+    // at the end: max |u| and the pressure jump
+    return std::make_pair(column(table, "max_velocity").back(),
+                          column(table, "pressure_difference").back());
+  };
+  const auto [u_plain, p_plain]       = run(0);
+  const auto [u_filtered, p_filtered] = run(1);
+  INFO("max |u| " << u_plain << " -> " << u_filtered << " m/s, jump " << p_plain
+                  << " -> " << p_filtered << " Pa (4)");
+  // measured to t = 0.25 s at 16 cells per diameter: Ca = max |u| mu /
+  // sigma 1.4e-3 -> 5.0e-5, the jump -1.1% -> +0.5%; at 32: 1.8e-3 ->
+  // 4.3e-5, -0.26% -> -0.13% (doc/two_phase.md)
+  CHECK(u_filtered < 0.1 * u_plain);
+  CHECK(u_filtered * 0.1 < 1e-4); // capillary number, sigma = 1
+  CHECK(std::abs(p_filtered - 4) < 0.01 * 4);
+}
+
 TEST_CASE("Rising bubble (Hysing et al. test case 1) on 16 x 32 cells: rise "
           "velocity, centroid and volume against the reference",
           "[two_phase]")
@@ -346,19 +408,12 @@ TEST_CASE("Rising bubble (Hysing et al. test case 1) on 16 x 32 cells: rise "
   data.refinements                      = 4; // 16 x 32 cells
   data.level_set.degree                 = 2;
   data.level_set.reinitialization_steps = 3;
-  // one directory per rank count: ctest may run both at once
-  data.directory =
-    "two_phase_rising_bubble_16x32_np" +
-    std::to_string(Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD));
-  data.timer_summary     = false;
-  data.progress_interval = 1e9;
-  std::ostringstream log;
-  TwoPhase::run_two_phase_scene<2>(data, log, MPI_COMM_WORLD);
-  const std::string result = data.directory + "/result.csv";
-  const double      rise   = csv_value(result, "max_rise_velocity");
-  const double      height = csv_value(result, "final_height");
-  const double      volume = csv_value(result, "relative_volume_change");
-  const double      round  = csv_value(result, "min_circularity");
+  const auto result                     = IO::read_csv(
+    run_quietly(data, "two_phase_rising_bubble_16x32") + "/result.csv");
+  const double rise   = column(result, "max_rise_velocity")[0];
+  const double height = column(result, "final_height")[0];
+  const double volume = column(result, "relative_volume_change")[0];
+  const double round  = column(result, "min_circularity")[0];
   INFO("max rise velocity " << rise << " (0.2417), centroid at t = 3 " << height
                             << " (1.0813), volume change " << volume
                             << ", min circularity " << round << " (0.9013)");
@@ -496,32 +551,14 @@ TEST_CASE("A metal pool under gas (density ratio 2500): the standing "
   data.end_time                         = 0.45e-3;
   data.level_set.degree                 = 2;
   data.level_set.reinitialization_steps = 3;
-  data.directory =
-    "two_phase_melt_pool_np" +
-    std::to_string(Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD));
-  data.timer_summary     = false;
-  data.progress_interval = 1e9;
-  std::ostringstream log;
-  TwoPhase::run_two_phase_scene<2>(data, log, MPI_COMM_WORLD);
   // crest height over time: down to the flat surface, back up to the crest
-  std::ifstream in(data.directory + "/statistics.csv");
-  std::string   line;
-  std::getline(in, line);
-  std::vector<std::string> names  = Utilities::split_string_list(line, ',');
-  const auto               column = [&](const std::string &name) {
-    return std::find(names.begin(), names.end(), name) - names.begin();
-  };
-  const auto i_t = column("time"), i_h = column("interface_highest"),
-             i_v = column("relative_volume_change");
-  std::vector<double> t, h;
-  double              volume = 0;
-  while (std::getline(in, line))
-    {
-      const auto v = Utilities::split_string_list(line, ',');
-      t.push_back(std::stod(v[i_t]));
-      h.push_back(std::stod(v[i_h]) - data.layer_height);
-      volume = std::stod(v[i_v]);
-    }
+  const auto table =
+    IO::read_csv(run_quietly(data, "two_phase_melt_pool") + "/statistics.csv");
+  const std::vector<double> t = column(table, "time");
+  std::vector<double>       h = column(table, "interface_highest");
+  for (auto &x : h)
+    x -= data.layer_height;
+  const double volume = column(table, "relative_volume_change").back();
   const auto   lowest = std::min_element(h.begin(), h.end());
   const auto   crest  = std::max_element(lowest, h.end());
   const double k = 2 * M_PI / 1e-3, depth = 0.25e-3;

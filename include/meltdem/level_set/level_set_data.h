@@ -31,6 +31,12 @@ namespace MeltDEM::LevelSet
     /// After every step, shift the interface along its normal so that
     /// int phi dx keeps its value of set_signed_distance() (closed domains).
     bool volume_correction = false;
+    /// Helmholtz filter length of the projected normals, in node spacings
+    /// (0: no filter, and the reinitialisation takes the unprojected
+    /// normals at the quadrature points; > 0: it takes the filtered ones).
+    double normal_filter = 0;
+    /// Helmholtz filter length of the projected curvature, in node spacings.
+    double curvature_filter = 0;
     /// Relative residual of the mass-matrix solves (CG, Jacobi).
     double tolerance = 1e-12;
 
