@@ -656,39 +656,9 @@ namespace MeltDEM::LevelSet
     phase_statistics(const Vector *u_field) const
     {
       phi.update_ghost_values();
-      Eval                 p(mf), pk(mf);
       PhaseStatistics<dim> s;
-      double               curvature_integral = 0;
-      kappa.update_ghost_values();
-      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
-        {
-          p.reinit(cell);
-          p.gather_evaluate(phi,
-                            EvaluationFlags::values |
-                              EvaluationFlags::gradients);
-          pk.reinit(cell);
-          pk.gather_evaluate(kappa, EvaluationFlags::values);
-          for (unsigned int q = 0; q < p.n_q_points; ++q)
-            for (unsigned int v = 0;
-                 v < mf.n_active_entries_per_cell_batch(cell);
-                 ++v)
-              {
-                s.volume += p.get_value(q)[v] * p.JxW(q)[v];
-                double g2 = 0;
-                for (int d = 0; d < dim; ++d)
-                  g2 += std::pow(p.get_gradient(q)[d][v], 2);
-                s.interface_area += std::sqrt(g2) * p.JxW(q)[v];
-                curvature_integral +=
-                  pk.get_value(q)[v] * std::sqrt(g2) * p.JxW(q)[v];
-              }
-        }
-      const MPI_Comm comm = mesh.get_communicator();
-      s.time              = t;
-      s.volume            = Utilities::MPI::sum(s.volume, comm);
-      s.interface_area    = Utilities::MPI::sum(s.interface_area, comm);
-      s.sharp_volume =
-        s.volume - numbers::PI * numbers::PI * epsilon() * epsilon() / 6. *
-                     Utilities::MPI::sum(curvature_integral, comm);
+      s.time   = t;
+      s.volume = volume_statistics<dim, degree>(mf, phi, t).volume;
       // the velocity in the ghost layout of this MatrixFree object
       Vector velocity;
       if (u_field)
@@ -708,13 +678,10 @@ namespace MeltDEM::LevelSet
                                                 u_field ? &velocity : nullptr);
       s.centroid                  = sharp.centroid;
       s.velocity                  = sharp.velocity;
-      if constexpr (dim == 2)
-        {
-          s.sharp_volume      = sharp.volume;
-          s.interface_area    = sharp.length;
-          s.interface_lowest  = sharp.lowest;
-          s.interface_highest = sharp.highest;
-        }
+      s.sharp_volume              = sharp.volume;
+      s.interface_area            = sharp.length;
+      s.interface_lowest          = sharp.lowest;
+      s.interface_highest         = sharp.highest;
       return s;
     }
 

@@ -163,38 +163,133 @@ namespace MeltDEM::LevelSet
       }
 
       /**
-       * 3D subcube with corners @p x (lexicographic), values @p v and
-       * velocities @p u: the fraction f = sum (v - 1/2)^+ / sum |v - 1/2| of
-       * its volume (exact for phi linear along one axis) at its centre.
+       * 3D tetrahedron with corners @p x, values @p v and velocities @p u,
+       * phi linear in it: the part {phi > 1/2} (a tetrahedron, a prism or
+       * the tetrahedron less one) exactly, its volume, first moment and
+       * int u dV (u linear), and the area of the plane piece phi = 1/2.
+       */
+      void
+      add_tetrahedron(const Point<dim> (&x)[4],
+                      const double (&v)[4],
+                      const Tensor<1, dim> (&u)[4])
+      {
+        if constexpr (dim == 3)
+          {
+            unsigned int in[4], out[4], n_in = 0, n_out = 0;
+            for (unsigned int k = 0; k < 4; ++k)
+              (v[k] > 0.5 ? in[n_in++] : out[n_out++]) = k;
+            if (n_in == 0)
+              return;
+            // the point phi = 1/2 on the edge from corner i to corner o
+            const auto crossing = [&](const unsigned int i,
+                                      const unsigned int o) {
+              const double   w = (0.5 - v[i]) / (v[o] - v[i]);
+              const Point<3> p = x[i] + w * (x[o] - x[i]);
+              lowest           = std::min(lowest, p[2]);
+              highest          = std::max(highest, p[2]);
+              return p;
+            };
+            const Tensor<1, 3> tet_u = 0.25 * (u[0] + u[1] + u[2] + u[3]);
+            // the barycentric weights of point p in the tetrahedron x
+            const auto velocity_at = [&](const Point<3> &p) {
+              Tensor<2, 3> e;
+              for (unsigned int k = 0; k < 3; ++k)
+                for (unsigned int d = 0; d < 3; ++d)
+                  e[d][k] = x[k + 1][d] - x[0][d];
+              const Tensor<1, 3> l = invert(e) * (p - x[0]);
+              return (1 - l[0] - l[1] - l[2]) * u[0] + l[0] * u[1] +
+                     l[1] * u[2] + l[2] * u[3];
+            };
+            double       part = 0;
+            Tensor<1, 3> first;
+            const auto   add = [&](const Point<3> &a,
+                                 const Point<3> &b,
+                                 const Point<3> &c,
+                                 const Point<3> &d,
+                                 const double    sign) {
+              const double w =
+                sign * std::abs((b - a) * cross_product_3d(c - a, d - a)) / 6;
+              part += w;
+              first += w * 0.25 * (a + b + c + d);
+            };
+            const auto triangle =
+              [](const Point<3> &a, const Point<3> &b, const Point<3> &c) {
+                return 0.5 * cross_product_3d(b - a, c - a).norm();
+              };
+            if (n_in == 4)
+              {
+                add(x[0], x[1], x[2], x[3], 1);
+                volume += part;
+                moment += first;
+                momentum += part * tet_u;
+                return;
+              }
+            if (n_in == 1 || n_in == 3)
+              {
+                // the corner alone on its side and the three crossings
+                const unsigned int c = n_in == 1 ? in[0] : out[0];
+                Point<3>           p[3];
+                for (unsigned int k = 0, j = 0; k < 4; ++k)
+                  if (k != c)
+                    p[j++] = n_in == 1 ? crossing(c, k) : crossing(k, c);
+                if (n_in == 3)
+                  add(x[0], x[1], x[2], x[3], 1);
+                add(x[c], p[0], p[1], p[2], n_in == 1 ? 1 : -1);
+                length += triangle(p[0], p[1], p[2]);
+              }
+            else
+              {
+                // a prism: the inside corners a, b and the crossings of
+                // their edges to the outside corners c, d
+                const unsigned int a = in[0], b = in[1], c = out[0], d = out[1];
+                const Point<3>     ac = crossing(a, c), ad = crossing(a, d),
+                               bc = crossing(b, c), bd = crossing(b, d);
+                add(x[a], ac, ad, x[b], 1);
+                add(ac, ad, x[b], bc, 1);
+                add(ad, x[b], bc, bd, 1);
+                length += triangle(ac, ad, bd) + triangle(ac, bd, bc);
+              }
+            volume += part;
+            moment += first;
+            if (part > 0)
+              momentum += part * velocity_at(Point<3>(first / part));
+          }
+      }
+
+      /**
+       * 3D subcube with corners @p x (lexicographic: bit 0 x, bit 1 y,
+       * bit 2 z), values @p v and velocities @p u: the six tetrahedra
+       * around its diagonal 0-7 (Kuhn), phi linear in each.
        */
       void
       add_subcube(const Point<dim> (&x)[8],
                   const double (&v)[8],
                   const Tensor<1, dim> (&u)[8])
       {
-        double positive = 0, total = 0;
+        bool any = false;
         for (unsigned int k = 0; k < 8; ++k)
-          {
-            positive += std::max(v[k] - 0.5, 0.);
-            total += std::abs(v[k] - 0.5);
-          }
-        if (positive == 0)
+          any |= v[k] > 0.5;
+        if (!any)
           return;
-        const Tensor<1, dim> e0 = x[1] - x[0], e1 = x[2] - x[0],
-                             e2 = x[4] - x[0];
-        double box              = 0;
-        if constexpr (dim == 3)
-          box = std::abs(e0 * cross_product_3d(e1, e2));
-        const double   part = box * positive / total;
-        Tensor<1, dim> centre, mean_u;
-        for (unsigned int k = 0; k < 8; ++k)
+        static const unsigned int tets[6][4] = {{0, 1, 3, 7},
+                                                {0, 3, 2, 7},
+                                                {0, 2, 6, 7},
+                                                {0, 6, 4, 7},
+                                                {0, 4, 5, 7},
+                                                {0, 5, 1, 7}};
+        for (const auto &t : tets)
           {
-            centre += 0.125 * x[k];
-            mean_u += 0.125 * u[k];
+            Point<dim>     tx[4];
+            double         tv[4];
+            Tensor<1, dim> tu[4];
+            for (unsigned int k = 0; k < 4; ++k)
+              {
+                tx[k] = x[t[k]];
+                tv[k] = v[t[k]];
+                tu[k] = u[t[k]];
+              }
+            add_tetrahedron(tx, tv, tu);
           }
-        volume += part;
-        moment += part * centre;
-        momentum += part * mean_u;
       }
     };
   } // namespace

@@ -31,8 +31,9 @@ namespace MeltDEM::LevelSet
   struct SharpPhase
   {
     double volume = 0; ///< area (2D) or volume (3D) [m^dim]
-    double length = 0; ///< 2D: length of the contour phi = 1/2 [m]; 3D: 0
-    /// 2D: lowest and highest point of the contour along the last
+    /// length (2D) or area (3D) of the interface phi = 1/2 [m^(dim-1)]
+    double length = 0;
+    /// lowest and highest point of the interface along the last
     /// coordinate [m]
     double         lowest = 0, highest = 0;
     Point<dim>     centroid; ///< int_{phi > 1/2} x dx / volume [m]
@@ -44,8 +45,9 @@ namespace MeltDEM::LevelSet
    * of the lattice of the unit cell: in 2D marching squares (phi linear
    * along the subsquare edges; the polygon's area, centroid and boundary
    * length exactly, the velocity bilinear in the subsquare at the polygon's
-   * centroid); in 3D per subcube the volume fraction sum (phi - 1/2)^+ /
-   * sum |phi - 1/2| of its corners, at its centre. Noise in the bulk, which
+   * centroid); in 3D marching tetrahedra (six per subcube around its
+   * diagonal, phi and u linear in each: the part's volume, centroid, int u
+   * and the area of the plane piece exactly). Noise in the bulk, which
    * int |grad phi| dx would count, and the outer half of the diffuse
    * profile, which the phi-weighted moments count, stay out. The centroid
    * and velocity are those of the bubble benchmark of Hysing et al. (IJNMF

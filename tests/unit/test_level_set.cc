@@ -208,6 +208,42 @@ TEST_CASE("Curvature of a disk (1/R) and a sphere (2/R) from the level set",
   }
 }
 
+TEST_CASE("Sharp interface of a sphere by marching tetrahedra: volume, "
+          "area, centroid, top and bottom",
+          "[level_set]")
+{
+  // R = 0.3 off the lattice at (0.52, 0.47, 0.51) in the unit cube, 16^3
+  // Q2 cells: 9.6 node spacings per radius, 128 subcells per unit length
+  parallel::distributed::Triangulation<3> mesh(MPI_COMM_WORLD);
+  GridGenerator::hyper_cube(mesh, 0, 1);
+  mesh.refine_global(4);
+  LevelSetSolver<3, 2> ls(mesh, LevelSetData());
+  ls.setup();
+  const double   R = 0.3;
+  const Point<3> c(0.52, 0.47, 0.51);
+  ls.set_signed_distance(Ball<3>(c, R));
+  const auto   s      = ls.phase_statistics();
+  const double volume = 4. / 3. * M_PI * R * R * R, area = 4 * M_PI * R * R;
+  const double sphericity =
+    std::cbrt(M_PI) * std::pow(6 * s.sharp_volume, 2. / 3.) / s.interface_area;
+  INFO("sharp volume " << s.sharp_volume << " vs " << volume << ", area "
+                       << s.interface_area << " vs " << area << ", sphericity "
+                       << sphericity << ", int phi " << s.volume
+                       << ", centroid " << s.centroid << ", z in ["
+                       << s.interface_lowest << ", " << s.interface_highest
+                       << "]");
+  // measured: volume -9.0e-4, area -3.5e-4, sphericity 0.99976 (8^3
+  // cells: -4.6e-3, -2.6e-3: second order), centroid off by 2.9e-4 R, the
+  // bottom and top by 1.9e-3 R and 3.8e-4 R
+  CHECK(std::abs(s.sharp_volume - volume) < 2e-3 * volume);
+  CHECK(std::abs(s.interface_area - area) < 2e-3 * area);
+  CHECK(std::abs(sphericity - 1) < 2e-3);
+  CHECK(s.volume > 1.01 * volume); // int phi: the profile's curvature term
+  CHECK((s.centroid - c).norm() < 1e-3 * R);
+  CHECK(std::abs(s.interface_lowest - (c[2] - R)) < 0.01 * R);
+  CHECK(std::abs(s.interface_highest - (c[2] + R)) < 0.01 * R);
+}
+
 TEST_CASE("Single vortex (T = 2, time reversed): mass conserved, shape error "
           "converges",
           "[level_set]")

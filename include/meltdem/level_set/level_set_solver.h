@@ -38,24 +38,17 @@ namespace MeltDEM::LevelSet
     /// low (8.7% at 32 x 64 cells in the rising bubble).
     Point<dim>     centroid;
     Tensor<1, dim> velocity;
-    /// The interface length (2D: of the contour phi = 1/2, marching
-    /// squares) or area (3D: int |grad phi| dx, since |grad phi| integrates
-    /// to 1 across the profile) [m^(dim-1)].
+    /// The interface length (2D) or area (3D) of the sharp interface
+    /// phi = 1/2 [m^(dim-1)]: marching squares (2D) or marching tetrahedra
+    /// (3D, six per subcube) on 4p (x 4p) (x 4p) subcells of every cell,
+    /// phi linear along the subcell edges (in the tetrahedra).
     double interface_area = 0;
-    /**
-     * Volume inside the sharp interface phi = 1/2 [m^dim]: across the
-     * profile phi = 1/(1 + exp(d/eps)), int (phi - H(-d)) (1 + kappa d) dd =
-     * kappa pi^2 eps^2 / 6, so V = int phi dx - pi^2 eps^2/6 int kappa
-     * |grad phi| dx (in 2D the last integral is 2 pi for a closed curve: a
-     * disk's int phi exceeds pi R^2 by pi^3 eps^2 / 3). Uses the curvature
-     * of the last compute_normal_and_curvature(). 2D: the area inside the
-     * contour phi = 1/2 (marching squares on 4p x 4p subsquares per cell;
-     * 3D subcubes give the centroid and velocity).
-     */
+    /// Volume inside the sharp interface phi = 1/2 [m^dim], the same
+    /// subcells. (int phi dx exceeds it: a disk's by pi^3 eps^2 / 3.)
     double sharp_volume = 0;
-    /// 2D: lowest and highest point of the contour phi = 1/2 along the
-    /// last coordinate [m] (the bottom and top of a bubble, the troughs and
-    /// crests of a wave); 3D: not computed (0).
+    /// Lowest and highest point of the interface phi = 1/2 along the last
+    /// coordinate [m] (the bottom and top of a bubble, the troughs and
+    /// crests of a wave).
     double interface_lowest = 0, interface_highest = 0;
   };
 
