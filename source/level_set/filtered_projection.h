@@ -157,6 +157,44 @@ namespace MeltDEM::LevelSet
       }
   }
 
+  /// The values of a vector field stored as one scalar field per component
+  /// (ghosted), read cell batch by cell batch at the quadrature points.
+  template <int dim, int degree>
+  struct ComponentValues
+  {
+    using Eval = typename HelmholtzFilter<dim, degree>::Eval;
+
+    ComponentValues(
+      const MatrixFree<dim, double>                                     &mf,
+      const std::array<LinearAlgebra::distributed::Vector<double>, dim> &v)
+      : fields(v)
+      , p(dim, Eval(mf))
+    {
+    }
+
+    void
+    reinit(const unsigned int cell)
+    {
+      for (int c = 0; c < dim; ++c)
+        {
+          p[c].reinit(cell);
+          p[c].gather_evaluate(fields[c], EvaluationFlags::values);
+        }
+    }
+
+    Tensor<1, dim, VectorizedArray<double>>
+    value(const unsigned int q) const
+    {
+      Tensor<1, dim, VectorizedArray<double>> v;
+      for (int c = 0; c < dim; ++c)
+        v[c] = p[c].get_value(q);
+      return v;
+    }
+
+    const std::array<LinearAlgebra::distributed::Vector<double>, dim> &fields;
+    std::vector<Eval>                                                  p;
+  };
+
   /// The unit vectors of the field @p v (one ghosted vector per component)
   /// at the quadrature points of @p mf.
   template <int dim, int degree>
@@ -166,23 +204,15 @@ namespace MeltDEM::LevelSet
     const std::array<LinearAlgebra::distributed::Vector<double>, dim> &v)
   {
     using VA = VectorizedArray<double>;
-    std::vector<typename HelmholtzFilter<dim, degree>::Eval> p(
-      dim,
-      typename HelmholtzFilter<dim, degree>::Eval(mf));
-    Table<2, Tensor<1, dim, VA>> n(mf.n_cell_batches(), p[0].n_q_points);
+    ComponentValues<dim, degree> values(mf, v);
+    Table<2, Tensor<1, dim, VA>> n(mf.n_cell_batches(), values.p[0].n_q_points);
     for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
       {
-        for (int c = 0; c < dim; ++c)
+        values.reinit(cell);
+        for (unsigned int q = 0; q < values.p[0].n_q_points; ++q)
           {
-            p[c].reinit(cell);
-            p[c].gather_evaluate(v[c], EvaluationFlags::values);
-          }
-        for (unsigned int q = 0; q < p[0].n_q_points; ++q)
-          {
-            Tensor<1, dim, VA> vq;
-            for (int c = 0; c < dim; ++c)
-              vq[c] = p[c].get_value(q);
-            n(cell, q) = vq / std::max(vq.norm(), VA(1e-10));
+            const Tensor<1, dim, VA> vq = values.value(q);
+            n(cell, q)                  = vq / std::max(vq.norm(), VA(1e-10));
           }
       }
     return n;
@@ -205,23 +235,14 @@ namespace MeltDEM::LevelSet
     using Eval = typename HelmholtzFilter<dim, degree>::Eval;
     LinearAlgebra::distributed::Vector<double> rhs;
     mf.initialize_dof_vector(rhs);
-    Eval              p(mf);
-    std::vector<Eval> pn(dim, Eval(mf));
+    Eval                         p(mf);
+    ComponentValues<dim, degree> values(mf, n);
     for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
       {
         p.reinit(cell);
-        for (int c = 0; c < dim; ++c)
-          {
-            pn[c].reinit(cell);
-            pn[c].gather_evaluate(n[c], EvaluationFlags::values);
-          }
+        values.reinit(cell);
         for (unsigned int q = 0; q < p.n_q_points; ++q)
-          {
-            Tensor<1, dim, VectorizedArray<double>> nq;
-            for (int c = 0; c < dim; ++c)
-              nq[c] = pn[c].get_value(q);
-            p.submit_gradient(nq, q);
-          }
+          p.submit_gradient(values.value(q), q);
         p.integrate_scatter(EvaluationFlags::gradients, rhs);
       }
     rhs.compress(VectorOperation::add);
