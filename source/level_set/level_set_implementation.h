@@ -653,7 +653,7 @@ namespace MeltDEM::LevelSet
     }
 
     PhaseStatistics<dim>
-    phase_statistics(const Vector *u_field) const
+    phase_statistics(const Vector *u_field, const Tensor<1, dim> &up) const
     {
       phi.update_ghost_values();
       PhaseStatistics<dim> s;
@@ -675,7 +675,8 @@ namespace MeltDEM::LevelSet
                                                 dof,
                                                 phi,
                                                 velocity_dofs,
-                                                u_field ? &velocity : nullptr);
+                                                u_field ? &velocity : nullptr,
+                                                up);
       s.centroid                  = sharp.centroid;
       s.velocity                  = sharp.velocity;
       s.sharp_volume              = sharp.volume;

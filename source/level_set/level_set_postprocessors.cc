@@ -68,7 +68,9 @@ namespace MeltDEM::LevelSet
     template <int dim>
     struct SharpPhaseSums
     {
-      double         volume = 0, length = 0;
+      double volume = 0, length = 0;
+      /// the direction of lowest and highest
+      Tensor<1, dim> up;
       double         lowest  = std::numeric_limits<double>::max();
       double         highest = -std::numeric_limits<double>::max();
       Tensor<1, dim> moment, momentum;
@@ -112,8 +114,10 @@ namespace MeltDEM::LevelSet
                 crossing[k]    = pa + w * (pb - pa);
                 polygon.push_back(crossing[k]);
                 local.push_back(la + w * (lb - la));
-                lowest  = std::min(lowest, crossing[k][1]);
-                highest = std::max(highest, crossing[k][1]);
+                const double h =
+                  crossing[k][0] * up[0] + crossing[k][1] * up[1];
+                lowest  = std::min(lowest, h);
+                highest = std::max(highest, h);
               }
           }
         double   area = 0, local_area = 0;
@@ -185,8 +189,8 @@ namespace MeltDEM::LevelSet
                                       const unsigned int o) {
               const double   w = (0.5 - v[i]) / (v[o] - v[i]);
               const Point<3> p = x[i] + w * (x[o] - x[i]);
-              lowest           = std::min(lowest, p[2]);
-              highest          = std::max(highest, p[2]);
+              lowest           = std::min(lowest, p * up);
+              highest          = std::max(highest, p * up);
               return p;
             };
             const Tensor<1, 3> tet_u = 0.25 * (u[0] + u[1] + u[2] + u[3]);
@@ -303,7 +307,8 @@ namespace MeltDEM::LevelSet
               const DoFHandler<dim>                            &dof,
               const LinearAlgebra::distributed::Vector<double> &phi,
               const DoFHandler<dim>                            *velocity_dofs,
-              const LinearAlgebra::distributed::Vector<double> *velocity)
+              const LinearAlgebra::distributed::Vector<double> *velocity,
+              const Tensor<1, dim>                             &up)
   {
     const unsigned int             m      = 4 * fe.degree;
     const Quadrature<dim>          points = unit_lattice<dim>(m);
@@ -317,9 +322,10 @@ namespace MeltDEM::LevelSet
                                                  velocity_dofs->get_fe(),
                                                  points,
                                                  update_values);
-    std::vector<double>              values(points.size());
-    std::vector<Tensor<1, dim>>      u(points.size());
-    SharpPhaseSums<dim>              sums;
+    std::vector<double>         values(points.size());
+    std::vector<Tensor<1, dim>> u(points.size());
+    SharpPhaseSums<dim>         sums;
+    sums.up = up;
     const FEValuesExtractors::Vector all_components(0);
     for (const auto &cell : dof.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -454,14 +460,16 @@ namespace MeltDEM::LevelSet
                  const DoFHandler<2> &,
                  const LinearAlgebra::distributed::Vector<double> &,
                  const DoFHandler<2> *,
-                 const LinearAlgebra::distributed::Vector<double> *);
+                 const LinearAlgebra::distributed::Vector<double> *,
+                 const Tensor<1, 2> &);
   template SharpPhase<3>
   sharp_phase<3>(const Mapping<3> &,
                  const FE_Q<3> &,
                  const DoFHandler<3> &,
                  const LinearAlgebra::distributed::Vector<double> &,
                  const DoFHandler<3> *,
-                 const LinearAlgebra::distributed::Vector<double> *);
+                 const LinearAlgebra::distributed::Vector<double> *,
+                 const Tensor<1, 3> &);
   template double
   sharp_shape_error<2>(const Mapping<2> &,
                        const FE_Q<2> &,

@@ -33,8 +33,8 @@ namespace MeltDEM::LevelSet
     double volume = 0; ///< area (2D) or volume (3D) [m^dim]
     /// length (2D) or area (3D) of the interface phi = 1/2 [m^(dim-1)]
     double length = 0;
-    /// lowest and highest point of the interface along the last
-    /// coordinate [m]
+    /// lowest and highest point of the interface along the direction up
+    /// [m]
     double         lowest = 0, highest = 0;
     Point<dim>     centroid; ///< int_{phi > 1/2} x dx / volume [m]
     Tensor<1, dim> velocity; ///< int_{phi > 1/2} u dx / volume [m/s]
@@ -53,7 +53,8 @@ namespace MeltDEM::LevelSet
    * and velocity are those of the bubble benchmark of Hysing et al. (IJNMF
    * 60 (2009) 1259): means over the bubble's region. The velocity (a vector
    * field on @p velocity_dofs, the same mesh, ghosted for the locally owned
-   * cells) is optional (collective).
+   * cells) is optional. @p up: the unit vector along which the lowest and
+   * highest point of the interface are measured (collective).
    */
   template <int dim>
   SharpPhase<dim>
@@ -62,7 +63,8 @@ namespace MeltDEM::LevelSet
               const DoFHandler<dim>                            &dof,
               const LinearAlgebra::distributed::Vector<double> &phi,
               const DoFHandler<dim>                            *velocity_dofs,
-              const LinearAlgebra::distributed::Vector<double> *velocity);
+              const LinearAlgebra::distributed::Vector<double> *velocity,
+              const Tensor<1, dim>                             &up);
 
   /// Area (volume) where {phi > 1/2} and {d < 0} disagree, by a 6^dim
   /// midpoint rule per cell (collective).

@@ -192,9 +192,10 @@ namespace MeltDEM::LevelSet
   template <int dim, int degree>
   PhaseStatistics<dim>
   LevelSetSolver<dim, degree>::phase_statistics(
-    const LinearAlgebra::distributed::Vector<double> *velocity) const
+    const LinearAlgebra::distributed::Vector<double> *velocity,
+    const Tensor<1, dim>                             &up) const
   {
-    return impl->phase_statistics(velocity);
+    return impl->phase_statistics(velocity, up);
   }
 
   template <int dim, int degree>

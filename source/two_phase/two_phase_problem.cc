@@ -545,7 +545,7 @@ namespace MeltDEM::TwoPhase
   {
     if (data.surface_tension == 0) // else current from the step
       level_set.compute_normal_and_curvature();
-    const auto s = level_set.phase_statistics(&flow.solution().block(0));
+    const auto s = level_set.phase_statistics(&flow.solution().block(0), up);
     const Flow::FlowStatistics f = flow.statistics();
     if (!std::isfinite(s.volume) || !std::isfinite(f.kinetic_energy))
       throw SimulationError(
@@ -681,7 +681,7 @@ namespace MeltDEM::TwoPhase
       log << mesh_changes << " mesh changes following the interface, "
           << mesh.n_global_active_cells() << " cells at the end\n";
     level_set.compute_normal_and_curvature();
-    const auto   s = level_set.phase_statistics(&flow.solution().block(0));
+    const auto   s = level_set.phase_statistics(&flow.solution().block(0), up);
     const double t = flow.time();
     if (root)
       write_file_atomically(

@@ -242,6 +242,10 @@ TEST_CASE("Sharp interface of a sphere by marching tetrahedra: volume, "
   CHECK((s.centroid - c).norm() < 1e-3 * R);
   CHECK(std::abs(s.interface_lowest - (c[2] - R)) < 0.01 * R);
   CHECK(std::abs(s.interface_highest - (c[2] + R)) < 0.01 * R);
+  // the extent along another direction (a scene's up, against gravity)
+  const auto along_y = ls.phase_statistics(nullptr, Point<3>::unit_vector(1));
+  CHECK(std::abs(along_y.interface_lowest - (c[1] - R)) < 0.01 * R);
+  CHECK(std::abs(along_y.interface_highest - (c[1] + R)) < 0.01 * R);
 }
 
 TEST_CASE("Single vortex (T = 2, time reversed): mass conserved, shape error "

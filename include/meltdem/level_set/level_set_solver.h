@@ -46,9 +46,10 @@ namespace MeltDEM::LevelSet
     /// Volume inside the sharp interface phi = 1/2 [m^dim], the same
     /// subcells. (int phi dx exceeds it: a disk's by pi^3 eps^2 / 3.)
     double sharp_volume = 0;
-    /// Lowest and highest point of the interface phi = 1/2 along the last
-    /// coordinate [m] (the bottom and top of a bubble, the troughs and
-    /// crests of a wave).
+    /// Lowest and highest point of the interface phi = 1/2 along the
+    /// direction up of phase_statistics() (by default the last coordinate)
+    /// [m]: the bottom and top of a bubble, the troughs and crests of a
+    /// wave.
     double interface_lowest = 0, interface_highest = 0;
   };
 
@@ -151,9 +152,11 @@ namespace MeltDEM::LevelSet
 
     /// Volume, centroid, interface measure and (given a velocity field of
     /// set_velocity_dof_handler()) mean velocity of phase 1.
+    /// interface_lowest/highest along the unit vector @p up.
     PhaseStatistics<dim>
-    phase_statistics(const LinearAlgebra::distributed::Vector<double>
-                       *velocity = nullptr) const;
+    phase_statistics(
+      const LinearAlgebra::distributed::Vector<double> *velocity = nullptr,
+      const Tensor<1, dim> &up = Point<dim>::unit_vector(dim - 1)) const;
 
     /**
      * phi on every level of the multigrid hierarchy (the mesh was built
