@@ -58,12 +58,6 @@ namespace MeltDEM::LevelSet
         d = d > 0 ? 1. / d : 1.;
     }
 
-    double
-    length() const
-    {
-      return std::sqrt(squared_length);
-    }
-
     void
     vmult(Vector &dst, const Vector &src) const
     {

@@ -17,12 +17,8 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/lac/affine_constraints.h>
-#include <deal.II/lac/diagonal_matrix.h>
-#include <deal.II/lac/solver_cg.h>
-#include <deal.II/lac/solver_control.h>
 #include <deal.II/matrix_free/fe_evaluation.h>
 #include <deal.II/matrix_free/matrix_free.h>
-#include <deal.II/matrix_free/tools.h>
 #include <deal.II/multigrid/mg_constrained_dofs.h>
 #include <deal.II/multigrid/mg_transfer_matrix_free.h>
 #include <deal.II/numerics/vector_tools.h>
@@ -71,12 +67,13 @@ namespace MeltDEM::LevelSet
     DoFHandler<dim>                                  dof;
     AffineConstraints<double>                        constraints;
     MatrixFree<dim, double>                          mf;
-    Vector                                           phi, mass_inverse, kappa;
+    Vector                                           phi, kappa;
     /// The initial level set: the inflow value at the boundary.
     Vector                  phi_inflow;
     std::array<Vector, dim> normals;
-    /// the projections of the normals and the curvature (setup())
-    HelmholtzFilter<dim, degree> normal_filter, curvature_filter;
+    /// the mass solve (a filter of length 0) and the projections of the
+    /// normals and the curvature (setup())
+    HelmholtzFilter<dim, degree> mass, normal_filter, curvature_filter;
     /// The flow's velocity DoFs (set_velocity_dof_handler()), MatrixFree
     /// index 1.
     const DoFHandler<dim>    *velocity_dofs = nullptr;
@@ -229,16 +226,7 @@ namespace MeltDEM::LevelSet
       mf.initialize_dof_vector(kappa);
       for (auto &n : normals)
         mf.initialize_dof_vector(n);
-      mf.initialize_dof_vector(mass_inverse);
-      const std::function<void(Eval &)> mass = [](Eval &p) {
-        p.evaluate(EvaluationFlags::values);
-        for (unsigned int q = 0; q < p.n_q_points; ++q)
-          p.submit_value(p.get_value(q), q);
-        p.integrate(EvaluationFlags::values);
-      };
-      MatrixFreeTools::compute_diagonal(mf, mass_inverse, mass);
-      for (auto &m : mass_inverse)
-        m = m > 0 ? 1. / m : 1.;
+      mass.reinit(mf, constraints, 0);
       normal_filter.reinit(mf,
                            constraints,
                            data.normal_filter * node_spacing());
@@ -260,46 +248,11 @@ namespace MeltDEM::LevelSet
                                  data.interface_width * node_spacing();
     }
 
-    // ------------------------------------------------------ mass matrix
-    void
-    mass_vmult(Vector &dst, const Vector &src) const
-    {
-      src.update_ghost_values();
-      dst = 0;
-      Eval p(mf);
-      for (unsigned int cell = 0; cell < mf.n_cell_batches(); ++cell)
-        {
-          p.reinit(cell);
-          p.gather_evaluate(src, EvaluationFlags::values);
-          for (unsigned int q = 0; q < p.n_q_points; ++q)
-            p.submit_value(p.get_value(q), q);
-          p.integrate_scatter(EvaluationFlags::values, dst);
-        }
-      dst.compress(VectorOperation::add);
-    }
-
     /// x = M^{-1} rhs (CG, Jacobi), hanging nodes distributed.
     void
     solve_mass(Vector &x, const Vector &rhs) const
     {
-      x.reinit(phi);
-      const double norm = rhs.l2_norm();
-      if (norm == 0)
-        return;
-      struct Mass
-      {
-        const Implementation *self;
-        void
-        vmult(Vector &dst, const Vector &src) const
-        {
-          self->mass_vmult(dst, src);
-        }
-      } mass{this};
-      DiagonalMatrix<Vector> jacobi(mass_inverse);
-      SolverControl          control(500, data.tolerance * norm, false, false);
-      SolverCG<Vector>       cg(control);
-      cg.solve(mass, x, rhs, jacobi);
-      constraints.distribute(x);
+      mass.solve(x, rhs, data.tolerance);
     }
 
     // ------------------------------------------------------ advection
