@@ -131,6 +131,24 @@ namespace MeltDEM::Coupling
                 "parameter 'Coupled scene/virtual mass coefficient'",
                 to_string(data.virtual_mass),
                 "a finite number (negative: automatic)");
+    check_input(dim == 3 || data.lubrication_range <= 0,
+                "parameter 'Coupled scene/lubrication range'",
+                to_string(data.lubrication_range),
+                "0 or negative in 2D (lubrication is modelled for spheres "
+                "only)");
+    check_input(std::isfinite(data.lubrication_range),
+                "parameter 'Coupled scene/lubrication range'",
+                to_string(data.lubrication_range),
+                "a finite number of cells (negative: automatic)");
+    // the lubrication runs before the held loads, which count it with the
+    // contact forces
+    if (dim == 3 && data.lubrication_range != 0)
+      {
+        lubrication =
+          std::make_unique<WallLubrication<dim>>(dem.solver().walls(),
+                                                 data.flow.viscosity);
+        dem.solver().add_load_source(*lubrication);
+      }
     held = std::make_unique<HeldLoads<dim>>(comm, geometry->gravity);
     dem.solver().add_load_source(*held);
     if (reader)
@@ -149,10 +167,13 @@ namespace MeltDEM::Coupling
     levels.last_dt  = reader.get_double("flow_last_dt");
     levels.have_old = reader.get_unsigned("have_old") == 1;
     flow.setup_from_serialization(levels);
-    step            = reader.get_unsigned("flow_step");
-    last_dt         = reader.get_double("last_dt");
-    last_substeps   = reader.get_unsigned("last_substeps");
-    last_iterations = reader.get_unsigned("last_iterations");
+    step              = reader.get_unsigned("flow_step");
+    last_dt           = reader.get_double("last_dt");
+    last_substeps     = reader.get_unsigned("last_substeps");
+    last_iterations   = reader.get_unsigned("last_iterations");
+    restored_levels   = reader.get_unsigned("particle_levels");
+    travel            = reader.get_double("refinement_travel");
+    adapted_particles = reader.get_unsigned("adapted_particles");
     // the flow-step histories: on the writer's ranks each rank's own (a
     // particle that changed rank in the last sub-steps starts with fewer
     // levels, as it would have), on others every rank reads all
@@ -197,7 +218,13 @@ namespace MeltDEM::Coupling
     writer.set("have_old", static_cast<unsigned long>(levels.have_old));
     writer.set("flow_step", step);
     writer.set("degree", 2ul);
-    writer.set("flow_cells", static_cast<double>(mesh.n_global_active_cells()));
+    // the uniform mesh's cells (the particle levels come on top)
+    writer.set("flow_cells",
+               mesh.n_global_coarse_cells() *
+                 std::pow(2., dim * data.refinements));
+    writer.set("particle_levels", static_cast<unsigned long>(particle_levels));
+    writer.set("refinement_travel", travel);
+    writer.set("adapted_particles", adapted_particles);
     writer.set("last_dt", last_dt);
     writer.set("last_substeps", static_cast<unsigned long>(last_substeps));
     writer.set("last_iterations", static_cast<unsigned long>(last_iterations));
@@ -222,14 +249,139 @@ namespace MeltDEM::Coupling
 
 
   template <int dim>
+  double
+  CoupledProblem<dim>::uniform_cell_size() const
+  {
+    double h = std::numeric_limits<double>::infinity();
+    for (int d = 0; d < dim; ++d)
+      h = std::min(h,
+                   (geometry->upper[d] - geometry->lower[d]) /
+                     geometry->cells[d]);
+    return h / std::pow(2., data.refinements);
+  }
+
+
+
+  template <int dim>
+  bool
+  CoupledProblem<dim>::adapt_mesh(const bool transfer)
+  {
+    // every rank flags its own cells against all particles: the band
+    // reaches beyond the spheres the obstacle exchange hands out
+    const auto         &p = dem.solver().particles();
+    std::vector<double> mine;
+    for (unsigned int i = 0; i < p.n_owned(); ++i)
+      {
+        for (int d = 0; d < dim; ++d)
+          mine.push_back(p.position[i][d]);
+        mine.push_back(p.radius[i]);
+      }
+    std::vector<RigidBodyState<dim>> all;
+    for (const auto &part : Utilities::MPI::all_gather(comm, mine))
+      for (std::size_t k = 0; k + dim < part.size(); k += dim + 1)
+        {
+          RigidBodyState<dim> s;
+          for (int d = 0; d < dim; ++d)
+            s.centre[d] = part[k + d];
+          s.radius = part[k + dim];
+          all.push_back(s);
+        }
+    bool changed = false;
+    // a cell moves one level per pass
+    for (unsigned int pass = 0; pass < particle_levels &&
+                                geometry->flag_for_obstacles(mesh,
+                                                             all,
+                                                             particle_levels,
+                                                             refinement_margin);
+         ++pass)
+      {
+        if (transfer)
+          flow.prepare_mesh_change();
+        mesh.execute_coarsening_and_refinement();
+        if (transfer)
+          flow.finish_mesh_change();
+        changed = true;
+      }
+    if (changed)
+      {
+        ++mesh_changes;
+        // cells stored as a restart would store them (bit for bit
+        // continuation)
+        const Flow::FlowTimeHistory levels = flow.time_history();
+        if (transfer)
+          flow.prepare_serialization();
+        rebuild_mesh_storage<dim>(
+          mesh,
+          [&](auto &m) { geometry->create_coarse_mesh(m); },
+          data.dem.output.directory);
+        if (transfer)
+          {
+            flow.setup_from_serialization(levels);
+            exchange.set_flow_regions(Flow::cell_region_boxes(mesh));
+          }
+      }
+    travel            = 0;
+    adapted_particles = all.size();
+    return changed;
+  }
+
+
+
+  template <int dim>
   void
   CoupledProblem<dim>::start()
   {
     dem.start();
+    if (data.cells_per_diameter > 0)
+      {
+        // the levels that give the smallest particle the cells per
+        // diameter asked for
+        const double r = smallest_radius();
+        const double h = uniform_cell_size();
+        check_input(std::isfinite(r),
+                    "parameter 'Coupled scene/cells per diameter'",
+                    to_string(data.cells_per_diameter),
+                    "0 in a scene without particles at its start (the "
+                    "levels follow from the smallest particle)");
+        const double levels =
+          std::max(0.,
+                   std::ceil(std::log2(data.cells_per_diameter * h / (2 * r)) -
+                             1e-9));
+        check_input(levels <= 6,
+                    "parameter 'Coupled scene/cells per diameter'",
+                    to_string(data.cells_per_diameter) + " (" +
+                      to_string(levels) +
+                      " levels above the uniform mesh of h = " + to_string(h) +
+                      " m)",
+                    "at most 6 levels above the uniform mesh: refine it "
+                    "('Coupled scene/refinements')");
+        check_input(data.refinement_zone > 0,
+                    "parameter 'Coupled scene/refinement zone'",
+                    to_string(data.refinement_zone),
+                    "a half width > 0 radii");
+        particle_levels   = static_cast<unsigned int>(levels);
+        refinement_margin = data.refinement_zone * r;
+        check_input(!restarted || restored_levels == particle_levels,
+                    "checkpoint in '" + checkpoints + "'",
+                    "written with " + std::to_string(restored_levels) +
+                      " particle levels, this scene has " +
+                      std::to_string(particle_levels),
+                    "the 'Coupled scene/cells per diameter' of the "
+                    "interrupted run");
+        log << "Refinement following the particles: " << particle_levels
+            << " levels above the uniform mesh (h = " << h << " m), "
+            << 2 * r / (h / std::pow(2., particle_levels))
+            << " cells per diameter of the smallest particle within "
+            << refinement_margin
+            << " m of each surface (at least a cell); the mesh adapts "
+               "whenever a particle has moved half that\n";
+      }
     {
       SectionTimer::Scope scope(&timer, "flow setup");
       if (!restarted)
         {
+          if (particle_levels > 0)
+            adapt_mesh(false);
           flow.setup();
           if (data.shear_rate != 0)
             flow.set_initial_velocity(*geometry->inflow(), dem.time());
@@ -281,6 +433,28 @@ namespace MeltDEM::Coupling
                "of a sphere array is 5.5% (2.7%) low: refine the flow mesh "
                "where the loads must be accurate\n";
     }
+    if (lubrication)
+      {
+        const double cells =
+          data.lubrication_range < 0 ? 1. : data.lubrication_range;
+        lubrication->set(cells * flow.cell_size(),
+                         data.lubrication_roughness,
+                         dem_dt);
+        const auto &p     = dem.solver().particles();
+        double      floor = 0;
+        for (unsigned int i = 0; i < p.n_owned(); ++i)
+          floor = std::max(floor,
+                           lubrication->smallest_gap(p.radius[i],
+                                                     1. / p.inverse_mass[i]) /
+                             p.radius[i]);
+        floor = Utilities::MPI::max(floor, comm);
+        log << "  wall lubrication below gaps of " << cells * flow.cell_size()
+            << " m (" << cells << " cells), smallest gap " << floor << " radii";
+        if (floor > data.lubrication_roughness * (1 + 1e-12))
+          log << " (raised from the roughness " << data.lubrication_roughness
+              << " so that the DEM step can follow the damping)";
+        log << "\n";
+      }
     if (restarted)
       log << "  restarted from " << checkpoints << " at t = " << dem.time()
           << " s, flow step " << step << "\n";
@@ -378,7 +552,8 @@ namespace MeltDEM::Coupling
   void
   CoupledProblem<dim>::advance(const double dt)
   {
-    const double t0 = dem.time();
+    const double t0      = dem.time();
+    double       fastest = 0;
     {
       // the sections of the step one after another: the cost split of
       // benchmarks/run_coupled_cost.sh
@@ -387,11 +562,21 @@ namespace MeltDEM::Coupling
         section.reset();
         section.emplace(&timer, name);
       };
+      if (particle_levels > 0)
+        {
+          const unsigned long n = Utilities::MPI::sum<unsigned long>(
+            dem.solver().particles().n_owned(),
+            comm);
+          if (travel >= 0.5 * refinement_margin || n != adapted_particles)
+            {
+              enter("mesh adaptation");
+              adapt_mesh(true);
+            }
+        }
       enter("exchange");
       const auto states = owned_states();
       check_resolution();
       // cells a particle crosses in this step at its present speed
-      double fastest = 0;
       for (const auto &state : states)
         fastest = std::max(fastest, state.velocity.norm());
       obstacle_courant =
@@ -546,6 +731,14 @@ namespace MeltDEM::Coupling
             << " DEM sub-steps per flow step (was " << last_substeps << ")\n";
       last_substeps = n;
     }
+    if (particle_levels > 0)
+      {
+        // the farthest a particle can have gone since the adaptation
+        const auto &p = dem.solver().particles();
+        for (unsigned int i = 0; i < p.n_owned(); ++i)
+          fastest = std::max(fastest, p.velocity[i].norm());
+        travel += Utilities::MPI::max(fastest, comm) * dt;
+      }
     last_dt = dt;
     ++step;
   }
@@ -605,7 +798,11 @@ namespace MeltDEM::Coupling
   CoupledProblem<dim>::finish()
   {
     dem.finish();
-    log << "  flow steps: " << step << "\n";
+    log << "  flow steps: " << step;
+    if (particle_levels > 0)
+      log << "; mesh adapted " << mesh_changes << " times, "
+          << mesh.n_global_active_cells() << " cells at the end";
+    log << "\n";
     timer.print_summary(log, comm);
   }
 

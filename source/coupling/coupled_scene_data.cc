@@ -43,6 +43,37 @@ namespace MeltDEM::Coupling
                       "Flow frames (velocity, pressure, mask) every this many "
                       "flow steps into Output/directory; 0: none.");
     prm.add_parameter(
+      "cells per diameter",
+      cells_per_diameter,
+      "Refinement that follows the particles: the cells within the "
+      "refinement zone of a particle's surface are refined until the "
+      "smallest particle's diameter spans at least this many cells, and "
+      "coarsened again behind them (the mesh adapts whenever a particle "
+      "has moved half the zone's width). 0: the uniform mesh of "
+      "'subdivisions' and 'refinements' everywhere.",
+      Patterns::Double(0));
+    prm.add_parameter(
+      "refinement zone",
+      refinement_zone,
+      "Half width of the refined band around each particle's surface, in "
+      "radii of the smallest particle (inside and outside; at least one "
+      "cell). The mask and the boundary layer must lie in it.",
+      Patterns::Double(0));
+    prm.add_parameter(
+      "lubrication range",
+      lubrication_range,
+      "Lubrication between a sphere and a DEM wall below the mesh's "
+      "resolution: the force -6 pi mu R^2 v_n (1/h - 1/h_c) for gaps h below "
+      "h_c, this many cells of the finest flow cell (doc/coupling.md). "
+      "Negative: 1 cell in 3D, none in 2D (not modelled for disks); 0: none.",
+      Patterns::Double());
+    prm.add_parameter("lubrication roughness",
+                      lubrication_roughness,
+                      "The smallest gap the lubrication force uses, in radii "
+                      "(surface roughness; in contact the force stays at its "
+                      "value there).",
+                      Patterns::Double(0));
+    prm.add_parameter(
       "shear rate",
       shear_rate,
       "G [1/s]: the box faces outside the periodic directions move as "

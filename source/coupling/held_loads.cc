@@ -96,17 +96,20 @@ namespace MeltDEM::Coupling
         const auto it = held.find(particles.id[i]);
         if (it == held.end())
           continue;
-        const HeldLoad<dim> &h   = it->second;
-        const double         J_v = h.virtual_inertia;
+        // the contact loads of this evaluation: the store's and what the
+        // sources before this one added (lubrication)
+        const Tensor<1, dim>     F_c = particles.force[i] + loads[i].force;
+        const AngularVector<dim> T_c = particles.torque[i] + loads[i].torque;
+        const HeldLoad<dim>     &h   = it->second;
+        const double             J_v = h.virtual_inertia;
         if (J_v == 0)
           loads[i].torque += h.load.torque;
         else
           {
-            // particles.torque holds the contact torques of this evaluation
             const double J = 1. / particles.inverse_inertia[i];
             loads[i].torque +=
               (J * (h.load.torque + J_v * h.reference_angular_acceleration) -
-               J_v * particles.torque[i]) /
+               J_v * T_c) /
               (J + J_v);
           }
         const double m_v = h.virtual_mass, D = h.damping_mass;
@@ -116,9 +119,8 @@ namespace MeltDEM::Coupling
             continue;
           }
         const double m = 1. / particles.inverse_mass[i];
-        // particles.force holds the contact forces of this evaluation
         loads[i].force += (m * (h.load.force + m_v * h.reference_acceleration) -
-                           (m_v + D) * (particles.force[i] + m * gravity)) /
+                           (m_v + D) * (F_c + m * gravity)) /
                           (m + m_v + D);
       }
   }

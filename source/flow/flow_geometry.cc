@@ -374,7 +374,9 @@ namespace MeltDEM::Flow
   bool
   FlowGeometry<dim>::flag_for_obstacles(
     parallel::distributed::Triangulation<dim> &mesh,
-    const std::vector<RigidBodyState<dim>>    &obstacles) const
+    const std::vector<RigidBodyState<dim>>    &obstacles,
+    const unsigned int                         extra_levels,
+    const double                               margin) const
   {
     // the obstacles binned: a cell asks only those that reach the box of
     // its centre grown by its diameter (cost per cell independent of their
@@ -387,7 +389,7 @@ namespace MeltDEM::Flow
       if (cell->is_locally_owned())
         {
           const Point<dim> c     = cell->center();
-          const double     size  = cell->diameter();
+          const double     size  = std::max(cell->diameter(), margin);
           bool             close = false;
           Point<dim>       lo = c, hi = c;
           for (int d = 0; d < dim; ++d)
@@ -400,7 +402,7 @@ namespace MeltDEM::Flow
             close |= std::abs(c.distance(obstacles[i].centre) -
                               obstacles[i].radius) < size;
           const unsigned int target =
-            data.refinements + (close ? data.obstacle_refinements : 0);
+            data.refinements + (close ? extra_levels : 0);
           if (cell->level() < int(target))
             cell->set_refine_flag();
           else if (cell->level() > int(target))

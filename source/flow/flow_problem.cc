@@ -142,7 +142,9 @@ namespace MeltDEM::Flow
         // refinement around the obstacles: flags move every cell one level
         // towards its target
         for (unsigned int level = 0; level < data.obstacle_refinements; ++level)
-          if (geometry.flag_for_obstacles(mesh, obstacles))
+          if (geometry.flag_for_obstacles(mesh,
+                                          obstacles,
+                                          data.obstacle_refinements))
             mesh.execute_coarsening_and_refinement();
       }
 
@@ -438,7 +440,9 @@ namespace MeltDEM::Flow
         // a cell moves one level per pass: as many passes as levels
         for (unsigned int pass = 0;
              pass < data.obstacle_refinements &&
-             geometry.flag_for_obstacles(mesh, obstacles);
+             geometry.flag_for_obstacles(mesh,
+                                         obstacles,
+                                         data.obstacle_refinements);
              ++pass)
           {
             solver.prepare_mesh_change();

@@ -7,6 +7,7 @@
 #include <meltdem/coupling/coupled_scene_data.h>
 #include <meltdem/coupling/flow_step_history.h>
 #include <meltdem/coupling/held_loads.h>
+#include <meltdem/coupling/wall_lubrication.h>
 #include <meltdem/dem/dem_problem.h>
 #include <meltdem/flow/flow_geometry.h>
 #include <meltdem/flow/flow_scene_data.h>
@@ -153,6 +154,7 @@ namespace MeltDEM::Coupling
     std::unique_ptr<Flow::FlowGeometry<dim>>  geometry;
     Flow::NavierStokesSolver<dim, 2>          flow;
     Flow::ObstacleExchange<dim>               exchange;
+    std::unique_ptr<WallLubrication<dim>>     lubrication;
     std::unique_ptr<HeldLoads<dim>>           held;
     double                                    virtual_mass = 0;
     /// per particle id: velocities, force and damping mass of the last
@@ -179,6 +181,31 @@ namespace MeltDEM::Coupling
     double                          last_dt         = 0;
     std::vector<BodyId>             ids;
     std::vector<RigidBodyLoad<dim>> loads;
+    /// Refinement that follows the particles: levels above the uniform
+    /// mesh, the band's half width [m], the largest distance a particle
+    /// may have moved since the last adaptation [m], the particles then.
+    unsigned int  particle_levels   = 0;
+    double        refinement_margin = 0;
+    double        travel            = 0;
+    unsigned long adapted_particles = 0;
+    unsigned long mesh_changes      = 0;
+    /// the particle levels of the checkpoint restarted from
+    unsigned int restored_levels = 0;
+
+    /// The uniform mesh's cell size [m] (before the particle levels).
+    double
+    uniform_cell_size() const;
+
+    /**
+     * Refinement that follows the particles (collective): flag the cells
+     * within refinement_margin of a particle's surface towards
+     * particle_levels above the uniform mesh, the others back to it, and
+     * change the mesh, pass by pass; with @p transfer the flow state is
+     * interpolated and the cells are stored as a restart would store them
+     * (bit for bit continuation). Returns whether the mesh changed.
+     */
+    bool
+    adapt_mesh(const bool transfer);
 
     /// The owned particles as rigid-body states (ids into @ref ids).
     std::vector<RigidBodyState<dim>>

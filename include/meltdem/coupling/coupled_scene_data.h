@@ -39,6 +39,18 @@ namespace MeltDEM::Coupling
     /// inertia.
     double       virtual_mass = -1;
     unsigned int vtu_interval = 0; ///< flow frames every n steps
+    /// Cells per diameter of the smallest particle in the refined band
+    /// around each particle's surface (levels added to the uniform mesh);
+    /// 0: the uniform mesh everywhere.
+    double cells_per_diameter = 0;
+    /// Half width of that band in radii of the smallest particle (at least
+    /// one cell).
+    double refinement_zone = 1;
+    /// Wall lubrication (WallLubrication): the range h_c in cells of the
+    /// finest flow cell (negative: 1 in 3D, none in 2D; 0: none) and the
+    /// roughness h_min in radii.
+    double lubrication_range     = -1;
+    double lubrication_roughness = 1e-3;
     /// G [1/s]: the box faces outside the periodic directions move as
     /// u = (G (y - y_c), 0, 0), y_c the box's centre, and the fluid starts
     /// in that Couette flow; 0: walls and fluid at rest.

@@ -54,14 +54,14 @@ namespace MeltDEM::Coupling
    * handed to it is
    *   F_ext = (m (F_h + m_v a_ref) - (m_v + D) (F_c + m g)) / (m + m_v + D),
    * F_c the contact forces of the same evaluation (the load source runs
-   * after them). m_v = D = 0 gives F_ext = F_h. The rotation is treated
-   * alike: a spinning particle drags the fluid inside and around it along,
-   * and the lagged torque, held explicitly, makes a free particle's spin
-   * grow without bound at density ratios near 1 (measured: a neutrally
-   * buoyant disk in shear, x4 per two flow steps). With the virtual moment
-   * of inertia J_v,
-   *   (J + J_v) alpha = T_c + T_h + J_v alpha_ref,
-   *   T_ext = (J (T_h + J_v alpha_ref) - J_v T_c) / (J + J_v).
+   * after them) with what the load sources registered before this one
+   * added (the lubrication of WallLubrication). m_v = D = 0 gives F_ext = F_h.
+   * The rotation is treated alike: a spinning particle drags the fluid inside
+   * and around it along, and the lagged torque, held explicitly, makes a free
+   * particle's spin grow without bound at density ratios near 1 (measured: a
+   * neutrally buoyant disk in shear, x4 per two flow steps). With the virtual
+   * moment of inertia J_v, (J + J_v) alpha = T_c + T_h + J_v alpha_ref, T_ext =
+   * (J (T_h + J_v alpha_ref) - J_v T_c) / (J + J_v).
    *
    * A particle that moves to another rank during the sub-steps takes its
    * load along: after every sub-step the loads of the particles a rank no

@@ -38,12 +38,15 @@ namespace MeltDEM::Flow
 
     /**
      * Flag the cells one level towards their target: the global level plus
-     * the obstacle refinements within one cell diameter of an obstacle's
-     * surface. Returns whether any cell changes (all ranks).
+     * @p extra_levels for a cell whose centre lies within max(its diameter,
+     * @p margin) of an obstacle's surface. Returns whether any cell changes
+     * (all ranks).
      */
     bool
     flag_for_obstacles(parallel::distributed::Triangulation<dim> &mesh,
-                       const std::vector<RigidBodyState<dim>> &obstacles) const;
+                       const std::vector<RigidBodyState<dim>>    &obstacles,
+                       const unsigned int                         extra_levels,
+                       const double margin = 0) const;
 
     /// A characteristic speed for the first step (the fluid starts at rest):
     /// the boundary velocity, the shear's, the obstacles' surface speed.

@@ -1,0 +1,80 @@
+#include <meltdem/coupling/wall_lubrication.h>
+#include <meltdem/dem/particle_store.h>
+#include <meltdem/dem/wall.h>
+
+#include <deal.II/base/numbers.h>
+
+#include <cmath>
+
+#include <catch2/catch.hpp>
+
+using namespace MeltDEM;
+using namespace dealii;
+
+namespace
+{
+  /// The lubrication force on a sphere (R = 1 mm, rho = 1000 kg/m^3)
+  /// moving with @p v above the floor z = 0 (moving with @p v_wall) with
+  /// its lowest point at @p gap; mu = 0.1 Pa s, range 0.2 mm, roughness
+  /// 1e-3 R, DEM step @p dt.
+  Tensor<1, 3>
+  lubrication_force(const double        gap,
+                    const Tensor<1, 3> &v,
+                    const Tensor<1, 3> &v_wall = Tensor<1, 3>(),
+                    const double        dt     = 1e-9)
+  {
+    const double R = 1e-3;
+    const auto   motion =
+      DEM::WallMotion<3>::constant(v_wall, AngularVector<3>(), 0, 1.0);
+    std::vector<std::unique_ptr<DEM::Wall<3>>> walls;
+    walls.push_back(std::make_unique<DEM::PlaneWall<3>>(Point<3>(),
+                                                        Tensor<1, 3>({0, 0, 1}),
+                                                        0,
+                                                        motion));
+    walls[0]->set_time(0.5);
+    DEM::ParticleStore<3> store;
+    // the plane moved to z = 0.5 v_wall_z at t = 0.5
+    store.add(0, Point<3>(0, 0, R + gap + 0.5 * v_wall[2]), R, 1000, 0, v);
+    Coupling::WallLubrication<3> lubrication(walls, 0.1);
+    lubrication.set(2e-4, 1e-3, dt);
+    std::vector<RigidBodyLoad<3>> loads(1);
+    lubrication.add_loads(store, 0.5, loads);
+    return loads[0].force;
+  }
+} // namespace
+
+TEST_CASE("Wall lubrication: Brenner's force on a sphere in a thin gap "
+          "minus its value at the range, floored at the roughness",
+          "[coupling]")
+{
+  const double       mu = 0.1, R = 1e-3, range = 2e-4;
+  const Tensor<1, 3> down({0.002, 0, -0.01});
+  // F = -6 pi mu R^2 v_n (1/h - 1/h_c) n, v_n = -0.01 m/s (the tangential
+  // part has no normal force)
+  const auto brenner = [&](const double h) {
+    return 6 * numbers::PI * mu * R * R * 0.01 * (1 / h - 1 / range);
+  };
+  const Tensor<1, 3> f = lubrication_force(5e-5, down);
+  CHECK(f[2] == Approx(brenner(5e-5)).epsilon(1e-12));
+  CHECK(std::abs(f[0]) + std::abs(f[1]) == 0);
+  // receding: the same force pulling towards the wall
+  CHECK(lubrication_force(5e-5, -down)[2] ==
+        Approx(-brenner(5e-5)).epsilon(1e-12));
+  // beyond the range none; in contact the value at the roughness 1e-3 R
+  CHECK(lubrication_force(2.5e-4, down).norm() == 0);
+  CHECK(lubrication_force(-1e-5, down)[2] ==
+        Approx(brenner(1e-3 * R)).epsilon(1e-12));
+  // a wall moving with the sphere: no relative motion, no force
+  CHECK(lubrication_force(5e-5, down, down).norm() < 1e-12 * brenner(5e-5));
+  // a DEM step too long for the damping: the gap is floored where
+  // 6 pi mu R^2 dt / (h m) = 1
+  const double m     = 1000 * 4. / 3. * numbers::PI * R * R * R;
+  const double dt    = 1e-5;
+  const double floor = 6 * numbers::PI * mu * R * R * dt / m;
+  REQUIRE(floor > 1e-3 * R);
+  REQUIRE(floor < 5e-5);
+  CHECK(lubrication_force(1e-6, down, Tensor<1, 3>(), dt)[2] ==
+        Approx(brenner(floor)).epsilon(1e-12));
+  CHECK(lubrication_force(5e-5, down, Tensor<1, 3>(), dt)[2] ==
+        Approx(brenner(5e-5)).epsilon(1e-12));
+}
