@@ -52,6 +52,16 @@ namespace MeltDEM::Coupling
       std::max({v.norm(), past->velocity[0].norm(), gravity.norm() * dt});
     if (!past->has_force || !(dv.norm() > velocity_noise * scale))
       return past->damping_mass;
+    // force swings below a fraction of the particle's load scale are the
+    // mask's sampling noise as it crosses the cells: the particle's own
+    // answer to that noise, dv = dt dF / (m + m_v + D), would measure a
+    // response of the order of its effective mass, D included, and raise D
+    // without bound (measured: a sphere at terminal velocity in open fluid,
+    // force noise 0.8% of its weight, D grew to 1,750 rho_f V)
+    const double load_scale =
+      std::max({mass * gravity.norm(), force.norm(), past->force.norm()});
+    if (!((force - past->force).norm() > force_noise * load_scale))
+      return damping_mass_decay * past->damping_mass;
     const double response = -dt * ((force - past->force) * dv) / (dv * dv);
     const double measured =
       std::isfinite(response) && response > mass + 2 * virtual_mass ? response :

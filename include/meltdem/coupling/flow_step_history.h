@@ -37,7 +37,8 @@ namespace MeltDEM::Coupling
    * the linearly implicit (backward Euler) treatment of that response, so
    * that a disturbance decays by m / (m + K dt) per step instead of
    * growing. Steady states and steady motion do not depend on D. Where the
-   * measured response softens (the gap opens) D decays by the factor
+   * measured response softens (the gap opens) or the force changes by less
+   * than force_noise of the particle's load scale D decays by the factor
    * damping_mass_decay per flow step; while the particle's velocity does
    * not change measurably it is kept.
    */
@@ -52,6 +53,12 @@ namespace MeltDEM::Coupling
     /// A velocity change below this fraction of the particle's velocity
     /// scale (|v|, |g| dt) is solver noise: no response is measured from it.
     static constexpr double velocity_noise = 1e-6;
+
+    /// A change of the hydrodynamic force below this fraction of the
+    /// particle's load scale (its weight m |g|, |F|) measures no response:
+    /// the mask's sampling noise as a particle crosses the cells is about 1%
+    /// of the weight; an unstable exchange swings by many weights.
+    static constexpr double force_noise = 0.1;
 
     struct Entry
     {
