@@ -145,8 +145,8 @@ namespace MeltDEM::Coupling
     if (dim == 3 && data.lubrication_range != 0)
       {
         lubrication =
-          std::make_unique<WallLubrication<dim>>(dem.solver().walls(),
-                                                 data.flow.viscosity);
+          std::make_unique<LubricationLoads<dim>>(dem.solver().walls(),
+                                                  data.flow.viscosity);
         dem.solver().add_load_source(*lubrication);
       }
     held = std::make_unique<HeldLoads<dim>>(comm, geometry->gravity);
@@ -437,9 +437,14 @@ namespace MeltDEM::Coupling
       {
         const double cells =
           data.lubrication_range < 0 ? 1. : data.lubrication_range;
-        lubrication->set(cells * flow.cell_size(),
-                         data.lubrication_roughness,
-                         dem_dt);
+        const double range = cells * flow.cell_size();
+        // pairs across ranks or periodic faces are found among the ghosts,
+        // which reach h_c beyond contact only up to half the DEM's skin
+        const bool ghosts = Utilities::MPI::n_mpi_processes(comm) > 1 ||
+                            !data.dem.periodic_directions.empty();
+        const double skin       = dem.solver().contact_detection().skin();
+        const double pair_range = ghosts ? std::min(range, 0.5 * skin) : range;
+        lubrication->set(range, pair_range, data.lubrication_roughness, dem_dt);
         const auto &p     = dem.solver().particles();
         double      floor = 0;
         for (unsigned int i = 0; i < p.n_owned(); ++i)
@@ -448,8 +453,16 @@ namespace MeltDEM::Coupling
                                                      1. / p.inverse_mass[i]) /
                              p.radius[i]);
         floor = Utilities::MPI::max(floor, comm);
-        log << "  wall lubrication below gaps of " << cells * flow.cell_size()
-            << " m (" << cells << " cells), smallest gap " << floor << " radii";
+        log << "  lubrication below gaps of " << range << " m (" << cells
+            << " cells) to walls";
+        if (pair_range < range)
+          log << ", of " << pair_range
+              << " m between particles (half the DEM's skin, which the "
+                 "ghosts reach: raise 'Contact detection/skin' to "
+              << 2 * range << " m for the full range)";
+        else
+          log << " and between particles";
+        log << "; smallest gap to a wall " << floor << " radii";
         if (floor > data.lubrication_roughness * (1 + 1e-12))
           log << " (raised from the roughness " << data.lubrication_roughness
               << " so that the DEM step can follow the damping)";

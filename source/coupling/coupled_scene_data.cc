@@ -62,9 +62,10 @@ namespace MeltDEM::Coupling
     prm.add_parameter(
       "lubrication range",
       lubrication_range,
-      "Lubrication between a sphere and a DEM wall below the mesh's "
-      "resolution: the force -6 pi mu R^2 v_n (1/h - 1/h_c) for gaps h below "
-      "h_c, this many cells of the finest flow cell (doc/coupling.md). "
+      "Lubrication between spheres and between a sphere and a DEM wall below "
+      "the mesh's resolution: the force -6 pi mu R_e^2 v_n (1/h - 1/h_c) for "
+      "gaps h below h_c, this many cells of the finest flow cell "
+      "(doc/coupling.md). "
       "Negative: 1 cell in 3D, none in 2D (not modelled for disks); 0: none.",
       Patterns::Double());
     prm.add_parameter("lubrication roughness",

@@ -6,6 +6,7 @@
 #include <meltdem/coupling/flow_step_history.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -32,16 +33,20 @@ namespace
             const double       F0,
             const double       dt,
             const unsigned int steps,
-            const bool         with_damping)
+            const bool         with_damping,
+            const double       noise = 0)
   {
-    Coupling::FlowStepHistory<2> history;
-    const Tensor<1, 2>           g({0., -9.81});
-    Tensor<1, 2>                 v, v_old;
-    ModelRun                     run;
+    // the mask's sampling noise: a force uniform in [-noise, noise] [N]
+    std::mt19937                           random(5);
+    std::uniform_real_distribution<double> unit(-1., 1.);
+    Coupling::FlowStepHistory<2>           history;
+    const Tensor<1, 2>                     g({0., -9.81});
+    Tensor<1, 2>                           v, v_old;
+    ModelRun                               run;
     for (unsigned int n = 0; n < steps; ++n)
       {
         // the flow step saw v (the velocity at its start)
-        const Tensor<1, 2> F({0., F0 - K * v[1]});
+        const Tensor<1, 2> F({0., F0 - K * v[1] + noise * unit(random)});
         const double       D =
           with_damping ? history.damping_mass(7, m, m_v, v, F, g, dt) : 0.;
         run.largest_damping      = std::max(run.largest_damping, D);
@@ -97,4 +102,22 @@ TEST_CASE("Damping mass: a soft response measures nothing", "[coupling]")
   CHECK(with.largest_damping == 0);
   CHECK(with.velocity == without.velocity);
   CHECK(with.velocity == Approx((F0 + m * -9.81) / K).epsilon(1e-9));
+}
+
+TEST_CASE("Damping mass: the force's sampling noise at terminal velocity "
+          "measures nothing",
+          "[coupling]")
+{
+  // a sphere in open fluid (m = 1.17 rho_f V, m_v = 2 rho_f V, rho_f V = 1,
+  // drag K dt = 0.3) whose force carries noise of 2% of its weight, twice
+  // what the mask gave at 6 cells per diameter (ten Cate E4): no response
+  // is measured, D stays 0 and the particle keeps its terminal velocity
+  // (before the gate D grew without bound on such noise)
+  const double   m = 1.17, m_v = 2, dt = 4e-3, K = 0.3 / dt, F0 = 0.98 * 9.81;
+  const double   noise    = 0.02 * m * 9.81;
+  const ModelRun noisy    = run_model(m, m_v, K, F0, dt, 2000, true, noise);
+  const double   terminal = (F0 + m * -9.81) / K;
+  CHECK(noisy.largest_damping == 0);
+  // the noise moves the velocity by at most about noise / K
+  CHECK(std::abs(noisy.velocity - terminal) < 2 * noise / K);
 }

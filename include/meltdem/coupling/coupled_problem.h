@@ -7,7 +7,7 @@
 #include <meltdem/coupling/coupled_scene_data.h>
 #include <meltdem/coupling/flow_step_history.h>
 #include <meltdem/coupling/held_loads.h>
-#include <meltdem/coupling/wall_lubrication.h>
+#include <meltdem/coupling/lubrication_loads.h>
 #include <meltdem/dem/dem_problem.h>
 #include <meltdem/flow/flow_geometry.h>
 #include <meltdem/flow/flow_scene_data.h>
@@ -154,7 +154,7 @@ namespace MeltDEM::Coupling
     std::unique_ptr<Flow::FlowGeometry<dim>>  geometry;
     Flow::NavierStokesSolver<dim, 2>          flow;
     Flow::ObstacleExchange<dim>               exchange;
-    std::unique_ptr<WallLubrication<dim>>     lubrication;
+    std::unique_ptr<LubricationLoads<dim>>    lubrication;
     std::unique_ptr<HeldLoads<dim>>           held;
     double                                    virtual_mass = 0;
     /// per particle id: velocities, force and damping mass of the last

@@ -46,7 +46,7 @@ namespace MeltDEM::Coupling
     /// Half width of that band in radii of the smallest particle (at least
     /// one cell).
     double refinement_zone = 1;
-    /// Wall lubrication (WallLubrication): the range h_c in cells of the
+    /// Lubrication (LubricationLoads): the range h_c in cells of the
     /// finest flow cell (negative: 1 in 3D, none in 2D; 0: none) and the
     /// roughness h_min in radii.
     double lubrication_range     = -1;

@@ -55,7 +55,7 @@ namespace MeltDEM::Coupling
    *   F_ext = (m (F_h + m_v a_ref) - (m_v + D) (F_c + m g)) / (m + m_v + D),
    * F_c the contact forces of the same evaluation (the load source runs
    * after them) with what the load sources registered before this one
-   * added (the lubrication of WallLubrication). m_v = D = 0 gives F_ext = F_h.
+   * added (the lubrication of LubricationLoads). m_v = D = 0 gives F_ext = F_h.
    * The rotation is treated alike: a spinning particle drags the fluid inside
    * and around it along, and the lagged torque, held explicitly, makes a free
    * particle's spin grow without bound at density ratios near 1 (measured: a

@@ -1,4 +1,4 @@
-#include <meltdem/coupling/wall_lubrication.h>
+#include <meltdem/coupling/lubrication_loads.h>
 #include <meltdem/dem/particle_store.h>
 #include <meltdem/dem/wall.h>
 
@@ -35,8 +35,8 @@ namespace
     DEM::ParticleStore<3> store;
     // the plane moved to z = 0.5 v_wall_z at t = 0.5
     store.add(0, Point<3>(0, 0, R + gap + 0.5 * v_wall[2]), R, 1000, 0, v);
-    Coupling::WallLubrication<3> lubrication(walls, 0.1);
-    lubrication.set(2e-4, 1e-3, dt);
+    Coupling::LubricationLoads<3> lubrication(walls, 0.1);
+    lubrication.set(2e-4, 2e-4, 1e-3, dt);
     std::vector<RigidBodyLoad<3>> loads(1);
     lubrication.add_loads(store, 0.5, loads);
     return loads[0].force;
@@ -77,4 +77,31 @@ TEST_CASE("Wall lubrication: Brenner's force on a sphere in a thin gap "
         Approx(brenner(floor)).epsilon(1e-12));
   CHECK(lubrication_force(5e-5, down, Tensor<1, 3>(), dt)[2] ==
         Approx(brenner(5e-5)).epsilon(1e-12));
+}
+
+TEST_CASE("Pair lubrication: two spheres approaching in a thin gap, equal and "
+          "opposite forces with the reduced radius",
+          "[coupling]")
+{
+  const double                               mu = 0.1, R1 = 1e-3, R2 = 2e-3;
+  const double                               range = 2e-4, h = 5e-5;
+  std::vector<std::unique_ptr<DEM::Wall<3>>> no_walls;
+  DEM::ParticleStore<3>                      store;
+  // along the diagonal, closing at 0.01 m/s; a third sphere out of range
+  const Tensor<1, 3> e = Tensor<1, 3>({1, 1, 1}) / std::sqrt(3.);
+  store.add(0, Point<3>(), R1, 1000, 0, 0.006 * e);
+  store.add(1, Point<3>() + (R1 + R2 + h) * e, R2, 1000, 0, -0.004 * e);
+  store.add(2, Point<3>(0.01, 0, 0), R1, 1000, 0, Tensor<1, 3>({-1, 0, 0}));
+  Coupling::LubricationLoads<3> lubrication(no_walls, mu);
+  lubrication.set(range, range, 1e-3, 1e-9);
+  std::vector<RigidBodyLoad<3>> loads(3);
+  lubrication.add_loads(store, 0, loads);
+  const double R_e = R1 * R2 / (R1 + R2);
+  // on sphere 0 the normal from its partner is -e, v_n = (v_0 - v_1) . (-e)
+  // = -0.01 m/s: pushed back along -e
+  const double expected =
+    6 * numbers::PI * mu * R_e * R_e * 0.01 * (1 / h - 1 / range);
+  CHECK((loads[0].force + expected * e).norm() < 1e-12 * expected);
+  CHECK((loads[1].force - expected * e).norm() < 1e-12 * expected);
+  CHECK(loads[2].force.norm() == 0);
 }

@@ -1,0 +1,92 @@
+#ifndef meltdem_coupling_lubrication_loads_h
+#define meltdem_coupling_lubrication_loads_h
+
+#include <meltdem/dem/particle_load_source.h>
+#include <meltdem/dem/wall.h>
+
+#include <memory>
+#include <vector>
+
+namespace MeltDEM::Coupling
+{
+  using namespace dealii;
+
+  /**
+   * Lubrication below the flow mesh's resolution, between two spheres and
+   * between a sphere and a DEM wall: the fluid in a gap h much thinner than
+   * the spheres resists their approach with the leading term of the exact
+   * solutions (Brenner 1961; Cox 1974),
+   *   F_i = -6 pi mu R_e^2 v_n / h n,  R_e = R_i R_j / (R_i + R_j)
+   * (R_e = R_i for a wall), n the unit normal from the partner (wall) to
+   * sphere i, v_n = (v_i - v_j) . n the normal relative velocity. The mesh
+   * resolves a gap down to about a cell, so only the part below the range
+   * h_c is added (Kempe and Froehlich 2012):
+   *   F_i = -6 pi mu R_e^2 v_n (1 / h_e - 1 / h_c) n   for h < h_c,
+   * h_e = max(h, h_min): at the roughness h_min (and in contact) the force
+   * stays at its value there and the DEM's contact takes over. h_min is
+   * raised where the explicit DEM step could not follow the damping
+   * (6 pi mu R_e^2 dt / (h_e m_e) <= 1, m_e the reduced mass). The
+   * velocities are the DEM dashpots' (predicted to the end of the step).
+   * Pairs are searched among the owned particles and the ghosts; on several
+   * ranks the ghosts reach far enough only for h_c up to half the DEM's
+   * skin, so the range for pairs is capped there (pair_range()).
+   * Units: N; mu [Pa s], lengths [m]. Run before the held hydrodynamic
+   * loads (HeldLoads), which count it with the contact forces. 3D only.
+   */
+  template <int dim>
+  class LubricationLoads : public DEM::ParticleLoadSource<dim>
+  {
+  public:
+    /// @p walls the DEM's (not owned), @p viscosity mu [Pa s].
+    LubricationLoads(const std::vector<std::unique_ptr<DEM::Wall<dim>>> &walls,
+                     const double viscosity);
+
+    /**
+     * The range h_c [m] for walls and @p pair_range for pairs, the
+     * roughness h_min as a fraction of R_e, the DEM step dt [s] (for the
+     * stability floor).
+     */
+    void
+    set(const double range,
+        const double pair_range,
+        const double roughness,
+        const double dt);
+
+    /// The smallest gap h_e the force uses for the effective radius
+    /// @p radius and the reduced @p mass [m] (the roughness or the
+    /// stability floor).
+    double
+    smallest_gap(const double radius, const double mass) const;
+
+    double
+    pair_range() const
+    {
+      return range_pairs;
+    }
+
+    void
+    add_loads(const DEM::ParticleStore<dim>   &particles,
+              const double                     time,
+              std::vector<RigidBodyLoad<dim>> &loads) override;
+
+  private:
+    const std::vector<std::unique_ptr<DEM::Wall<dim>>> &walls;
+    double                                              viscosity;
+    double                                              range       = 0;
+    double                                              range_pairs = 0;
+    double                                              roughness   = 0;
+    double                                              dt          = 0;
+
+    /// F_i of the formula above for the gap @p h, normal @p n, relative
+    /// normal velocity @p v_n.
+    Tensor<1, dim>
+    force(const double          h,
+          const double          h_c,
+          const Tensor<1, dim> &n,
+          const double          v_n,
+          const double          R_e,
+          const double          m_e) const;
+  };
+} // namespace MeltDEM::Coupling
+
+#endif
