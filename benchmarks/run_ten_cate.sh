@@ -5,7 +5,8 @@
 # diameter, refinement zone and flow time step, CSV and PNG:
 #   benchmarks/run_ten_cate.sh [BUILD_DIR=build] [OUT_DIR=benchmarks/results]
 #                              [CASES="E1 E2 E3 E4"] [CONFIGS="6:1:0.004"]
-# CONFIGS: "cells_per_diameter:zone_radii:flow_time_step ...". One rank
+# CONFIGS: "cells_per_diameter:zone_radii:flow_time_step[:refinements] ..."
+# (refinements of the 20 mm coarse cells, default 0). One rank
 # each; the runs are kept in OUT_DIR/ten_cate_runs/<case>_<config>/.
 set -euo pipefail
 build=$(realpath "${1:-build}")
@@ -20,8 +21,9 @@ declare -A mu=([E1]=0.373 [E2]=0.212 [E3]=0.113 [E4]=0.058)
 declare -A end=([E1]=4.5 [E2]=3.0 [E3]=2.0 [E4]=1.5)
 for c in $cases; do
   for cfg in $configs; do
-    IFS=: read -r cpd zone dt <<< "$cfg"
-    run="$out/ten_cate_runs/${c}_${cpd}_${zone}_${dt}"
+    IFS=: read -r cpd zone dt ref <<< "$cfg"
+    ref=${ref:-0}
+    run="$out/ten_cate_runs/${c}_${cpd}_${zone}_${dt}_${ref}"
     mkdir -p "$run"
     cp "$here/../parameter_files/coupled_ten_cate.csv" "$run/"
     sed -e "s/^  set end time = .*/  set end time = ${end[$c]}/" \
@@ -30,13 +32,14 @@ for c in $cases; do
         -e "s/^  set cells per diameter = .*/  set cells per diameter = $cpd/" \
         -e "s/^  set refinement zone    = .*/  set refinement zone    = $zone/" \
         -e "s/^  set flow time step     = .*/  set flow time step     = $dt/" \
+        -e "s/^  set refinements        = .*/  set refinements        = $ref/" \
         -e "s/^  set history interval     = .*/  set history interval     = $dt/" \
         -e "s|^  set directory .*|  set directory = $run/out|" \
         "$here/../parameter_files/coupled_ten_cate.prm" > "$run/run.prm"
     start=$(date +%s.%N)
     "$build/meltdem" "$run/run.prm" > "$run/log"
     stop=$(date +%s.%N)
-    echo "$c,$cpd,$zone,$dt,$(echo "$stop - $start" | bc)" > "$run/run.txt"
+    echo "$c,$cpd,$zone,$dt,$(echo "$stop - $start" | bc),$ref" > "$run/run.txt"
     echo "$c cpd $cpd zone $zone dt $dt: $(cat "$run/run.txt" | cut -d, -f5) s"
   done
 done
