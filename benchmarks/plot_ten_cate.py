@@ -13,6 +13,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+import matplotlib.ticker
 
 D = 0.015  # sphere diameter [m]
 ref_dir, runs_dir, out_csv, out_png = sys.argv[1:5]
@@ -125,6 +126,7 @@ for j, c in enumerate(cases):
                     label="velocity rms / max (gap > D)")
     ax[2, j].loglog(t, [r["dg"] for r in sel], "^-", label="gap rms / D (gap > D)")
     ax[2, j].axhline(0.03, color="k", ls="--", lw=0.8)
+    ax[2, j].xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     ax[2, j].set_xlabel("wall time [s] (one core)")
     ax[2, j].grid(True, which="both", alpha=0.3)
     ax[2, j].legend(fontsize=7)
