@@ -196,6 +196,12 @@ namespace MeltDEM::Coupling
     double
     uniform_cell_size() const;
 
+    /// With 'cells per diameter' > 0: the particle levels and the band's
+    /// width from the smallest particle, checked against a restart's
+    /// (collective; start()).
+    void
+    setup_particle_refinement();
+
     /**
      * Refinement that follows the particles (collective): flag the cells
      * within refinement_margin of a particle's surface towards

@@ -1,0 +1,157 @@
+#include <meltdem/core/checkpoint.h>
+#include <meltdem/core/exceptions.h>
+#include <meltdem/coupling/coupled_problem.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+// The refinement that follows the particles (doc/coupling.md): the levels
+// from 'cells per diameter', the flagging against all particles and the
+// mesh change with the flow state carried over.
+namespace MeltDEM::Coupling
+{
+  template <int dim>
+  double
+  CoupledProblem<dim>::uniform_cell_size() const
+  {
+    double h = std::numeric_limits<double>::infinity();
+    for (int d = 0; d < dim; ++d)
+      h = std::min(h,
+                   (geometry->upper[d] - geometry->lower[d]) /
+                     geometry->cells[d]);
+    return h / std::pow(2., data.refinements);
+  }
+
+
+
+  template <int dim>
+  bool
+  CoupledProblem<dim>::adapt_mesh(const bool transfer)
+  {
+    // every rank flags its own cells against all particles: the band
+    // reaches beyond the spheres the obstacle exchange hands out
+    const auto         &p = dem.solver().particles();
+    std::vector<double> mine;
+    for (unsigned int i = 0; i < p.n_owned(); ++i)
+      {
+        for (int d = 0; d < dim; ++d)
+          mine.push_back(p.position[i][d]);
+        mine.push_back(p.radius[i]);
+      }
+    std::vector<RigidBodyState<dim>> all;
+    for (const auto &part : Utilities::MPI::all_gather(comm, mine))
+      for (std::size_t k = 0; k + dim < part.size(); k += dim + 1)
+        {
+          RigidBodyState<dim> s;
+          for (int d = 0; d < dim; ++d)
+            s.centre[d] = part[k + d];
+          s.radius = part[k + dim];
+          all.push_back(s);
+        }
+    bool changed = false;
+    // a cell moves one level per pass
+    for (unsigned int pass = 0; pass < particle_levels &&
+                                geometry->flag_for_obstacles(mesh,
+                                                             all,
+                                                             particle_levels,
+                                                             refinement_margin);
+         ++pass)
+      {
+        if (transfer)
+          flow.prepare_mesh_change();
+        mesh.execute_coarsening_and_refinement();
+        if (transfer)
+          flow.finish_mesh_change();
+        changed = true;
+      }
+    if (changed)
+      {
+        ++mesh_changes;
+        // cells stored as a restart would store them (bit for bit
+        // continuation)
+        const Flow::FlowTimeHistory levels = flow.time_history();
+        if (transfer)
+          flow.prepare_serialization();
+        rebuild_mesh_storage<dim>(
+          mesh,
+          [&](auto &m) { geometry->create_coarse_mesh(m); },
+          data.dem.output.directory);
+        if (transfer)
+          {
+            flow.setup_from_serialization(levels);
+            exchange.set_flow_regions(Flow::cell_region_boxes(mesh));
+          }
+      }
+    travel            = 0;
+    adapted_particles = all.size();
+    return changed;
+  }
+
+
+
+  template <int dim>
+  void
+  CoupledProblem<dim>::setup_particle_refinement()
+  {
+    if (!(data.cells_per_diameter > 0))
+      return;
+    // the levels that give the smallest particle the cells per
+    // diameter asked for
+    const double r = smallest_radius();
+    const double h = uniform_cell_size();
+    check_input(std::isfinite(r),
+                "parameter 'Coupled scene/cells per diameter'",
+                to_string(data.cells_per_diameter),
+                "0 in a scene without particles at its start (the "
+                "levels follow from the smallest particle)");
+    const double levels =
+      std::max(0.,
+               std::ceil(std::log2(data.cells_per_diameter * h / (2 * r)) -
+                         1e-9));
+    check_input(levels <= 6,
+                "parameter 'Coupled scene/cells per diameter'",
+                to_string(data.cells_per_diameter) + " (" + to_string(levels) +
+                  " levels above the uniform mesh of h = " + to_string(h) +
+                  " m)",
+                "at most 6 levels above the uniform mesh: refine it "
+                "('Coupled scene/refinements')");
+    check_input(data.refinement_zone > 0,
+                "parameter 'Coupled scene/refinement zone'",
+                to_string(data.refinement_zone),
+                "a half width > 0 radii");
+    particle_levels   = static_cast<unsigned int>(levels);
+    refinement_margin = data.refinement_zone * r;
+    check_input(!restarted || restored_levels == particle_levels,
+                "checkpoint in '" + checkpoints + "'",
+                "written with " + std::to_string(restored_levels) +
+                  " particle levels, this scene has " +
+                  std::to_string(particle_levels),
+                "the 'Coupled scene/cells per diameter' of the "
+                "interrupted run");
+    log << "Refinement following the particles: " << particle_levels
+        << " levels above the uniform mesh (h = " << h << " m), "
+        << 2 * r / (h / std::pow(2., particle_levels))
+        << " cells per diameter of the smallest particle within "
+        << refinement_margin
+        << " m of each surface (at least a cell); the mesh adapts "
+           "whenever a particle has moved half that\n";
+  }
+
+
+
+  template double
+  CoupledProblem<2>::uniform_cell_size() const;
+  template double
+  CoupledProblem<3>::uniform_cell_size() const;
+  template bool
+  CoupledProblem<2>::adapt_mesh(const bool);
+  template bool
+  CoupledProblem<3>::adapt_mesh(const bool);
+  template void
+  CoupledProblem<2>::setup_particle_refinement();
+  template void
+  CoupledProblem<3>::setup_particle_refinement();
+} // namespace MeltDEM::Coupling
