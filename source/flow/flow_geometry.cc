@@ -379,8 +379,8 @@ namespace MeltDEM::Flow
     const double                               margin) const
   {
     // the obstacles binned: a cell asks only those that reach the box of
-    // its centre grown by its diameter (cost per cell independent of their
-    // number), then the exact distance decides
+    // its centre grown by max(its diameter, margin) (cost per cell
+    // independent of their number), then the exact distance decides
     ObstacleSet<dim> near_set;
     near_set.reinit(obstacles, 0.);
     std::vector<unsigned int> near;
