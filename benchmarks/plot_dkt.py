@@ -53,6 +53,26 @@ for disk in disks:
         w=(k["w"][:, 0] * t_ref, k["w"][:, 1] / t_ref))
 
 
+def overtaking_time(t, s_trailing, s_leading):
+    """The first time the trailing disk passes the leading one along
+    gravity (the tumbling), linearly interpolated; nan if it does not."""
+    ahead = s_trailing - s_leading
+    i = np.nonzero((ahead[1:] > 0) & (ahead[:-1] <= 0))[0]
+    if not len(i):
+        return float("nan")
+    k = i[0]
+    return float(t[k] - ahead[k] * (t[k + 1] - t[k]) / (ahead[k + 1] - ahead[k]))
+
+
+t_end = 0.29  # [s] lateral offsets compared here (the references end at 0.3)
+uhl = {disk: refs[("Uhlmann 2005", disk)] for disk in disks}
+tu = np.linspace(0.01, 0.295, 2000)
+uhlmann_overtake = overtaking_time(
+    tu, *[np.interp(tu, *uhl[disk]["s"]) for disk in disks])
+uhlmann_lat_end = {disk: float(np.interp(t_end, *uhl[disk]["lat"]))
+                   for disk in disks}
+
+
 def peak(t, v):
     i = int(np.argmax(v))
     return float(v[i]), float(t[i])
@@ -63,7 +83,12 @@ for r in sorted(glob.glob(os.path.join(runs_dir, "*"))):
     info = os.path.join(r, "run.txt")
     if not os.path.exists(info):
         continue
-    cpd, zone, dt, seconds = open(info).read().strip().split(",")[:4]
+    fields = open(info).read().strip().split(",")
+    cpd, zone, dt, seconds = fields[:4]
+    # the repulsion's range [cells] and strength [buoyant weights]; runs
+    # without these fields had none
+    repulsion = (float(fields[4]), float(fields[5])) if len(fields) > 5 \
+        else (0.0, 0.0)
     rows = list(csv.DictReader(open(os.path.join(r, "out", "history.csv"))))
     # the mesh reaches at least the cells per diameter asked for (whole
     # levels): the log gives what it reached
@@ -74,7 +99,7 @@ for r in sorted(glob.glob(os.path.join(runs_dir, "*"))):
             if "cells per diameter of the smallest particle" in line:
                 reached = float(line.split("), ")[1].split(" cells")[0])
     run = dict(cpd=float(cpd), reached=reached, zone=float(zone),
-               dt=float(dt), seconds=float(seconds))
+               dt=float(dt), seconds=float(seconds), repulsion=repulsion)
     for i, disk in enumerate(disks):
         sel = [x for x in rows if int(x["id"]) == i]
         t = np.array([float(x["time"]) for x in sel])
@@ -93,16 +118,26 @@ for r in sorted(glob.glob(os.path.join(runs_dir, "*"))):
     close = np.nonzero(gap < 0.02 * d)[0]
     run["kiss"] = float(a["t"][close[0]]) if len(close) else float("nan")
     run["least_gap"] = float(gap.min() / d)
+    run["overtake"] = overtaking_time(a["t"][:n], a["s"][:n], b["s"][:n])
+    for disk in disks:
+        run["lat_end_" + disk] = float(np.interp(t_end, run[disk]["t"],
+                                                 run[disk]["lat"]))
     runs.append(run)
 
-header = ["cells_per_diameter", "cells_per_diameter_reached", "zone_radii", "flow_time_step", "seconds",
+header = ["cells_per_diameter", "cells_per_diameter_reached", "zone_radii",
+          "flow_time_step", "repulsion_range_cells",
+          "repulsion_strength_weights", "seconds",
           "trailing_peak_velocity", "trailing_peak_time",
           "leading_peak_velocity", "leading_peak_time", "kissing_time",
           "least_gap_over_d", "uhlmann_trailing_peak_velocity",
           "uhlmann_trailing_peak_time", "uhlmann_leading_peak_velocity",
           "uhlmann_leading_peak_time", "koblitz_trailing_peak_velocity",
           "koblitz_trailing_peak_time", "trailing_peak_error_vs_uhlmann",
-          "trailing_peak_error_vs_koblitz"]
+          "trailing_peak_error_vs_koblitz", "overtaking_time",
+          "uhlmann_overtaking_time", "trailing_lateral_at_0.29_over_d",
+          "leading_lateral_at_0.29_over_d",
+          "uhlmann_trailing_lateral_at_0.29_over_d",
+          "uhlmann_leading_lateral_at_0.29_over_d"]
 ut = peak(*refs[("Uhlmann 2005", "trailing")]["v"])
 ul = peak(*refs[("Uhlmann 2005", "leading")]["v"])
 kt = peak(*refs[("Koblitz et al. 2017", "trailing")]["v"])
@@ -110,13 +145,19 @@ rows = []
 for run in runs:
     pt = peak(run["trailing"]["t"], run["trailing"]["v"])
     pl = peak(run["leading"]["t"], run["leading"]["v"])
-    rows.append(["%g" % run["cpd"], "%g" % run["reached"], "%g" % run["zone"], "%g" % run["dt"],
-                 "%.1f" % run["seconds"], "%.5f" % pt[0], "%.4f" % pt[1],
+    rows.append(["%g" % run["cpd"], "%g" % run["reached"], "%g" % run["zone"],
+                 "%g" % run["dt"], "%g" % run["repulsion"][0],
+                 "%g" % run["repulsion"][1], "%.1f" % run["seconds"], "%.5f" % pt[0], "%.4f" % pt[1],
                  "%.5f" % pl[0], "%.4f" % pl[1], "%.4f" % run["kiss"],
                  "%.4f" % run["least_gap"], "%.5f" % ut[0], "%.4f" % ut[1],
                  "%.5f" % ul[0], "%.4f" % ul[1], "%.5f" % kt[0],
                  "%.4f" % kt[1], "%.4f" % (pt[0] / ut[0] - 1),
-                 "%.4f" % (pt[0] / kt[0] - 1)])
+                 "%.4f" % (pt[0] / kt[0] - 1), "%.4f" % run["overtake"],
+                 "%.4f" % uhlmann_overtake,
+                 "%.3f" % (run["lat_end_trailing"] / d),
+                 "%.3f" % (run["lat_end_leading"] / d),
+                 "%.3f" % (uhlmann_lat_end["trailing"] / d),
+                 "%.3f" % (uhlmann_lat_end["leading"] / d)])
 with open(out_csv, "w") as f:
     w = csv.writer(f)
     w.writerow(header)
@@ -140,8 +181,8 @@ for a, (q, label, scale) in zip(ax.flat, quantities):
         for disk in disks:
             r = run[disk]
             a.plot(r["t"] / t_ref, r[q] * scale, styles[disk],
-                   label="MeltDEM %g/d, dt %g s, %s" % (run["reached"], run["dt"],
-                                                     disk))
+                   label="MeltDEM %g/d, dt %g s, repulsion %g x %g, %s"
+                   % (run["reached"], run["dt"], *run["repulsion"], disk))
     a.set_xlabel("t / t_ref")
     a.set_ylabel(label)
     a.grid(alpha=0.3)

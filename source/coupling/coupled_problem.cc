@@ -131,23 +131,33 @@ namespace MeltDEM::Coupling
                 "parameter 'Coupled scene/virtual mass coefficient'",
                 to_string(data.virtual_mass),
                 "a finite number (negative: automatic)");
-    check_input(dim == 3 || data.lubrication_range <= 0,
-                "parameter 'Coupled scene/lubrication range'",
-                to_string(data.lubrication_range),
-                "0 or negative in 2D (lubrication is modelled for spheres "
-                "only)");
     check_input(std::isfinite(data.lubrication_range),
                 "parameter 'Coupled scene/lubrication range'",
                 to_string(data.lubrication_range),
                 "a finite number of cells (negative: automatic)");
     // the lubrication runs before the held loads, which count it with the
     // contact forces
-    if (dim == 3 && data.lubrication_range != 0)
+    // negative: automatic, 1 cell for spheres and none for disks
+    if (data.lubrication_range > 0 || (dim == 3 && data.lubrication_range < 0))
       {
         lubrication =
           std::make_unique<LubricationLoads<dim>>(dem.solver().walls(),
                                                   data.flow.viscosity);
         dem.solver().add_load_source(*lubrication);
+      }
+    if (data.repulsion_range > 0)
+      {
+        check_input(geometry->gravity.norm() > 0,
+                    "parameter 'Coupled scene/repulsion range'",
+                    to_string(data.repulsion_range),
+                    "0 without gravity (the repulsion's strength is given "
+                    "in buoyant weights)");
+        repulsion =
+          std::make_unique<RepulsionLoads<dim>>(dem.solver().walls(),
+                                                data.repulsion_strength,
+                                                data.flow.density,
+                                                geometry->gravity);
+        dem.solver().add_load_source(*repulsion);
       }
     held = std::make_unique<HeldLoads<dim>>(comm, geometry->gravity);
     dem.solver().add_load_source(*held);
@@ -327,8 +337,10 @@ namespace MeltDEM::Coupling
         double      floor = 0;
         for (unsigned int i = 0; i < p.n_owned(); ++i)
           floor = std::max(floor,
-                           lubrication->smallest_gap(p.radius[i],
-                                                     1. / p.inverse_mass[i]) /
+                           lubrication->smallest_gap(
+                             p.radius[i],
+                             1. / p.inverse_mass[i],
+                             LubricationLoads<dim>::depth(p, p.radius[i])) /
                              p.radius[i]);
         floor = Utilities::MPI::max(floor, comm);
         log << "  lubrication below gaps of " << range << " m (" << cells
@@ -346,6 +358,8 @@ namespace MeltDEM::Coupling
               << " so that the DEM step can follow the damping)";
         log << "\n";
       }
+    if (repulsion)
+      describe_repulsion(dem_dt);
     if (restarted)
       log << "  restarted from " << checkpoints << " at t = " << dem.time()
           << " s, flow step " << step << "\n";
@@ -712,6 +726,45 @@ namespace MeltDEM::Coupling
     if (before_output)
       before_output();
     run_time_loop(problem, log, data.dem.output.progress_interval);
+  }
+
+
+
+  template <int dim>
+  void
+  CoupledProblem<dim>::describe_repulsion(const double dem_dt)
+  {
+    const double zeta = data.repulsion_range * flow.cell_size();
+    // pairs across ranks or periodic faces are found among the ghosts,
+    // which reach zeta beyond contact only up to half the DEM's skin; the
+    // limit holds on one rank too, so that 1 and 2 ranks agree
+    const double skin = dem.solver().contact_detection().skin();
+    check_input(zeta <= 0.5 * skin * (1 + 1e-12),
+                "parameter 'Coupled scene/repulsion range'",
+                to_string(data.repulsion_range),
+                "a range of at most half the DEM's skin (" +
+                  to_string(0.5 * skin) +
+                  " m; the ghost particles reach "
+                  "no farther): raise 'Contact detection/skin' to at least " +
+                  to_string(2 * zeta) + " m or lower the range");
+    repulsion->set_range(zeta);
+    const double number =
+      Utilities::MPI::max(repulsion->stiffness_number(dem.solver().particles(),
+                                                      dem_dt),
+                          comm);
+    check_input(number <= 0.5,
+                "parameter 'Coupled scene/repulsion strength'",
+                to_string(data.repulsion_strength),
+                "a repulsion whose stiffness the DEM step follows: DEM step x "
+                "sqrt(2 F_0 / zeta / m_e) is " +
+                  to_string(number) +
+                  " and must stay at most 0.5; lower the strength or raise "
+                  "the range");
+    log << "  repulsion below gaps of " << zeta << " m ("
+        << data.repulsion_range << " cells) to walls and between particles, "
+        << data.repulsion_strength
+        << " buoyant weights at contact; DEM step x sqrt(stiffness / mass) "
+        << number << "\n";
   }
 
 

@@ -62,17 +62,32 @@ namespace MeltDEM::Coupling
     prm.add_parameter(
       "lubrication range",
       lubrication_range,
-      "Lubrication between spheres and between a sphere and a DEM wall below "
-      "the mesh's resolution: the force -6 pi mu R_e^2 v_n (1/h - 1/h_c) for "
-      "gaps h below h_c, this many cells of the finest flow cell "
-      "(doc/coupling.md). "
-      "Negative: 1 cell in 3D, none in 2D (not modelled for disks); 0: none.",
+      "Lubrication between particles and between a particle and a DEM wall "
+      "below the mesh's resolution: the force -(c(h) - c(h_c)) v_n for gaps "
+      "h below h_c, this many cells of the finest flow cell, c = 6 pi mu "
+      "R_e^2 / h for spheres, 3 sqrt(2) pi mu L (R_e/h)^(3/2) for disks of "
+      "thickness L (doc/coupling.md). Negative: 1 cell in 3D, none in 2D; "
+      "0: none.",
       Patterns::Double());
     prm.add_parameter("lubrication roughness",
                       lubrication_roughness,
                       "The smallest gap the lubrication force uses, in radii "
                       "(surface roughness; in contact the force stays at its "
                       "value there).",
+                      Patterns::Double(0));
+    prm.add_parameter(
+      "repulsion range",
+      repulsion_range,
+      "A short-range repulsion between particles and between a particle and "
+      "a DEM wall (Glowinski et al. 1999) that keeps a gap the mesh cannot "
+      "resolve open: F_0 ((zeta - h)/zeta)^2 for gaps h below zeta, this "
+      "many cells of the finest flow cell (doc/coupling.md). 0: none.",
+      Patterns::Double(0));
+    prm.add_parameter("repulsion strength",
+                      repulsion_strength,
+                      "F_0 of the repulsion in buoyant weights |m - rho_f V| "
+                      "|g| of the heavier particle of the pair (the force at "
+                      "contact, where the DEM's contact takes over).",
                       Patterns::Double(0));
     prm.add_parameter(
       "shear rate",

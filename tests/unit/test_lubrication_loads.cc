@@ -105,3 +105,45 @@ TEST_CASE("Pair lubrication: two spheres approaching in a thin gap, equal and "
   CHECK((loads[1].force - expected * e).norm() < 1e-12 * expected);
   CHECK(loads[2].force.norm() == 0);
 }
+
+TEST_CASE("Disk lubrication: two cylinders approaching in a thin gap, "
+          "3 sqrt(2) pi mu L (R_e/h)^(3/2) minus its value at the range, "
+          "equal and opposite",
+          "[coupling]")
+{
+  // d = 2.5 mm disks 2.5 mm thick in water
+  const double mu = 1e-3, R = 1.25e-3, L = 2.5e-3, range = 1.5e-4;
+  std::vector<std::unique_ptr<DEM::Wall<2>>> no_walls;
+  const auto on_first = [&](const double h, const double dt) {
+    DEM::ParticleStore<2> store(L);
+    store.add(0, Point<2>(), R, 1500, 0, Tensor<1, 2>({0.02, 0}));
+    store.add(1, Point<2>(2 * R + h, 0), R, 1500, 0);
+    Coupling::LubricationLoads<2> lubrication(no_walls, mu);
+    lubrication.set(range, range, 1e-3, dt);
+    std::vector<RigidBodyLoad<2>> loads(2);
+    lubrication.add_loads(store, 0, loads);
+    CHECK((loads[0].force + loads[1].force).norm() <=
+          1e-14 * loads[0].force.norm());
+    return loads[0].force;
+  };
+  // closing at 0.02 m/s: disk 0 pushed back along -x
+  const double R_e      = 0.5 * R;
+  const auto   reynolds = [&](const double h) {
+    return 3 * std::sqrt(2.) * numbers::PI * mu * L * 0.02 *
+           (std::pow(R_e / h, 1.5) - std::pow(R_e / range, 1.5));
+  };
+  const Tensor<1, 2> f = on_first(2e-5, 1e-9);
+  CHECK(f[0] == Approx(-reynolds(2e-5)).epsilon(1e-12));
+  CHECK(f[1] == 0);
+  CHECK(on_first(1.6e-4, 1e-9).norm() == 0);
+  // a DEM step too long for the damping: the gap is floored where
+  // c(h) dt / m_e = 1, h = (3 sqrt(2) pi mu L R_e^(3/2) dt / m_e)^(2/3)
+  const double m_e   = 0.5 * 1500 * numbers::PI * R * R * L;
+  const double dt    = 2e-5;
+  const double floor = std::pow(3 * std::sqrt(2.) * numbers::PI * mu * L *
+                                  std::pow(R_e, 1.5) * dt / m_e,
+                                2. / 3.);
+  REQUIRE(floor > 1e-3 * R_e);
+  REQUIRE(floor < 2e-5);
+  CHECK(on_first(1e-7, dt)[0] == Approx(-reynolds(floor)).epsilon(1e-12));
+}

@@ -8,6 +8,7 @@
 #include <meltdem/coupling/flow_step_history.h>
 #include <meltdem/coupling/held_loads.h>
 #include <meltdem/coupling/lubrication_loads.h>
+#include <meltdem/coupling/repulsion_loads.h>
 #include <meltdem/dem/dem_problem.h>
 #include <meltdem/flow/flow_geometry.h>
 #include <meltdem/flow/flow_scene_data.h>
@@ -155,6 +156,7 @@ namespace MeltDEM::Coupling
     Flow::NavierStokesSolver<dim, 2>          flow;
     Flow::ObstacleExchange<dim>               exchange;
     std::unique_ptr<LubricationLoads<dim>>    lubrication;
+    std::unique_ptr<RepulsionLoads<dim>>      repulsion;
     std::unique_ptr<HeldLoads<dim>>           held;
     double                                    virtual_mass = 0;
     /// per particle id: velocities, force and damping mass of the last
@@ -228,6 +230,11 @@ namespace MeltDEM::Coupling
 
     void
     write_frame();
+
+    /// With a repulsion: its range from the finest cell, checked against the
+    /// DEM's skin and step @p dem_dt, and printed (collective; start()).
+    void
+    describe_repulsion(const double dem_dt);
 
     /// Continue from the checkpoint of @p reader: the DEM, the flow (on the
     /// mesh already loaded) and the coupling's state (constructor).
