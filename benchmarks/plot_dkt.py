@@ -114,9 +114,17 @@ for r in sorted(glob.glob(os.path.join(runs_dir, "*"))):
     a, b = run["trailing"], run["leading"]
     n = min(len(a["t"]), len(b["t"]))
     gap = np.hypot(a["x"][:n] - b["x"][:n], a["y"][:n] - b["y"][:n]) - d
-    # kissing: the gap first closes below 2% of the diameter
+    # kissing: the gap first closes below 2% of the diameter (a repulsion
+    # keeps it wider); the first closest approach: the first local minimum
+    # of the gap once it is below half a diameter
     close = np.nonzero(gap < 0.02 * d)[0]
     run["kiss"] = float(a["t"][close[0]]) if len(close) else float("nan")
+    near = np.nonzero((gap[1:-1] < 0.5 * d) & (gap[1:-1] <= gap[:-2]) &
+                      (gap[1:-1] < gap[2:]))[0]
+    run["approach"] = float(a["t"][near[0] + 1]) if len(near) else \
+        float("nan")
+    run["approach_gap"] = float(gap[near[0] + 1] / d) if len(near) else \
+        float("nan")
     run["least_gap"] = float(gap.min() / d)
     run["overtake"] = overtaking_time(a["t"][:n], a["s"][:n], b["s"][:n])
     for disk in disks:
@@ -129,6 +137,7 @@ header = ["cells_per_diameter", "cells_per_diameter_reached", "zone_radii",
           "repulsion_strength_weights", "seconds",
           "trailing_peak_velocity", "trailing_peak_time",
           "leading_peak_velocity", "leading_peak_time", "kissing_time",
+          "closest_approach_time", "closest_approach_gap_over_d",
           "least_gap_over_d", "uhlmann_trailing_peak_velocity",
           "uhlmann_trailing_peak_time", "uhlmann_leading_peak_velocity",
           "uhlmann_leading_peak_time", "koblitz_trailing_peak_velocity",
@@ -143,12 +152,18 @@ ul = peak(*refs[("Uhlmann 2005", "leading")]["v"])
 kt = peak(*refs[("Koblitz et al. 2017", "trailing")]["v"])
 rows = []
 for run in runs:
-    pt = peak(run["trailing"]["t"], run["trailing"]["v"])
+    # the drafting peak: before the first closest approach (after it a
+    # repulsion may throw the disks apart and together again)
+    tt = run["trailing"]["t"]
+    before = tt <= (run["approach"] if np.isfinite(run["approach"]) else
+                    tt[-1])
+    pt = peak(tt[before], run["trailing"]["v"][before])
     pl = peak(run["leading"]["t"], run["leading"]["v"])
     rows.append(["%g" % run["cpd"], "%g" % run["reached"], "%g" % run["zone"],
                  "%g" % run["dt"], "%g" % run["repulsion"][0],
                  "%g" % run["repulsion"][1], "%.1f" % run["seconds"], "%.5f" % pt[0], "%.4f" % pt[1],
                  "%.5f" % pl[0], "%.4f" % pl[1], "%.4f" % run["kiss"],
+                 "%.4f" % run["approach"], "%.4f" % run["approach_gap"],
                  "%.4f" % run["least_gap"], "%.5f" % ut[0], "%.4f" % ut[1],
                  "%.5f" % ul[0], "%.4f" % ul[1], "%.5f" % kt[0],
                  "%.4f" % kt[1], "%.4f" % (pt[0] / ut[0] - 1),
