@@ -83,6 +83,14 @@ add_test(NAME coupling/density_ratio_scaling
           ${CMAKE_CURRENT_SOURCE_DIR}/app/density_ratio_scaling.prm
           ${CMAKE_CURRENT_BINARY_DIR}/coupling/density_ratio_scaling)
 
+# the momentum of the whole coupled system (fluid, particle, the fluid
+# inside it) conserved in a periodic box (tests/momentum_balance.py)
+add_test(NAME coupling/momentum_balance
+  COMMAND ${MELTDEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/momentum_balance.py
+          $<TARGET_FILE:meltdem_app>
+          ${CMAKE_CURRENT_SOURCE_DIR}/app/momentum_balance_2d.prm
+          ${CMAKE_CURRENT_BINARY_DIR}/coupling/momentum_balance)
+
 # the flow physics tests (same tolerances) on two ranks: the mesh, the
 # multigrid hierarchy and the obstacle forces split between the ranks
 add_test(NAME flow/stokes.mpirun=2

@@ -5,6 +5,7 @@
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/mpi.h>
+#include <deal.II/grid/grid_tools.h>
 #include <deal.II/numerics/data_out.h>
 
 #include <algorithm>
@@ -276,6 +277,7 @@ namespace MeltDEM::Coupling
         }
       exchange.set_flow_regions(Flow::cell_region_boxes(mesh));
     }
+    domain_volume       = GridTools::volume(mesh);
     const double dem_dt = dem.time_step().time_step;
     if (!restarted)
       last_substeps = static_cast<unsigned int>(
@@ -374,6 +376,10 @@ namespace MeltDEM::Coupling
       columns.push_back("hydrodynamic_force_" + std::string(1, "xyz"[d]));
     columns.push_back("largest_damping_mass_coefficient");
     columns.push_back("obstacle_courant_number");
+    // the momentum balance of the whole system (doc/coupling.md)
+    for (const std::string name : {"fluid", "particle", "inner_fluid"})
+      for (int d = 0; d < dim; ++d)
+        columns.push_back(name + "_momentum_" + std::string(1, "xyz"[d]));
     const std::string file = data.dem.output.directory + "/coupling.csv";
     if (root)
       {
@@ -553,7 +559,8 @@ namespace MeltDEM::Coupling
         forces(total.size());
       std::vector<double>             masses(total.size());
       std::vector<AngularVector<dim>> spins(total.size());
-      largest_damping = 0;
+      largest_damping      = 0;
+      inner_fluid_momentum = Tensor<1, dim>();
       for (std::size_t i = 0; i < total.size(); ++i)
         {
           loads[i] = total[i].complete();
@@ -594,6 +601,7 @@ namespace MeltDEM::Coupling
           const double volume = dim == 3 ? 4. / 3. * numbers::PI * r * r * r :
                                            numbers::PI * r * r * depth;
           const double rho_V  = data.flow.density * volume;
+          inner_fluid_momentum += rho_V * v;
           to_hold[i].virtual_mass = virtual_mass * rho_V;
           // the displaced fluid's moment of inertia: a sphere's 2/5 M R^2,
           // a disk's 1/2 M R^2
@@ -666,6 +674,20 @@ namespace MeltDEM::Coupling
       total[d] = Utilities::MPI::sum(total[d], comm);
     const unsigned int n_particles =
       Utilities::MPI::sum(dem.solver().particles().n_owned(), comm);
+    // the momentum balance: the fluid's over the whole box (masks included;
+    // in 2D times the disk thickness, per unit depth without one), the
+    // particles', and that of the fluid inside them, which moved with the
+    // particles' velocities of the last flow step
+    const auto    &p     = dem.solver().particles();
+    const double   depth = p.disk_thickness() > 0 ? p.disk_thickness() : 1.;
+    Tensor<1, dim> particle_momentum, inner_momentum;
+    for (unsigned int i = 0; i < p.n_owned(); ++i)
+      particle_momentum += p.velocity[i] / p.inverse_mass[i];
+    for (int d = 0; d < dim; ++d)
+      {
+        particle_momentum[d] = Utilities::MPI::sum(particle_momentum[d], comm);
+        inner_momentum[d] = Utilities::MPI::sum(inner_fluid_momentum[d], comm);
+      }
     if (root)
       {
         std::vector<double> row = {dem.time(),
@@ -679,6 +701,13 @@ namespace MeltDEM::Coupling
           row.push_back(total[d]);
         row.push_back(largest_damping);
         row.push_back(obstacle_courant);
+        for (int d = 0; d < dim; ++d)
+          row.push_back(data.flow.density * domain_volume * depth *
+                        fs.mean_velocity[d]);
+        for (int d = 0; d < dim; ++d)
+          row.push_back(particle_momentum[d]);
+        for (int d = 0; d < dim; ++d)
+          row.push_back(inner_momentum[d]);
         csv.add_row(row);
       }
     if (data.vtu_interval > 0 && (step % data.vtu_interval == 0 || final))

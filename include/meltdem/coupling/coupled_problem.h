@@ -167,6 +167,11 @@ namespace MeltDEM::Coupling
     double largest_damping = 0;
     /// the largest damping mass the log has reported
     double largest_reported = 0;
+    /// |Omega| of the flow mesh [m^dim]
+    double domain_volume = 0;
+    /// sum of rho_f V v over the owned particles at the last flow step
+    /// (the fluid the obstacles carried inside them) [kg m/s]
+    Tensor<1, dim> inner_fluid_momentum;
     /// the largest |v| dt / h of the particles entering the last flow step
     double obstacle_courant = 0;
     /// whether the log has warned of an obstacle Courant number above 1
