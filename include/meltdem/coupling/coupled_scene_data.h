@@ -55,7 +55,7 @@ namespace MeltDEM::Coupling
     /// the finest flow cell (0: none) and the strength K in buoyant
     /// weights at contact.
     double repulsion_range    = 0;
-    double repulsion_strength = 100;
+    double repulsion_strength = 10;
     /// G [1/s]: the box faces outside the periodic directions move as
     /// u = (G (y - y_c), 0, 0), y_c the box's centre, and the fluid starts
     /// in that Couette flow; 0: walls and fluid at rest.
