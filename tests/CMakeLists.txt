@@ -100,6 +100,12 @@ set_tests_properties(flow/stokes.mpirun=2 PROPERTIES
   PROCESSORS 2)
 
 # the level-set tests on two ranks
+# the coupling's rank-crossing state on two ranks
+add_test(NAME coupling/unit.mpirun=2
+  COMMAND ${DEAL_II_MPIEXEC} -np 2 $<TARGET_FILE:meltdem_unit_tests> "[mpi]")
+set_tests_properties(coupling/unit.mpirun=2 PROPERTIES
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
+  PROCESSORS 2)
 add_test(NAME level_set/unit.mpirun=2
   COMMAND ${DEAL_II_MPIEXEC} -np 2 $<TARGET_FILE:meltdem_unit_tests> "[level_set]")
 set_tests_properties(level_set/unit.mpirun=2 PROPERTIES

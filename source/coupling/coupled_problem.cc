@@ -553,6 +553,10 @@ namespace MeltDEM::Coupling
       enter("exchange");
       const auto  total = exchange.sum_partial_loads(partial);
       const auto &p     = dem.solver().particles();
+      // particles that changed rank in the last sub-steps take their flow
+      // step history along
+      history.hand_over(comm,
+                        [&p](const BodyId id) { return p.find(id) >= 0; });
       loads.resize(total.size());
       std::vector<HeldLoad<dim>>  to_hold(total.size());
       std::vector<Tensor<1, dim>> velocities(total.size()),

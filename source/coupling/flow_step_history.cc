@@ -1,8 +1,11 @@
 #include <meltdem/coupling/flow_step_history.h>
 
+#include <deal.II/base/mpi.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <sstream>
 #include <stdexcept>
 
 namespace MeltDEM::Coupling
@@ -110,25 +113,65 @@ namespace MeltDEM::Coupling
 
   template <int dim>
   void
+  FlowStepHistory<dim>::write_entry(std::ostream &out,
+                                    const BodyId  id,
+                                    const Entry  &e)
+  {
+    out.write(reinterpret_cast<const char *>(&id), sizeof(BodyId));
+    std::array<double, record_doubles<dim>> values;
+    std::size_t                             k = 0;
+    for (const auto &v : e.velocity)
+      for (int d = 0; d < dim; ++d)
+        values[k++] = v[d];
+    for (const auto &w : e.angular_velocity)
+      for (int d = 0; d < axial_dim<dim>; ++d)
+        values[k++] = w[d];
+    for (int d = 0; d < dim; ++d)
+      values[k++] = e.force[d];
+    values[k++] = e.damping_mass;
+    values[k++] = e.has_force ? 1. : 0.;
+    out.write(reinterpret_cast<const char *>(values.data()),
+              sizeof(double) * values.size());
+  }
+
+
+
+  template <int dim>
+  void
   FlowStepHistory<dim>::write(std::ostream &out) const
   {
     for (const auto &[id, e] : entries)
+      write_entry(out, id, e);
+  }
+
+
+
+  template <int dim>
+  void
+  FlowStepHistory<dim>::hand_over(
+    const MPI_Comm                           comm,
+    const std::function<bool(const BodyId)> &owned)
+  {
+    if (Utilities::MPI::n_mpi_processes(comm) == 1)
+      return;
+    std::ostringstream departed;
+    for (auto it = entries.begin(); it != entries.end();)
+      if (!owned(it->first))
+        {
+          write_entry(departed, it->first, it->second);
+          it = entries.erase(it);
+        }
+      else
+        ++it;
+    const std::string       bytes = departed.str();
+    const std::vector<char> mine(bytes.begin(), bytes.end());
+    for (const auto &from : Utilities::MPI::all_gather(comm, mine))
       {
-        out.write(reinterpret_cast<const char *>(&id), sizeof(BodyId));
-        std::array<double, record_doubles<dim>> values;
-        std::size_t                             k = 0;
-        for (const auto &v : e.velocity)
-          for (int d = 0; d < dim; ++d)
-            values[k++] = v[d];
-        for (const auto &w : e.angular_velocity)
-          for (int d = 0; d < axial_dim<dim>; ++d)
-            values[k++] = w[d];
-        for (int d = 0; d < dim; ++d)
-          values[k++] = e.force[d];
-        values[k++] = e.damping_mass;
-        values[k++] = e.has_force ? 1. : 0.;
-        out.write(reinterpret_cast<const char *>(values.data()),
-                  sizeof(double) * values.size());
+        FlowStepHistory<dim> arrived;
+        arrived.read(std::string(from.begin(), from.end()));
+        for (const auto &[id, e] : arrived.entries)
+          if (owned(id))
+            entries[id] = e;
       }
   }
 

@@ -5,6 +5,8 @@
 // change.
 #include <meltdem/coupling/flow_step_history.h>
 
+#include <deal.II/base/mpi.h>
+
 #include <cmath>
 #include <limits>
 #include <random>
@@ -137,4 +139,43 @@ TEST_CASE("Damping mass: a response above the penalty's bound measures "
   CHECK(within.largest_damping == Approx(K * dt).epsilon(1e-9));
   const ModelRun above = run_model(m, m_v, K, F0, dt, 100, true, 0, 200);
   CHECK(above.largest_damping == 0);
+}
+
+TEST_CASE("Flow-step history: the entries of migrated particles reach their "
+          "new owners, unchanged",
+          "[coupling][mpi]")
+{
+  const MPI_Comm     comm = MPI_COMM_WORLD;
+  const unsigned int rank = Utilities::MPI::this_mpi_process(comm);
+  const unsigned int n    = Utilities::MPI::n_mpi_processes(comm);
+  // each rank holds ids rank and rank + 10; then every id moves to the rank
+  // before (ids of rank + 1 owned here); on one rank nothing moves
+  Coupling::FlowStepHistory<2> history;
+  const auto                   f = [](const BodyId id) {
+    return Tensor<1, 2>({double(id), 0.5});
+  };
+  history.advance({rank, rank + 10},
+                  {f(rank), f(rank + 10)},
+                  {AngularVector<2>(), AngularVector<2>()},
+                  {2. * f(rank), 2. * f(rank + 10)},
+                  {3., 4.});
+  const unsigned int from = (rank + 1) % n;
+  history.hand_over(comm, [&](const BodyId id) {
+    return n == 1 ? id % 10 == 0 : (id % 10) % n == (rank + 1) % n;
+  });
+  // the ids of the rank after this one arrived here (on one rank: kept)
+  const BodyId expected[2] = {from, from + 10};
+  for (const BodyId id : expected)
+    {
+      const auto *e = history.find(id);
+      REQUIRE(e != nullptr);
+      CHECK(e->velocity[0] == f(id));
+      CHECK(e->force == 2. * f(id));
+      CHECK(e->damping_mass == (id < 10 ? 3. : 4.));
+    }
+  if (n > 1)
+    {
+      CHECK(history.find(rank) == nullptr);
+      CHECK(history.find(rank + 10) == nullptr);
+    }
 }

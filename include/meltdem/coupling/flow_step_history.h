@@ -7,10 +7,13 @@
 #include <deal.II/base/tensor.h>
 
 #include <array>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <unordered_map>
 #include <vector>
+
+#include <mpi.h>
 
 namespace MeltDEM::Coupling
 {
@@ -109,6 +112,19 @@ namespace MeltDEM::Coupling
             const std::vector<Tensor<1, dim>>     &forces,
             const std::vector<double>             &damping_masses);
 
+    /**
+     * Hand the entries of particles that migrated during the DEM sub-steps
+     * to their new owners (collective over @p comm; one gather of the
+     * departed entries only): entries of ids for which @p owned is false
+     * leave this rank, and those that arrive for ids @p owned here are
+     * taken. Without it a migrated particle's next flow step had no history
+     * (its reference acceleration formed from fewer levels, its damping
+     * mass restarted), and 1 and 2 ranks parted.
+     */
+    void
+    hand_over(const MPI_Comm                           comm,
+              const std::function<bool(const BodyId)> &owned);
+
     /// Binary records for a checkpoint.
     void
     write(std::ostream &out) const;
@@ -120,6 +136,10 @@ namespace MeltDEM::Coupling
 
   private:
     std::unordered_map<BodyId, Entry> entries;
+
+    /// The binary record of one entry (write(), read()).
+    static void
+    write_entry(std::ostream &out, const BodyId id, const Entry &e);
   };
 } // namespace MeltDEM::Coupling
 
