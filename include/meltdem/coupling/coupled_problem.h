@@ -236,6 +236,12 @@ namespace MeltDEM::Coupling
     void
     write_frame();
 
+    /// With lubrication: its ranges from the finest cell (the pairs' capped
+    /// at the ghosts' reach) and the smallest gap the DEM step @p dem_dt
+    /// allows, set and printed (collective; start()).
+    void
+    describe_lubrication(const double dem_dt);
+
     /// With a repulsion: its range from the finest cell, checked against the
     /// DEM's skin and step @p dem_dt, and printed (collective; start()).
     void
