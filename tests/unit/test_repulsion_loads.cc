@@ -23,6 +23,20 @@ namespace
   {
     return (rho - rho_f) * numbers::PI * R * R * thickness * g;
   }
+
+  /// The repulsion between such disks, without walls, over the range zeta.
+  struct DiskRepulsion
+  {
+    std::vector<std::unique_ptr<DEM::Wall<2>>> no_walls;
+    Coupling::RepulsionLoads<2>                loads{no_walls,
+                                      K,
+                                      rho_f,
+                                      Tensor<1, 2>({0, -g})};
+    DiskRepulsion()
+    {
+      loads.set_range(zeta);
+    }
+  };
 } // namespace
 
 TEST_CASE("Repulsion between disks: F_0 ((zeta - h)/zeta)^2 along the line "
@@ -30,13 +44,9 @@ TEST_CASE("Repulsion between disks: F_0 ((zeta - h)/zeta)^2 along the line "
           "the range",
           "[coupling]")
 {
-  std::vector<std::unique_ptr<DEM::Wall<2>>> no_walls;
-  Coupling::RepulsionLoads<2>                repulsion(no_walls,
-                                        K,
-                                        rho_f,
-                                        Tensor<1, 2>({0, -g}));
-  repulsion.set_range(zeta);
-  const double F_0 = K * disk_buoyant_weight();
+  DiskRepulsion                disks;
+  Coupling::RepulsionLoads<2> &repulsion = disks.loads;
+  const double                 F_0       = K * disk_buoyant_weight();
   // the force on disk 0 of a pair at the gap h along the direction e
   const auto on_first = [&](const double h, const Tensor<1, 2> &e) {
     DEM::ParticleStore<2> store(thickness);
@@ -100,14 +110,10 @@ TEST_CASE("Repulsion is conservative: a head-on pair below the barrier turns "
           "with its approach speed",
           "[coupling]")
 {
-  std::vector<std::unique_ptr<DEM::Wall<2>>> no_walls;
-  Coupling::RepulsionLoads<2>                repulsion(no_walls,
-                                        K,
-                                        rho_f,
-                                        Tensor<1, 2>({0, -g}));
-  repulsion.set_range(zeta);
-  DEM::ParticleStore<2> store(thickness);
-  const double          v = 0.05; // each towards the other [m/s]
+  DiskRepulsion                disks;
+  Coupling::RepulsionLoads<2> &repulsion = disks.loads;
+  DEM::ParticleStore<2>        store(thickness);
+  const double                 v = 0.05; // each towards the other [m/s]
   store.add(0, Point<2>(-R - 0.5 * zeta, 0), R, rho, 0, Tensor<1, 2>({v, 0}));
   store.add(1, Point<2>(R + 0.5 * zeta, 0), R, rho, 0, Tensor<1, 2>({-v, 0}));
   const double m   = rho * numbers::PI * R * R * thickness;
