@@ -91,6 +91,39 @@ add_test(NAME coupling/momentum_balance
           ${CMAKE_CURRENT_SOURCE_DIR}/app/momentum_balance_2d.prm
           ${CMAKE_CURRENT_BINARY_DIR}/coupling/momentum_balance)
 
+# no force spike from an unresolved gap at the start of a coupled run
+# (tests/unresolved_gap_start.py)
+add_test(NAME coupling/unresolved_gap_start
+  COMMAND ${MELTDEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/unresolved_gap_start.py
+          $<TARGET_FILE:meltdem_app>
+          ${CMAKE_CURRENT_SOURCE_DIR}/app/coupled_restart.prm
+          ${CMAKE_CURRENT_BINARY_DIR}/coupling/unresolved_gap_start)
+
+# a disk spanning a periodic face is its own translate, on a uniform and on
+# an adaptive mesh, on 1 and 2 ranks (tests/periodic_translation.py)
+add_test(NAME coupling/periodic_translation
+  COMMAND ${MELTDEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/periodic_translation.py
+          $<TARGET_FILE:meltdem_app>
+          ${CMAKE_CURRENT_SOURCE_DIR}/app/periodic_disk_2d.prm
+          ${CMAKE_CURRENT_BINARY_DIR}/coupling/periodic_translation)
+add_test(NAME coupling/periodic_translation.mpirun=2
+  COMMAND ${MELTDEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/periodic_translation.py
+          $<TARGET_FILE:meltdem_app>
+          ${CMAKE_CURRENT_SOURCE_DIR}/app/periodic_disk_2d.prm
+          ${CMAKE_CURRENT_BINARY_DIR}/coupling/periodic_translation.mpirun=2
+          ${DEAL_II_MPIEXEC} 2)
+set_tests_properties(coupling/periodic_translation.mpirun=2 PROPERTIES
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
+  PROCESSORS 2)
+
+# a periodic sphere array does not depend on where its sphere sits, also
+# across the periodic faces (tests/sphere_array_translation.py)
+add_test(NAME flow/sphere_array_translation
+  COMMAND ${MELTDEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/sphere_array_translation.py
+          $<TARGET_FILE:meltdem_app>
+          ${CMAKE_SOURCE_DIR}/parameter_files/flow_sphere_array.prm
+          ${CMAKE_CURRENT_BINARY_DIR}/flow/sphere_array_translation)
+
 # the flow physics tests (same tolerances) on two ranks: the mesh, the
 # multigrid hierarchy and the obstacle forces split between the ranks
 add_test(NAME flow/stokes.mpirun=2

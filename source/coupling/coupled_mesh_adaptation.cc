@@ -60,11 +60,16 @@ namespace MeltDEM::Coupling
                                                              refinement_margin);
          ++pass)
       {
-        if (transfer)
-          flow.prepare_mesh_change();
-        mesh.execute_coarsening_and_refinement();
-        if (transfer)
-          flow.finish_mesh_change();
+        // then the cells coarser than their periodic neighbour
+        do
+          {
+            if (transfer)
+              flow.prepare_mesh_change();
+            mesh.execute_coarsening_and_refinement();
+            if (transfer)
+              flow.finish_mesh_change();
+          }
+        while (geometry->flag_periodic_mismatch(mesh));
         changed = true;
       }
     if (changed)

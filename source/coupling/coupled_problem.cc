@@ -466,27 +466,52 @@ namespace MeltDEM::Coupling
               << dt / obstacle_courant << " s\n";
           courant_reported = true;
         }
-      flow.set_obstacles(exchange.distribute(states));
+      // the particles and their images across periodic faces
+      auto bodies = states;
+      {
+        const auto images = geometry->periodic_images(states, 0, image_origin);
+        bodies.insert(bodies.end(), images.begin(), images.end());
+      }
+      flow.set_obstacles(exchange.distribute(bodies));
       // the inner fluid's momentum at the levels of the flow's BDF2 step,
       // all on the masks of this step, so that its rate is the one the
       // penalty imposes on that fluid (BDF1 for the first step)
-      const auto   levels = flow.time_history();
-      const bool   bdf2   = levels.have_old && levels.last_dt > 0;
-      const double w      = bdf2 ? dt / levels.last_dt : 0.;
-      const double c0     = bdf2 ? (1 + 2 * w) / (1 + w) : 1.,
-                   c1 = bdf2 ? 1 + w : 1., c2 = bdf2 ? w * w / (1 + w) : 0.;
-      std::vector<Flow::PartialLoad<dim>> at_n, at_n1;
+      const auto          levels = flow.time_history();
+      InnerMomentumLevels inner;
+      inner.bdf2     = levels.have_old && levels.last_dt > 0;
+      const double w = inner.bdf2 ? dt / levels.last_dt : 0.;
+      if (inner.bdf2)
+        {
+          inner.c0 = (1 + 2 * w) / (1 + w);
+          inner.c1 = 1 + w;
+          inner.c2 = w * w / (1 + w);
+        }
       enter("load integrals");
       if (data.inner_fluid_inertia)
         {
-          at_n = flow.obstacle_partial_loads();
-          if (bdf2)
-            at_n1 = flow.obstacle_partial_loads(&flow.previous_solution());
+          inner.at_n = flow.obstacle_partial_loads();
+          if (inner.bdf2)
+            inner.at_n1 =
+              flow.obstacle_partial_loads(&flow.previous_solution());
         }
+      // the first flow step of a run under gravity probes the fluid's
+      // response to the particles' velocity (one more solve), so that a
+      // stiff one (unresolved gaps) has its damping mass from the start
+      const bool probe =
+        step == 0 && !restarted && geometry->gravity.norm() > 0;
+      std::vector<RigidBodyLoad<dim>> probed;
       enter("flow solve");
       try
         {
-          last_iterations = flow.advance(dt).iterations;
+          if (probe)
+            {
+              flow.prepare_step(dt);
+              probed          = probe_loads(bodies, inner, dt);
+              last_iterations = flow.solve_step().iterations;
+              flow.commit_step();
+            }
+          else
+            last_iterations = flow.advance(dt).iterations;
         }
       catch (const SimulationError &e)
         {
@@ -505,50 +530,26 @@ namespace MeltDEM::Coupling
         }
       enter("load integrals");
       auto partial = flow.obstacle_partial_loads();
-      if (data.inner_fluid_inertia)
-        for (std::size_t k = 0; k < partial.size(); ++k)
-          {
-            partial[k].momentum =
-              c0 * partial[k].momentum - c1 * at_n[k].momentum +
-              (bdf2 ? c2 * at_n1[k].momentum : Tensor<1, dim>());
-            partial[k].angular_momentum =
-              c0 * partial[k].angular_momentum - c1 * at_n[k].angular_momentum +
-              (bdf2 ? c2 * at_n1[k].angular_momentum : AngularVector<dim>());
-          }
       enter("exchange");
-      const auto  total = exchange.sum_partial_loads(partial);
-      const auto &p     = dem.solver().particles();
+      loads         = particle_loads(std::move(partial), inner, dt);
+      const auto &p = dem.solver().particles();
       // particles that changed rank in the last sub-steps take their flow
       // step history along
       history.hand_over(comm,
                         [&p](const BodyId id) { return p.find(id) >= 0; });
-      loads.resize(total.size());
-      std::vector<HeldLoad<dim>>  to_hold(total.size());
-      std::vector<Tensor<1, dim>> velocities(total.size()),
-        forces(total.size());
-      std::vector<double>             masses(total.size());
-      std::vector<AngularVector<dim>> spins(total.size());
+      std::vector<HeldLoad<dim>>  to_hold(loads.size());
+      std::vector<Tensor<1, dim>> velocities(loads.size()),
+        forces(loads.size());
+      std::vector<double>             masses(loads.size());
+      std::vector<AngularVector<dim>> spins(loads.size());
       largest_damping      = 0;
       inner_fluid_momentum = Tensor<1, dim>();
-      for (std::size_t i = 0; i < total.size(); ++i)
+      for (std::size_t i = 0; i < loads.size(); ++i)
         {
-          loads[i] = total[i].complete();
-          if (data.inner_fluid_inertia)
-            {
-              const double s = total[i].volume_scale() / dt;
-              loads[i].force += s * total[i].momentum;
-              loads[i].torque += s * total[i].angular_momentum;
-            }
+          // 2D: the DEM's disks have a thickness (their diameter if none)
           const double r = p.radius[i];
-          // 2D: the DEM's disks have a thickness, the flow's loads are per
-          // unit depth
           const double depth =
             p.disk_thickness() > 0 ? p.disk_thickness() : 2 * r;
-          if constexpr (dim == 2)
-            {
-              loads[i].force *= depth;
-              loads[i].torque *= depth;
-            }
           // the acceleration the flow step saw: its BDF formula applied to
           // the obstacle velocities of this and the earlier steps
           to_hold[i].load                 = loads[i];
@@ -558,13 +559,12 @@ namespace MeltDEM::Coupling
           if (past)
             {
               to_hold[i].reference_acceleration =
-                (c0 * v - c1 * past->velocity[0] +
-                 (bdf2 ? c2 * past->velocity[1] : Tensor<1, dim>())) /
+                (inner.c0 * v - inner.c1 * past->velocity[0] +
+                 inner.c2 * past->velocity[1]) /
                 dt;
               to_hold[i].reference_angular_acceleration =
-                (c0 * omega - c1 * past->angular_velocity[0] +
-                 (bdf2 ? c2 * past->angular_velocity[1] :
-                         AngularVector<dim>())) /
+                (inner.c0 * omega - inner.c1 * past->angular_velocity[0] +
+                 inner.c2 * past->angular_velocity[1]) /
                 dt;
             }
           const double volume = dim == 3 ? 4. / 3. * numbers::PI * r * r * r :
@@ -576,15 +576,23 @@ namespace MeltDEM::Coupling
           // a disk's 1/2 M R^2
           to_hold[i].virtual_inertia =
             virtual_mass * rho_V * (dim == 3 ? 0.4 : 0.5) * r * r;
+          const double largest = rho_V * dt / flow.penalty_time();
           to_hold[i].damping_mass =
-            history.damping_mass(ids[i],
-                                 1. / p.inverse_mass[i],
-                                 to_hold[i].virtual_mass,
-                                 v,
-                                 loads[i].force,
-                                 geometry->gravity,
-                                 dt,
-                                 rho_V * dt / flow.penalty_time());
+            probe ? FlowStepHistory<dim>::response_damping_mass(
+                      1. / p.inverse_mass[i],
+                      to_hold[i].virtual_mass,
+                      probed[i].force - loads[i].force,
+                      geometry->gravity * dt,
+                      dt,
+                      largest) :
+                    history.damping_mass(ids[i],
+                                         1. / p.inverse_mass[i],
+                                         to_hold[i].virtual_mass,
+                                         v,
+                                         loads[i].force,
+                                         geometry->gravity,
+                                         dt,
+                                         largest);
           velocities[i]   = v;
           spins[i]        = omega;
           forces[i]       = loads[i].force;

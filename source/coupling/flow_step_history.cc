@@ -71,13 +71,31 @@ namespace MeltDEM::Coupling
     // answer (measured in a heap of 150 disks settling in liquid: responses
     // of 9e4 rho_f V against a bound of 4096, the neighbours' contacts
     // and motion changing both dF and dv)
-    const double response = -dt * ((force - past->force) * dv) / (dv * dv);
-    const double measured = std::isfinite(response) &&
-                                response > mass + 2 * virtual_mass &&
-                                response <= largest_response ?
-                              response :
-                              0.;
-    return std::max(measured, damping_mass_decay * kept);
+    return std::max(response_damping_mass(mass,
+                                          virtual_mass,
+                                          force - past->force,
+                                          dv,
+                                          dt,
+                                          largest_response),
+                    damping_mass_decay * kept);
+  }
+
+
+
+  template <int dim>
+  double
+  FlowStepHistory<dim>::response_damping_mass(const double mass,
+                                              const double virtual_mass,
+                                              const Tensor<1, dim> &dF,
+                                              const Tensor<1, dim> &dv,
+                                              const double          dt,
+                                              const double largest_response)
+  {
+    const double response = -dt * (dF * dv) / (dv * dv);
+    return std::isfinite(response) && response > mass + 2 * virtual_mass &&
+               response <= largest_response ?
+             response :
+             0.;
   }
 
 

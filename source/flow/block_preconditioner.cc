@@ -25,6 +25,20 @@ namespace MeltDEM::Flow
   {
     const auto &mg_data = discretization.mg_data;
     level_operators.resize(mg_data.min_level(), mg_data.max_level());
+    // Without a reaction term and without Dirichlet boundaries (periodic or
+    // free-slip everywhere, steady Stokes) a level operator is singular
+    // wherever an obstacle's penalty misses that level's quadrature points:
+    // its constant velocities have no restoring term, and the Chebyshev
+    // smoother's eigenvalue estimate (CG) broke down there (NaN; measured
+    // for a sphere at (0.3, 0.3, 0.3) in a periodic unit box on 8^3 cells).
+    // The preconditioner then gets the reaction mu / L^2 (L the domain's
+    // extent), below the Laplacian's smallest nonzero eigenvalue
+    // (4 pi^2 mu / L^2); the operator itself is unchanged.
+    const double level_reaction =
+      reaction > 0 || !discretization.boundary.dirichlet.empty() ?
+        reaction :
+        data.viscosity /
+          std::pow(GridTools::volume(discretization.mesh), 2. / dim);
     for (unsigned int level = mg_data.min_level(); level <= mg_data.max_level();
          ++level)
       {
@@ -35,7 +49,7 @@ namespace MeltDEM::Flow
                                                 data.penalty,
                                                 material,
                                                 obstacles,
-                                                reaction);
+                                                level_reaction);
         level_operators[level].compute_diagonal();
       }
     compute_pressure_mass(fine);

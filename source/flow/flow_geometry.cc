@@ -7,6 +7,7 @@
 #include <deal.II/grid/grid_tools.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace MeltDEM::Flow
@@ -378,38 +379,148 @@ namespace MeltDEM::Flow
     const unsigned int                         extra_levels,
     const double                               margin) const
   {
+    // the obstacles and their periodic images, so that the band crosses
+    // periodic faces; a cell's reach is at most the coarse cell's diameter
+    double coarse = 0;
+    for (int d = 0; d < dim; ++d)
+      coarse += std::pow((upper[d] - lower[d]) / cells[d], 2);
+    std::vector<unsigned int>        origin;
+    std::vector<RigidBodyState<dim>> all = obstacles;
+    const auto                       images =
+      periodic_images(obstacles, std::max(std::sqrt(coarse), margin), origin);
+    all.insert(all.end(), images.begin(), images.end());
     // the obstacles binned: a cell asks only those that reach the box of
     // its centre grown by max(its diameter, margin) (cost per cell
     // independent of their number), then the exact distance decides
     ObstacleSet<dim> near_set;
-    near_set.reinit(obstacles, 0.);
+    near_set.reinit(all, 0.);
     std::vector<unsigned int> near;
-    bool                      changes = false;
+    const auto                target = [&](const auto &cell) {
+      const Point<dim> c    = cell->center();
+      const double     size = std::max(cell->diameter(), margin);
+      bool             close = false;
+      Point<dim>       lo = c, hi = c;
+      for (int d = 0; d < dim; ++d)
+        {
+          lo[d] -= size;
+          hi[d] += size;
+        }
+      near_set.candidates(BoundingBox<dim>({lo, hi}), near);
+      for (const unsigned int i : near)
+        close |= std::abs(c.distance(all[i].centre) - all[i].radius) < size;
+      return int(data.refinements + (close ? extra_levels : 0));
+    };
+    bool changes = false;
     for (const auto &cell : mesh.active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          const Point<dim> c     = cell->center();
-          const double     size  = std::max(cell->diameter(), margin);
-          bool             close = false;
-          Point<dim>       lo = c, hi = c;
-          for (int d = 0; d < dim; ++d)
-            {
-              lo[d] -= size;
-              hi[d] += size;
-            }
-          near_set.candidates(BoundingBox<dim>({lo, hi}), near);
-          for (const unsigned int i : near)
-            close |= std::abs(c.distance(obstacles[i].centre) -
-                              obstacles[i].radius) < size;
-          const unsigned int target =
-            data.refinements + (close ? extra_levels : 0);
-          if (cell->level() < int(target))
+          int level = target(cell);
+          // the same target on both sides of a periodic face (the
+          // multigrid needs equal levels there)
+          for (const auto f : cell->face_indices())
+            if (cell->at_boundary(f) && cell->has_periodic_neighbor(f) &&
+                cell->periodic_neighbor(f)->is_active())
+              level = std::max(level, target(cell->periodic_neighbor(f)));
+          if (cell->level() < level)
             cell->set_refine_flag();
-          else if (cell->level() > int(target))
+          else if (cell->level() > level)
             cell->set_coarsen_flag();
-          changes |= cell->level() != int(target);
+          changes |= cell->level() != level;
         }
     return Utilities::MPI::logical_or(changes, mesh.get_communicator());
+  }
+
+
+
+  template <int dim>
+  bool
+  FlowGeometry<dim>::flag_periodic_mismatch(
+    parallel::distributed::Triangulation<dim> &mesh) const
+  {
+    bool flagged = false;
+    if (!periodic_directions.empty())
+      for (const auto &cell : mesh.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const auto f : cell->face_indices())
+            if (cell->at_boundary(f) && cell->has_periodic_neighbor(f) &&
+                cell->periodic_neighbor(f)->has_children())
+              {
+                cell->clear_coarsen_flag();
+                cell->set_refine_flag();
+                flagged = true;
+              }
+    return Utilities::MPI::logical_or(flagged, mesh.get_communicator());
+  }
+
+
+
+  template <int dim>
+  std::vector<RigidBodyState<dim>>
+  FlowGeometry<dim>::periodic_images(
+    const std::vector<RigidBodyState<dim>> &bodies,
+    const double                            reach,
+    std::vector<unsigned int>              &origin) const
+  {
+    std::vector<RigidBodyState<dim>> images;
+    origin.clear();
+    if (periodic_directions.empty())
+      return images;
+    const unsigned int n_codes = std::pow(3, dim);
+    for (unsigned int b = 0; b < bodies.size(); ++b)
+      {
+        // per direction the shifts that bring the sphere across a face:
+        // -1, 0 or +1 periods
+        std::array<std::array<bool, 3>, 3> shift{};
+        for (int d = 0; d < dim; ++d)
+          shift[d][1] = true;
+        const double r = bodies[b].radius + reach;
+        for (const auto d : periodic_directions)
+          {
+            const double x = bodies[b].centre[d];
+            shift[d][2]    = x - r < lower[d]; // its image above the top
+            shift[d][0]    = x + r > upper[d]; // and below the bottom
+          }
+        // code = sum_d k_d 3^d with the shift k_d - 1 periods; the middle
+        // code (all k_d = 1) is the body itself
+        for (unsigned int code = 0; code < n_codes; ++code)
+          {
+            if (code == (n_codes - 1) / 2)
+              continue;
+            RigidBodyState<dim> image = bodies[b];
+            bool                valid = true;
+            unsigned int        rest  = code;
+            for (int d = 0; d < dim; ++d, rest /= 3)
+              {
+                const unsigned int k = rest % 3;
+                valid &= shift[d][k];
+                image.centre[d] +=
+                  (static_cast<double>(k) - 1.) * (upper[d] - lower[d]);
+              }
+            if (!valid)
+              continue;
+            image.id = bodies[b].id + (static_cast<BodyId>(code) << 56);
+            images.push_back(image);
+            origin.push_back(b);
+          }
+      }
+    return images;
+  }
+
+
+
+  template <int dim>
+  void
+  fold_images(std::vector<PartialLoad<dim>>   &loads,
+              const std::vector<unsigned int> &origin)
+  {
+    const std::size_t n = loads.size() - origin.size();
+    for (std::size_t j = 0; j < origin.size(); ++j)
+      {
+        PartialLoad<dim> &body = loads[origin[j]];
+        body += loads[n + j];
+        body.radius = std::max(body.radius, loads[n + j].radius);
+      }
+    loads.resize(n);
   }
 
 
@@ -431,4 +542,8 @@ namespace MeltDEM::Flow
 
   template class FlowGeometry<2>;
   template class FlowGeometry<3>;
+  template void
+  fold_images(std::vector<PartialLoad<2>> &, const std::vector<unsigned int> &);
+  template void
+  fold_images(std::vector<PartialLoad<3>> &, const std::vector<unsigned int> &);
 } // namespace MeltDEM::Flow

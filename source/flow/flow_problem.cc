@@ -145,7 +145,11 @@ namespace MeltDEM::Flow
           if (geometry.flag_for_obstacles(mesh,
                                           obstacles,
                                           data.obstacle_refinements))
-            mesh.execute_coarsening_and_refinement();
+            {
+              mesh.execute_coarsening_and_refinement();
+              while (geometry.flag_periodic_mismatch(mesh))
+                mesh.execute_coarsening_and_refinement();
+            }
       }
 
     // a static drop: its level set on the same mesh (not advected), the
@@ -217,6 +221,9 @@ namespace MeltDEM::Flow
     std::vector<RigidBodyState<dim>> owned;
     for (unsigned int i = rank; i < obstacles.size(); i += n_ranks)
       owned.push_back(obstacles[i]);
+    // and their images across periodic faces
+    const auto images = geometry.periodic_images(owned, 0, image_origin);
+    owned.insert(owned.end(), images.begin(), images.end());
     solver.set_obstacles(exchange.distribute(owned));
   }
 
@@ -226,8 +233,12 @@ namespace MeltDEM::Flow
   std::vector<RigidBodyLoad<dim>>
   FlowProblem<dim, degree>::obstacle_loads_on_root()
   {
-    const auto owned = exchange.complete_loads(solver.obstacle_partial_loads());
-    const auto all   = Utilities::MPI::gather(comm, owned, 0);
+    auto summed = exchange.sum_partial_loads(solver.obstacle_partial_loads());
+    fold_images(summed, image_origin);
+    std::vector<RigidBodyLoad<dim>> owned;
+    for (const auto &part : summed)
+      owned.push_back(part.complete());
+    const auto all = Utilities::MPI::gather(comm, owned, 0);
     std::vector<RigidBodyLoad<dim>> loads(obstacles.size());
     if (root)
       {
@@ -445,9 +456,13 @@ namespace MeltDEM::Flow
                                          data.obstacle_refinements);
              ++pass)
           {
-            solver.prepare_mesh_change();
-            mesh.execute_coarsening_and_refinement();
-            solver.finish_mesh_change();
+            do
+              {
+                solver.prepare_mesh_change();
+                mesh.execute_coarsening_and_refinement();
+                solver.finish_mesh_change();
+              }
+            while (geometry.flag_periodic_mismatch(mesh));
             ++mesh_changes;
           }
         if (mesh_changes > changes_before)

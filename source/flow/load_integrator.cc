@@ -137,7 +137,7 @@ namespace MeltDEM::Flow
       discretization.mf,
       Discretization::u_plain);
     std::vector<unsigned int> near;
-    dealii::Vector<double>          body_value(dim);
+    dealii::Vector<double>    body_value(dim);
     for (unsigned int cell = 0; cell < discretization.mf.n_cell_batches();
          ++cell)
       {

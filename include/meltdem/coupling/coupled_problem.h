@@ -175,18 +175,21 @@ namespace MeltDEM::Coupling
     /// the largest |v| dt / h of the particles entering the last flow step
     double obstacle_courant = 0;
     /// whether the log has warned of an obstacle Courant number above 1
-    bool                            courant_reported = false;
-    IO::CSVWriter                   csv;
-    IO::MeshFrames<dim>             frames;
-    SectionTimer                    timer;
-    std::string                     checkpoints;
-    OutputClock                     checkpoint_clock;
-    bool                            restarted       = false;
-    unsigned long                   step            = 0;
-    unsigned int                    last_substeps   = 0;
-    unsigned int                    last_iterations = 0;
-    double                          last_dt         = 0;
-    std::vector<BodyId>             ids;
+    bool                courant_reported = false;
+    IO::CSVWriter       csv;
+    IO::MeshFrames<dim> frames;
+    SectionTimer        timer;
+    std::string         checkpoints;
+    OutputClock         checkpoint_clock;
+    bool                restarted       = false;
+    unsigned long       step            = 0;
+    unsigned int        last_substeps   = 0;
+    unsigned int        last_iterations = 0;
+    double              last_dt         = 0;
+    std::vector<BodyId> ids;
+    /// per periodic image among the last flow step's obstacles (after the
+    /// owned particles) the index of its particle
+    std::vector<unsigned int>       image_origin;
     std::vector<RigidBodyLoad<dim>> loads;
     /// Refinement that follows the particles: levels above the uniform
     /// mesh, the band's half width [m], the largest distance a particle
@@ -223,6 +226,42 @@ namespace MeltDEM::Coupling
     /// The owned particles as rigid-body states (ids into @ref ids).
     std::vector<RigidBodyState<dim>>
     owned_states();
+
+    /// The fluid momentum inside the masks of this step at the flow's
+    /// earlier levels t^n, t^{n-1} and the step's BDF coefficients: the
+    /// inner fluid's rate (c0 I^{n+1} - c1 I^n + c2 I^{n-1}) / dt.
+    struct InnerMomentumLevels
+    {
+      std::vector<Flow::PartialLoad<dim>> at_n, at_n1;
+      double                              c0 = 1, c1 = 1, c2 = 0;
+      bool                                bdf2 = false;
+    };
+
+    /**
+     * The loads on the owned particles (in the order of @ref ids) from the
+     * flow ranks' shares @p partial at the end of a step of @p dt [s]:
+     * summed on the owners, with the inner fluid's rate of momentum (with
+     * inner_fluid_inertia; @p partial holds I^{n+1}) and, in 2D, times the
+     * disk thickness (collective).
+     */
+    std::vector<RigidBodyLoad<dim>>
+    particle_loads(std::vector<Flow::PartialLoad<dim>> partial,
+                   const InnerMomentumLevels          &inner,
+                   const double                        dt);
+
+    /**
+     * The start-up probe (collective, within a prepared flow step): solve
+     * the step once with every body's velocity raised by g dt and return
+     * the particles' loads, then set the obstacles back to @p states (the
+     * owned particles, then their periodic images). The
+     * difference to the loads of the true solve is the fluid's response to
+     * the particles' velocity, which the damping mass otherwise measures
+     * only from two flow steps (FlowStepHistory::response_damping_mass()).
+     */
+    std::vector<RigidBodyLoad<dim>>
+    probe_loads(const std::vector<RigidBodyState<dim>> &states,
+                const InnerMomentumLevels              &inner,
+                const double                            dt);
 
     /// Stop with a message if a particle is smaller than the flow's mask
     /// width (collective).

@@ -103,6 +103,22 @@ namespace MeltDEM::Coupling
                  const double          dt,
                  const double          largest_response) const;
 
+    /**
+     * The damping mass [kg] of a measured response: the force change
+     * @p dF [N] that followed the velocity change @p dv [m/s] over a step
+     * @p dt [s] gives K dt = -dt (dF . dv) / |dv|^2; it is returned where it
+     * exceeds what the explicit exchange bears, m + 2 m_v (@p mass,
+     * @p virtual_mass [kg]), and lies within @p largest_response [kg], and 0
+     * otherwise.
+     */
+    static double
+    response_damping_mass(const double          mass,
+                          const double          virtual_mass,
+                          const Tensor<1, dim> &dF,
+                          const Tensor<1, dim> &dv,
+                          const double          dt,
+                          const double          largest_response);
+
     /// Replace the history by that of the flow step just taken: for each of
     /// @p ids its velocity, angular velocity, force and damping mass there.
     void

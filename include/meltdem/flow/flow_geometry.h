@@ -3,6 +3,7 @@
 
 #include <meltdem/core/rigid_body.h>
 #include <meltdem/flow/flow_scene_data.h>
+#include <meltdem/flow/hydrodynamic_loads.h>
 
 #include <deal.II/base/function.h>
 #include <deal.II/distributed/tria.h>
@@ -48,6 +49,32 @@ namespace MeltDEM::Flow
                        const unsigned int                         extra_levels,
                        const double margin = 0) const;
 
+    /**
+     * After a mesh change: flag for refinement every owned cell whose
+     * periodic neighbour across a face is finer (collective; returns
+     * whether any rank flagged one). Repeated until it returns false, it
+     * leaves equal levels on both sides of every periodic face, which the
+     * flow's multigrid needs (FlowDiscretization).
+     */
+    bool
+    flag_periodic_mismatch(
+      parallel::distributed::Triangulation<dim> &mesh) const;
+
+    /**
+     * The periodic images of @p bodies: every body whose sphere, grown by
+     * @p reach [m], crosses a face of a periodic direction, shifted by the
+     * period across it (and across the edges and corners where several
+     * periodic directions meet). @p origin gets the index into @p bodies
+     * of each image. An image's id is its body's plus code << 56 (code
+     * = sum_d k_d 3^d for a shift by k_d - 1 periods in direction d), so
+     * that an exchange keyed by id keeps them apart; fold_images() adds
+     * their loads to their bodies'.
+     */
+    std::vector<RigidBodyState<dim>>
+    periodic_images(const std::vector<RigidBodyState<dim>> &bodies,
+                    const double                            reach,
+                    std::vector<unsigned int>              &origin) const;
+
     /// A characteristic speed for the first step (the fluid starts at rest):
     /// the boundary velocity, the shear's, the obstacles' surface speed.
     double
@@ -68,6 +95,18 @@ namespace MeltDEM::Flow
     Point<dim>              drop_centre;
     std::vector<Point<dim>> pressure_points;
   };
+
+  /**
+   * Add the summed partial loads of periodic images (FlowGeometry::
+   * periodic_images()) to those of their bodies: @p loads holds the
+   * bodies, then the images in the order of @p origin; the images' entries
+   * are removed. Torques about an image's centre are those about its
+   * body's (the same rigid motion shifted by the period).
+   */
+  template <int dim>
+  void
+  fold_images(std::vector<PartialLoad<dim>>   &loads,
+              const std::vector<unsigned int> &origin);
 } // namespace MeltDEM::Flow
 
 #endif

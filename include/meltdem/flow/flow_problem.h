@@ -137,6 +137,9 @@ namespace MeltDEM::Flow
     SectionTimer             timer;
     std::vector<std::string> force_columns;
     ObstacleExchange<dim>    exchange;
+    /// per periodic image after this rank's obstacles the index of its
+    /// obstacle (set_obstacles())
+    std::vector<unsigned int> image_origin;
 
     /// Boundary conditions and body force (gravity, the drop's @p capillary
     /// force if any) on the solver, before its setup.
