@@ -15,6 +15,7 @@
 
 #include "cell_coefficients.h"
 #include "flow_discretization.h"
+#include "periodic_mg_transfer.h"
 #include "velocity_level_operator.h"
 
 namespace MeltDEM::Flow
@@ -55,9 +56,7 @@ namespace MeltDEM::Flow
     using SmootherType =
       PreconditionChebyshev<LevelOperator, DistributedVector<float>>;
     using VelocityPreconditioner =
-      PreconditionMG<dim,
-                     DistributedVector<float>,
-                     MGTransferMatrixFree<dim, float>>;
+      PreconditionMG<dim, DistributedVector<float>, PeriodicMGTransfer<dim>>;
 
     void
     setup_velocity_multigrid(const NavierStokesData &data);

@@ -311,6 +311,7 @@ namespace MeltDEM::Flow
     for (const auto id : boundary.free_slip)
       mg_constrained.make_no_normal_flux_constraints(dof_u, id, 0);
     mg_data.resize(0, n_levels - 1);
+    mg_transfer = std::make_unique<PeriodicMGTransfer<dim>>(mg_constrained);
     for (unsigned int level = 0; level < n_levels; ++level)
       {
         IndexSet relevant;
@@ -320,6 +321,10 @@ namespace MeltDEM::Flow
         level_constraints.add_lines(mg_constrained.get_boundary_indices(level));
         add_level_periodicity_constraints(level, level_constraints);
         level_constraints.close();
+        mg_transfer->set_level_periodicity(level,
+                                           level_constraints,
+                                           dof_u.locally_owned_mg_dofs(level),
+                                           mesh.get_communicator());
         typename MatrixFree<dim, float>::AdditionalData lad;
         lad.tasks_parallel_scheme =
           MatrixFree<dim, float>::AdditionalData::none;
@@ -333,8 +338,6 @@ namespace MeltDEM::Flow
                                QGauss<1>(degree + 1),
                                lad);
       }
-    mg_transfer =
-      std::make_unique<MGTransferMatrixFree<dim, float>>(mg_constrained);
     mg_transfer->build(dof_u);
   }
 

@@ -19,6 +19,8 @@
 #include <tuple>
 #include <vector>
 
+#include "periodic_mg_transfer.h"
+
 namespace MeltDEM::Flow
 {
   using namespace dealii;
@@ -113,7 +115,7 @@ namespace MeltDEM::Flow
 
     MGConstrainedDoFs                                      mg_constrained;
     MGLevelObject<std::shared_ptr<MatrixFree<dim, float>>> mg_data;
-    std::unique_ptr<MGTransferMatrixFree<dim, float>>      mg_transfer;
+    std::unique_ptr<PeriodicMGTransfer<dim>>               mg_transfer;
 
   private:
     /// Boundary ids of the mesh (all ranks).
