@@ -1,8 +1,10 @@
 #include <meltdem/core/checkpoint.h>
 #include <meltdem/core/exceptions.h>
+#include <meltdem/core/mesh_limits.h>
 #include <meltdem/coupling/coupled_problem.h>
 
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/numbers.h>
 
 #include <algorithm>
 #include <cmath>
@@ -136,13 +138,48 @@ namespace MeltDEM::Coupling
                   std::to_string(particle_levels),
                 "the 'Coupled scene/cells per diameter' of the "
                 "interrupted run");
+    // the adapted mesh's size before it is built: each particle's band
+    // (the shell within max(margin, h_f) of its surface, in cells h_f) and
+    // the coarser grading layers around it (about two more shells of
+    // surface / h^(dim-1) cells over all levels), bounded by the mesh
+    // refined everywhere
+    const double h_f     = h / std::pow(2., particle_levels);
+    const double reach   = std::max(refinement_margin, h_f);
+    const auto   measure = [](const double radius) {
+      return dim == 2 ? numbers::PI * radius * radius :
+                          4. / 3. * numbers::PI * radius * radius * radius;
+    };
+    const auto &p    = dem.solver().particles();
+    double      band = 0;
+    for (unsigned int i = 0; i < p.n_owned(); ++i)
+      {
+        const double ri      = p.radius[i];
+        const double surface = dim == 2 ?
+                                 2 * numbers::PI * (ri + reach) :
+                                 4 * numbers::PI * (ri + reach) * (ri + reach);
+        band += (measure(ri + reach) - measure(std::max(ri - reach, 0.))) /
+                  std::pow(h_f, dim) +
+                2 * surface / std::pow(h_f, dim - 1);
+      }
+    const double uniform = mesh.n_global_active_cells();
+    const double estimate =
+      uniform + std::min(Utilities::MPI::sum(band, comm),
+                         uniform * (std::pow(2., dim * particle_levels) - 1));
+    check_mesh_memory(estimate,
+                      dim,
+                      "parameter 'Coupled scene/cells per diameter' (" +
+                        to_string(data.cells_per_diameter) + ", " +
+                        std::to_string(particle_levels) +
+                        " levels around the particles)",
+                      comm);
     log << "Refinement following the particles: " << particle_levels
         << " levels above the uniform mesh (h = " << h << " m), "
         << 2 * r / (h / std::pow(2., particle_levels))
         << " cells per diameter of the smallest particle within "
         << refinement_margin
         << " m of each surface (at least a cell); the mesh adapts "
-           "whenever a particle has moved half that\n";
+           "whenever a particle has moved half that; estimated at most "
+        << static_cast<unsigned long>(estimate) << " cells\n";
   }
 
 
