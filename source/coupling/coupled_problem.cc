@@ -342,7 +342,8 @@ namespace MeltDEM::Coupling
     columns.push_back("largest_damping_mass_coefficient");
     columns.push_back("obstacle_courant_number");
     // the momentum balance of the whole system (doc/coupling.md)
-    for (const std::string name : {"fluid", "particle", "inner_fluid"})
+    for (const std::string name :
+         {"fluid", "particle", "inner_fluid", "damping_withheld"})
       for (int d = 0; d < dim; ++d)
         columns.push_back(name + "_momentum_" + std::string(1, "xyz"[d]));
     const std::string file = data.dem.output.directory + "/coupling.csv";
@@ -544,6 +545,7 @@ namespace MeltDEM::Coupling
       std::vector<AngularVector<dim>> spins(loads.size());
       largest_damping      = 0;
       inner_fluid_momentum = Tensor<1, dim>();
+      damping_withheld     = Tensor<1, dim>();
       for (std::size_t i = 0; i < loads.size(); ++i)
         {
           // 2D: the DEM's disks have a thickness (their diameter if none)
@@ -558,6 +560,9 @@ namespace MeltDEM::Coupling
           const auto               *past  = history.find(ids[i]);
           if (past)
             {
+              // the momentum the damping mass of the last step kept from
+              // the particle without the fluid giving it: D (v^n - v^{n-1})
+              damping_withheld += past->damping_mass * (v - past->velocity[0]);
               to_hold[i].reference_acceleration =
                 (inner.c0 * v - inner.c1 * past->velocity[0] +
                  inner.c2 * past->velocity[1]) /
@@ -657,13 +662,14 @@ namespace MeltDEM::Coupling
     // particles' velocities of the last flow step
     const auto    &p     = dem.solver().particles();
     const double   depth = p.disk_thickness() > 0 ? p.disk_thickness() : 1.;
-    Tensor<1, dim> particle_momentum, inner_momentum;
+    Tensor<1, dim> particle_momentum, inner_momentum, withheld;
     for (unsigned int i = 0; i < p.n_owned(); ++i)
       particle_momentum += p.velocity[i] / p.inverse_mass[i];
     for (int d = 0; d < dim; ++d)
       {
         particle_momentum[d] = Utilities::MPI::sum(particle_momentum[d], comm);
         inner_momentum[d] = Utilities::MPI::sum(inner_fluid_momentum[d], comm);
+        withheld[d]       = Utilities::MPI::sum(damping_withheld[d], comm);
       }
     if (root)
       {
@@ -685,6 +691,8 @@ namespace MeltDEM::Coupling
           row.push_back(particle_momentum[d]);
         for (int d = 0; d < dim; ++d)
           row.push_back(inner_momentum[d]);
+        for (int d = 0; d < dim; ++d)
+          row.push_back(withheld[d]);
         csv.add_row(row);
       }
     if (data.vtu_interval > 0 && (step % data.vtu_interval == 0 || final))

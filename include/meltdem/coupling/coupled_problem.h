@@ -172,6 +172,10 @@ namespace MeltDEM::Coupling
     /// sum of rho_f V v over the owned particles at the last flow step
     /// (the fluid the obstacles carried inside them) [kg m/s]
     Tensor<1, dim> inner_fluid_momentum;
+    /// sum of D (v^n - v^{n-1}) over the owned particles, measured in the
+    /// step from t^n: the momentum the damping mass kept from them over
+    /// [t^{n-1}, t^n] without the fluid's giving it [kg m/s]
+    Tensor<1, dim> damping_withheld;
     /// the largest |v| dt / h of the particles entering the last flow step
     double obstacle_courant = 0;
     /// whether the log has warned of an obstacle Courant number above 1
