@@ -140,15 +140,20 @@ namespace MeltDEM::Coupling
                 "interrupted run");
     // the adapted mesh's size before it is built: each particle's band
     // (the shell within max(margin, h_f) of its surface, in cells h_f) and
-    // the coarser grading layers around it (about two more shells of
-    // surface / h^(dim-1) cells over all levels), bounded by the mesh
-    // refined everywhere
+    // the grading around it: a cell of size h is refined within its
+    // diameter sqrt(dim) h of the surface, a shell of 2 sqrt(dim) h whose
+    // 2^dim children per cell give 2^dim 2 sqrt(dim) S / h^(dim-1) cells
+    // one level finer; summed over the levels (ratio 2^(1-dim)) from the
+    // finest, c_g S / h_f^(dim-1) with c_g = 4 sqrt(dim) / (1 - 2^(1-dim)).
+    // Bounded by the mesh refined everywhere.
     const double h_f     = h / std::pow(2., particle_levels);
     const double reach   = std::max(refinement_margin, h_f);
     const auto   measure = [](const double radius) {
       return dim == 2 ? numbers::PI * radius * radius :
                           4. / 3. * numbers::PI * radius * radius * radius;
     };
+    const double grading =
+      4 * std::sqrt(double(dim)) / (1 - std::pow(2., 1 - dim));
     const auto &p    = dem.solver().particles();
     double      band = 0;
     for (unsigned int i = 0; i < p.n_owned(); ++i)
@@ -159,7 +164,7 @@ namespace MeltDEM::Coupling
                                  4 * numbers::PI * (ri + reach) * (ri + reach);
         band += (measure(ri + reach) - measure(std::max(ri - reach, 0.))) /
                   std::pow(h_f, dim) +
-                2 * surface / std::pow(h_f, dim - 1);
+                grading * surface / std::pow(h_f, dim - 1);
       }
     const double uniform = mesh.n_global_active_cells();
     const double estimate =
