@@ -65,6 +65,21 @@ namespace MeltDEM::Benchmarks
       return value;
     }
 
+    /// Positional argument @p k as a number >= 0, or @p fallback (text,
+    /// parsed the same way).
+    double
+    nonnegative(const unsigned int k,
+                const std::string &fallback,
+                const std::string &what) const
+    {
+      const std::string t     = text(k, fallback);
+      char             *end   = nullptr;
+      const double      value = std::strtod(t.c_str(), &end);
+      if (end == t.c_str() || *end != '\0' || !(value >= 0))
+        fail(what + " '" + t + "' is not a number >= 0");
+      return value;
+    }
+
     /// Positional argument @p k as text, or @p fallback.
     std::string
     text(const unsigned int k, const std::string &fallback) const

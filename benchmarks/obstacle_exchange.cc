@@ -30,12 +30,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <vector>
 
 #include "benchmark_arguments.h"
+#include "benchmark_random.h"
 
 using namespace dealii;
 using namespace MeltDEM;
@@ -64,18 +65,6 @@ namespace
     return v[v.size() / 2];
   }
 
-  /// Uniform numbers in [0, 1) from a 64-bit linear congruential generator
-  /// (the same sequence on every rank and platform).
-  struct Random
-  {
-    std::uint64_t state;
-    double
-    operator()()
-    {
-      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-      return (state >> 11) * (1.0 / 9007199254740992.0);
-    }
-  };
 } // namespace
 
 int
@@ -94,11 +83,7 @@ main(int argc, char **argv)
   const unsigned int repeats = args.integer(0, 5, 1, 1000, "REPEATS");
   const long         max_obstacles =
     args.integer(1, 100000, 100, 1000000, "MAX_OBSTACLES");
-  const std::string penalty_text = args.text(2, "1e-4");
-  char             *penalty_end  = nullptr;
-  const double      penalty = std::strtod(penalty_text.c_str(), &penalty_end);
-  if (*penalty_end != '\0' || !(penalty >= 0))
-    args.fail("PENALTY '" + penalty_text + "' is not a time >= 0");
+  const double penalty = args.nonnegative(2, "1e-4", "PENALTY");
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const MPI_Comm                   comm = MPI_COMM_WORLD;
   const unsigned int rank    = Utilities::MPI::this_mpi_process(comm),
@@ -131,7 +116,7 @@ main(int argc, char **argv)
   for (const long n : counts)
     {
       const double radius = n > 0 ? std::cbrt(0.15 * 3 / (4 * M_PI * n)) : 0.;
-      Random       random{12345};
+      Benchmarks::Random             random{12345};
       std::vector<RigidBodyState<3>> owned;
       for (long i = 0; i < n; ++i)
         {

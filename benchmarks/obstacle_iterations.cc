@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "benchmark_arguments.h"
+#include "benchmark_random.h"
 
 using namespace dealii;
 using namespace MeltDEM;
@@ -71,18 +72,6 @@ namespace
     }
   };
 
-  /// Uniform numbers in [0, 1) from a 64-bit linear congruential generator
-  /// (the same sequence on every rank and platform).
-  struct Random
-  {
-    std::uint64_t state;
-    double
-    operator()()
-    {
-      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-      return (state >> 11) * (1.0 / 9007199254740992.0);
-    }
-  };
 
   unsigned int
   median(std::vector<unsigned int> v)
@@ -107,10 +96,7 @@ main(int argc, char **argv)
   const long max_obstacles =
     args.integer(0, 10000, 1, 1000000, "MAX_OBSTACLES");
   const std::string penalty_text = args.text(1, "0");
-  char             *penalty_end  = nullptr;
-  const double      penalty = std::strtod(penalty_text.c_str(), &penalty_end);
-  if (*penalty_end != '\0' || !(penalty >= 0))
-    args.fail("PENALTY '" + penalty_text + "' is not a time >= 0");
+  const double      penalty      = args.nonnegative(1, "0", "PENALTY");
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const MPI_Comm                   comm = MPI_COMM_WORLD;
   const unsigned int rank    = Utilities::MPI::this_mpi_process(comm),
@@ -145,7 +131,7 @@ main(int argc, char **argv)
           continue;
         const double radius =
           n > 0 ? std::min(0.1, std::cbrt(0.1 * 3 / (4 * M_PI * n))) : 0.;
-        Random                         random{2024};
+        Benchmarks::Random             random{2024};
         std::vector<RigidBodyState<3>> owned;
         for (long i = 0; i < n; ++i)
           {

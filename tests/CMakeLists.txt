@@ -74,55 +74,50 @@ foreach(_case "flow_restart;flow;forces.csv,statistics.csv;degree"
   endforeach()
 endforeach()
 
-# density ratios 1.001 and 1.01: a coupled fall that scales with
-# rho_s - rho_f (tests/density_ratio_scaling.py)
+# Tests that a Python script (tests/NAME.py) runs through the application
+# on a parameter file and checks against physics: TEST the ctest name, PRM
+# the parameter file; with NPROC > 1 the script launches the application on
+# that many ranks (name TEST.mpirun=NPROC).
 find_program(MELTDEM_PYTHON3 python3 REQUIRED)
-add_test(NAME coupling/density_ratio_scaling
-  COMMAND ${MELTDEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/density_ratio_scaling.py
-          $<TARGET_FILE:meltdem_app>
-          ${CMAKE_CURRENT_SOURCE_DIR}/app/density_ratio_scaling.prm
-          ${CMAKE_CURRENT_BINARY_DIR}/coupling/density_ratio_scaling)
+function(meltdem_script_test _test _script _prm _nproc)
+  set(_name ${_test})
+  set(_launcher)
+  if(_nproc GREATER 1)
+    set(_name ${_test}.mpirun=${_nproc})
+    set(_launcher ${DEAL_II_MPIEXEC} ${_nproc})
+  endif()
+  add_test(NAME ${_name}
+    COMMAND ${MELTDEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/${_script}.py
+            $<TARGET_FILE:meltdem_app> ${_prm}
+            ${CMAKE_CURRENT_BINARY_DIR}/${_name} ${_launcher})
+  if(_nproc GREATER 1)
+    set_tests_properties(${_name} PROPERTIES
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
+      PROCESSORS ${_nproc})
+  endif()
+endfunction()
 
+# density ratios 1.001 and 1.01: a coupled fall that scales with
+# rho_s - rho_f
+meltdem_script_test(coupling/density_ratio_scaling density_ratio_scaling
+  ${CMAKE_CURRENT_SOURCE_DIR}/app/density_ratio_scaling.prm 1)
 # the momentum of the whole coupled system (fluid, particle, the fluid
-# inside it) conserved in a periodic box (tests/momentum_balance.py)
-add_test(NAME coupling/momentum_balance
-  COMMAND ${MELTDEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/momentum_balance.py
-          $<TARGET_FILE:meltdem_app>
-          ${CMAKE_CURRENT_SOURCE_DIR}/app/momentum_balance_2d.prm
-          ${CMAKE_CURRENT_BINARY_DIR}/coupling/momentum_balance)
-
+# inside it) conserved in a periodic box
+meltdem_script_test(coupling/momentum_balance momentum_balance
+  ${CMAKE_CURRENT_SOURCE_DIR}/app/momentum_balance_2d.prm 1)
 # no force spike from an unresolved gap at the start of a coupled run
-# (tests/unresolved_gap_start.py)
-add_test(NAME coupling/unresolved_gap_start
-  COMMAND ${MELTDEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/unresolved_gap_start.py
-          $<TARGET_FILE:meltdem_app>
-          ${CMAKE_CURRENT_SOURCE_DIR}/app/coupled_restart.prm
-          ${CMAKE_CURRENT_BINARY_DIR}/coupling/unresolved_gap_start)
-
+meltdem_script_test(coupling/unresolved_gap_start unresolved_gap_start
+  ${CMAKE_CURRENT_SOURCE_DIR}/app/coupled_restart.prm 1)
 # a disk spanning a periodic face is its own translate, on a uniform and on
-# an adaptive mesh, on 1 and 2 ranks (tests/periodic_translation.py)
-add_test(NAME coupling/periodic_translation
-  COMMAND ${MELTDEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/periodic_translation.py
-          $<TARGET_FILE:meltdem_app>
-          ${CMAKE_CURRENT_SOURCE_DIR}/app/periodic_disk_2d.prm
-          ${CMAKE_CURRENT_BINARY_DIR}/coupling/periodic_translation)
-add_test(NAME coupling/periodic_translation.mpirun=2
-  COMMAND ${MELTDEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/periodic_translation.py
-          $<TARGET_FILE:meltdem_app>
-          ${CMAKE_CURRENT_SOURCE_DIR}/app/periodic_disk_2d.prm
-          ${CMAKE_CURRENT_BINARY_DIR}/coupling/periodic_translation.mpirun=2
-          ${DEAL_II_MPIEXEC} 2)
-set_tests_properties(coupling/periodic_translation.mpirun=2 PROPERTIES
-  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
-  PROCESSORS 2)
-
+# an adaptive mesh, on 1 and 2 ranks
+foreach(_nproc 1 2)
+  meltdem_script_test(coupling/periodic_translation periodic_translation
+    ${CMAKE_CURRENT_SOURCE_DIR}/app/periodic_disk_2d.prm ${_nproc})
+endforeach()
 # a periodic sphere array does not depend on where its sphere sits, also
-# across the periodic faces (tests/sphere_array_translation.py)
-add_test(NAME flow/sphere_array_translation
-  COMMAND ${MELTDEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/sphere_array_translation.py
-          $<TARGET_FILE:meltdem_app>
-          ${CMAKE_SOURCE_DIR}/parameter_files/flow_sphere_array.prm
-          ${CMAKE_CURRENT_BINARY_DIR}/flow/sphere_array_translation)
+# across the periodic faces
+meltdem_script_test(flow/sphere_array_translation sphere_array_translation
+  ${CMAKE_SOURCE_DIR}/parameter_files/flow_sphere_array.prm 1)
 
 # the flow physics tests (same tolerances) on two ranks: the mesh, the
 # multigrid hierarchy and the obstacle forces split between the ranks
