@@ -36,7 +36,7 @@
 #include <vector>
 
 #include "benchmark_arguments.h"
-#include "benchmark_random.h"
+#include "benchmark_tools.h"
 
 using namespace dealii;
 using namespace MeltDEM;
@@ -57,14 +57,6 @@ namespace
         .count();
     return Utilities::MPI::max(s, comm);
   }
-
-  double
-  median(std::vector<double> v)
-  {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-  }
-
 } // namespace
 
 int
@@ -157,8 +149,10 @@ main(int argc, char **argv)
         Utilities::MPI::max<unsigned long>(owned.size(), comm);
       const unsigned long received_max =
         Utilities::MPI::max<unsigned long>(received.size(), comm);
-      const double ex = median(t_exchange), set = median(t_set),
-                   ld = median(t_loads), st = median(t_step);
+      const double ex  = Benchmarks::median(t_exchange),
+                   set = Benchmarks::median(t_set),
+                   ld  = Benchmarks::median(t_loads),
+                   st  = Benchmarks::median(t_step);
       if (rank == 0)
         std::printf("%u,%u,%ld,%.4e,%lu,%lu,%lu,%.4e,%.4e,%.4e,%.4e,%u,%.4e\n",
                     n_ranks,

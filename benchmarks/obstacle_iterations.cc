@@ -34,7 +34,7 @@
 #include <vector>
 
 #include "benchmark_arguments.h"
-#include "benchmark_random.h"
+#include "benchmark_tools.h"
 
 using namespace dealii;
 using namespace MeltDEM;
@@ -73,12 +73,6 @@ namespace
   };
 
 
-  unsigned int
-  median(std::vector<unsigned int> v)
-  {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-  }
 } // namespace
 
 int
@@ -164,7 +158,7 @@ main(int argc, char **argv)
         std::vector<unsigned int> iterations;
         for (unsigned int step = 0; step < 3; ++step)
           iterations.push_back(solver.advance(dt).iterations);
-        const unsigned int m = median(iterations);
+        const unsigned int m = Benchmarks::median(iterations);
         if (n == 0)
           baseline = m;
         if (rank == 0)
