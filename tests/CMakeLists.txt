@@ -109,10 +109,13 @@ meltdem_script_test(coupling/momentum_balance momentum_balance
 meltdem_script_test(coupling/unresolved_gap_start unresolved_gap_start
   ${CMAKE_CURRENT_SOURCE_DIR}/app/coupled_restart.prm 1)
 # a disk spanning a periodic face is its own translate, on a uniform and on
-# an adaptive mesh, on 1 and 2 ranks
+# an adaptive mesh, and a sphere spanning two periodic directions, on 1 and
+# 2 ranks
 foreach(_nproc 1 2)
   meltdem_script_test(coupling/periodic_translation periodic_translation
     ${CMAKE_CURRENT_SOURCE_DIR}/app/periodic_disk_2d.prm ${_nproc})
+  meltdem_script_test(coupling/periodic_translation_3d periodic_translation
+    ${CMAKE_CURRENT_SOURCE_DIR}/app/periodic_sphere_3d.prm ${_nproc})
 endforeach()
 # a periodic sphere array does not depend on where its sphere sits, also
 # across the periodic faces
