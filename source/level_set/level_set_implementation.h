@@ -669,6 +669,13 @@ namespace MeltDEM::LevelSet
       return sharp_shape_error(mapping, fe, dof, phi, d);
     }
 
+    double
+    weighted_volume(const Function<dim> &w) const
+    {
+      phi.update_ghost_values();
+      return LevelSet::weighted_volume(mapping, fe, dof, phi, w);
+    }
+
     /// The projected (filtered) normals into normals[]; with @p at_points
     /// also their unit vectors at the quadrature points.
     void

@@ -438,6 +438,36 @@ namespace MeltDEM::LevelSet
 
 
 
+  template <int dim>
+  double
+  weighted_volume(const Mapping<dim>                               &mapping,
+                  const FE_Q<dim>                                  &fe,
+                  const DoFHandler<dim>                            &dof,
+                  const LinearAlgebra::distributed::Vector<double> &phi,
+                  const Function<dim>                              &w)
+  {
+    const QGauss<dim>   quadrature(fe.degree + 2);
+    FEValues<dim>       fe_values(mapping,
+                            fe,
+                            quadrature,
+                            update_values | update_quadrature_points |
+                              update_JxW_values);
+    std::vector<double> values(quadrature.size());
+    double              sum = 0;
+    for (const auto &cell : dof.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          fe_values.get_function_values(phi, values);
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            sum += values[q] * w.value(fe_values.quadrature_point(q)) *
+                   fe_values.JxW(q);
+        }
+    return Utilities::MPI::sum(sum, phi.get_mpi_communicator());
+  }
+
+
+
   template LevelSetStatistics
   volume_statistics<2, 1>(const MatrixFree<2, double> &,
                           const LinearAlgebra::distributed::Vector<double> &,
@@ -482,4 +512,16 @@ namespace MeltDEM::LevelSet
                        const DoFHandler<3> &,
                        const LinearAlgebra::distributed::Vector<double> &,
                        const Function<3> &);
+  template double
+  weighted_volume<2>(const Mapping<2> &,
+                     const FE_Q<2> &,
+                     const DoFHandler<2> &,
+                     const LinearAlgebra::distributed::Vector<double> &,
+                     const Function<2> &);
+  template double
+  weighted_volume<3>(const Mapping<3> &,
+                     const FE_Q<3> &,
+                     const DoFHandler<3> &,
+                     const LinearAlgebra::distributed::Vector<double> &,
+                     const Function<3> &);
 } // namespace MeltDEM::LevelSet

@@ -3,7 +3,8 @@
 
 // Measures of a level set field phi (private to source/level_set): its
 // volume and range, the sharp phase {phi > 1/2}, the area where the
-// sharp phase and a reference shape disagree. phi must be ghosted.
+// sharp phase and a reference shape disagree, weighted integrals of phi.
+// phi must be ghosted.
 #include <meltdem/level_set/level_set_solver.h>
 
 #include <deal.II/base/function.h>
@@ -75,6 +76,16 @@ namespace MeltDEM::LevelSet
                     const DoFHandler<dim>                            &dof,
                     const LinearAlgebra::distributed::Vector<double> &phi,
                     const Function<dim>                              &d);
+
+  /// int phi w dx for a weight @p w, by a (p + 2)-point Gauss rule per cell
+  /// (collective).
+  template <int dim>
+  double
+  weighted_volume(const Mapping<dim>                               &mapping,
+                  const FE_Q<dim>                                  &fe,
+                  const DoFHandler<dim>                            &dof,
+                  const LinearAlgebra::distributed::Vector<double> &phi,
+                  const Function<dim>                              &w);
 } // namespace MeltDEM::LevelSet
 
 #endif

@@ -243,6 +243,13 @@ namespace MeltDEM::LevelSet
   }
 
   template <int dim, int degree>
+  double
+  LevelSetSolver<dim, degree>::weighted_volume(const Function<dim> &w) const
+  {
+    return impl->weighted_volume(w);
+  }
+
+  template <int dim, int degree>
   void
   LevelSetSolver<dim, degree>::compute_normal_and_curvature()
   {

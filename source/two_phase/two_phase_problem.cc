@@ -424,6 +424,8 @@ namespace MeltDEM::TwoPhase
       columns.push_back(c);
     if (!pressure_points.empty())
       columns.push_back("pressure_difference");
+    if (data.shape == "layer")
+      columns.push_back("wave_amplitude");
     if (root)
       {
         if (restarted)
@@ -569,6 +571,24 @@ namespace MeltDEM::TwoPhase
                                          0. :
                                          flow.pressure_at(pressure_points[0]) -
                                            flow.pressure_at(pressure_points[1]);
+    // the layer's cosine mode: int phi cos(k (x - x_lo)) dx = a L A / 2 for
+    // a surface h + a cos(k (x - x_lo)) (phi = 1 below it; A the box's
+    // cross-section normal to x and to the vertical, 1 in 2D)
+    double wave_amplitude = 0;
+    if (data.shape == "layer")
+      {
+        const double length  = upper[0] - lower[0];
+        double       section = 1;
+        for (int d = 1; d < dim - 1; ++d)
+          section *= upper[d] - lower[d];
+        const double                                x_lo = lower[0];
+        const ScalarFunctionFromFunctionObject<dim> mode(
+          [&](const Point<dim> &x) {
+            return std::cos(2. * numbers::PI * (x[0] - x_lo) / length);
+          });
+        wave_amplitude =
+          2. * level_set.weighted_volume(mode) / (length * section);
+      }
     if (!root)
       return;
     std::vector<double> row = {s.time,
@@ -593,6 +613,8 @@ namespace MeltDEM::TwoPhase
       row.push_back(v);
     if (!pressure_points.empty())
       row.push_back(pressure_difference);
+    if (data.shape == "layer")
+      row.push_back(wave_amplitude);
     statistics.add_row(row);
   }
 

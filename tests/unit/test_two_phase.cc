@@ -650,3 +650,52 @@ TEST_CASE("A metal pool under gas (density ratio 2500): the standing "
   CHECK(*lowest < 0.2 * data.amplitude);
   CHECK(std::abs(volume) < 0.02);
 }
+
+
+
+TEST_CASE("Capillary wave: the first turning point against Prosperetti's "
+          "(1981) solution with the interface refined twice",
+          "[two_phase]")
+{
+  // parameter_files/two_phase_capillary_wave.prm (lambda = 1, rho 1 / 1,
+  // La = 3000, a0 = 0.01) on 8 x 16 cells with two levels more at the
+  // interface (h = 1/32 there), to t = 0.4
+  TwoPhase::TwoPhaseSceneData data;
+  data.lower                 = "0, -1";
+  data.upper                 = "1, 1";
+  data.subdivisions          = "1, 2";
+  data.refinements           = 3;
+  data.interface_refinements = 2;
+  data.no_slip               = "";
+  data.free_slip             = "0, 1, 2, 3";
+  data.shape                 = "layer";
+  data.layer_height          = 0;
+  data.amplitude             = 0.01;
+  data.density_1 = data.density_2 = 1;
+  data.viscosity_1 = data.viscosity_2 = 0.0182571749236;
+  data.surface_tension                = 1;
+  data.gravity                        = "0, 0";
+  data.end_time                       = 0.4;
+  use_scene_scheme(data);
+  const auto table = IO::read_csv(
+    run_quietly(data, "two_phase_capillary_wave") + "/statistics.csv");
+  const std::vector<double> t = column(table, "time");
+  const std::vector<double> a = column(table, "wave_amplitude");
+  const double volume         = column(table, "relative_volume_change").back();
+  const auto   trough         = std::min_element(a.begin(), a.end());
+  const double t_trough       = t[trough - a.begin()];
+  // Prosperetti's a(t) (benchmarks/capillary_wave_theory.py): the first
+  // turning point at t = 0.3052 with a = -0.7300 a0
+  INFO("a(0) = " << a[0] << ", trough " << *trough / data.amplitude
+                 << " a0 at t = " << t_trough << ", volume change " << volume);
+  // the cosine mode of the initial profile is the wave's amplitude
+  // (measured 0.99961 a0)
+  CHECK(std::abs(a[0] - data.amplitude) < 1e-3 * data.amplitude);
+  // measured (1 and 2 ranks): t = 0.3223 (+5.6%), -0.7667 a0 (+5.0%); the
+  // error is first order in the interface width (doc/two_phase.md,
+  // "Capillary wave"): 16.9% / 11.7% on the uniform 16 x 32 mesh, 1.8% /
+  // 1.9% with h = 1/64 at the interface
+  CHECK(std::abs(t_trough - 0.3052) < 0.08 * 0.3052);
+  CHECK(std::abs(*trough / data.amplitude + 0.7300) < 0.08 * 0.7300);
+  CHECK(std::abs(volume) < 1e-10);
+}

@@ -190,6 +190,11 @@ namespace MeltDEM::LevelSet
     double
     shape_error(const Function<dim> &d) const;
 
+    /// int phi w dx for a weight @p w [m^dim times the unit of w], e.g. a
+    /// cosine mode of a layer's surface (collective).
+    double
+    weighted_volume(const Function<dim> &w) const;
+
     /**
      * Adaptive meshes: after flagging cells, prepare_mesh_change(), then
      * Triangulation::execute_coarsening_and_refinement(), then

@@ -27,7 +27,10 @@ namespace MeltDEM::TwoPhase
    * Outputs statistics.csv (time, step, dt, phase-1 volume and its relative
    * change, its sharp volume, the volume of phase 2, centroid, mean velocity,
    * circularity (2D) or sphericity (3D), kinetic energy, divergence, linear
-   * iterations, a pressure difference between two points if asked),
+   * iterations, a pressure difference between two points if asked, and
+   * for a layer the amplitude of its surface's cosine mode, 2 int phi
+   * cos(k (x - x_lo)) dx / (L A), A the cross-section normal to x and the
+   * vertical, 1 in 2D),
    * result.csv (extremes of circularity and rise velocity with
    * their times, the final centroid), VTU frames (velocity, pressure, phi) with
    * a PVD series, progress lines and a timer summary.
