@@ -30,6 +30,7 @@ if case == "capillary":
 for name, style, family in families:
     if not family:
         continue
+    family.sort(key=lambda r: float(r["seconds"]))
     seconds = [float(r["seconds"]) for r in family]
     for k, (key, label) in enumerate(keys):
         ax[0].loglog(seconds, [abs(float(r[key])) for r in family], style,
@@ -60,6 +61,8 @@ if case == "capillary":
     ax[1].set_title("capillary wave, La = 3000, a0 = 0.01 lambda")
 else:
     omega, damping = normal_mode(**MELT_POOL)
+    ax[1].plot(fine, np.exp(-damping * fine) * np.cos(omega * fine), "k",
+               lw=1.5, label="viscous normal mode exp(-gamma t) cos(omega t)")
     ax[1].plot(fine, np.exp(-damping * fine), "k:", lw=1,
                label="envelope of the viscous normal mode (%.4g ms, %.4g 1/s)"
                % (2e3 * math.pi / omega, damping))
