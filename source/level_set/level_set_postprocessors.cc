@@ -404,6 +404,41 @@ namespace MeltDEM::LevelSet
 
 
 
+  namespace
+  {
+    /// int F(phi(x), x) dx over the locally owned cells by @p quadrature,
+    /// summed over the ranks.
+    template <int dim, typename Integrand>
+    double
+    integrate_phi(const Mapping<dim>                               &mapping,
+                  const FE_Q<dim>                                  &fe,
+                  const DoFHandler<dim>                            &dof,
+                  const LinearAlgebra::distributed::Vector<double> &phi,
+                  const Quadrature<dim>                            &quadrature,
+                  const Integrand                                  &integrand)
+    {
+      FEValues<dim>       fe_values(mapping,
+                              fe,
+                              quadrature,
+                              update_values | update_quadrature_points |
+                                update_JxW_values);
+      std::vector<double> values(quadrature.size());
+      double              sum = 0;
+      for (const auto &cell : dof.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fe_values.reinit(cell);
+            fe_values.get_function_values(phi, values);
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              sum += integrand(values[q], fe_values.quadrature_point(q)) *
+                     fe_values.JxW(q);
+          }
+      return Utilities::MPI::sum(sum, phi.get_mpi_communicator());
+    }
+  } // namespace
+
+
+
   template <int dim>
   double
   sharp_shape_error(const Mapping<dim>                               &mapping,
@@ -412,28 +447,14 @@ namespace MeltDEM::LevelSet
                     const LinearAlgebra::distributed::Vector<double> &phi,
                     const Function<dim>                              &d)
   {
-    const QIterated<dim> quadrature(QMidpoint<1>(), 6);
-    FEValues<dim>        fe_values(mapping,
-                            fe,
-                            quadrature,
-                            update_values | update_quadrature_points |
-                              update_JxW_values);
-    std::vector<double>  values(quadrature.size());
-    double               error = 0;
-    for (const auto &cell : dof.active_cell_iterators())
-      if (cell->is_locally_owned())
-        {
-          fe_values.reinit(cell);
-          fe_values.get_function_values(phi, values);
-          for (unsigned int q = 0; q < quadrature.size(); ++q)
-            {
-              const bool inside_h = values[q] > 0.5;
-              const bool inside   = d.value(fe_values.quadrature_point(q)) < 0;
-              if (inside_h != inside)
-                error += fe_values.JxW(q);
-            }
-        }
-    return Utilities::MPI::sum(error, phi.get_mpi_communicator());
+    return integrate_phi(mapping,
+                         fe,
+                         dof,
+                         phi,
+                         QIterated<dim>(QMidpoint<1>(), 6),
+                         [&](const double value, const Point<dim> &x) {
+                           return (value > 0.5) != (d.value(x) < 0) ? 1. : 0.;
+                         });
   }
 
 
@@ -446,24 +467,14 @@ namespace MeltDEM::LevelSet
                   const LinearAlgebra::distributed::Vector<double> &phi,
                   const Function<dim>                              &w)
   {
-    const QGauss<dim>   quadrature(fe.degree + 2);
-    FEValues<dim>       fe_values(mapping,
-                            fe,
-                            quadrature,
-                            update_values | update_quadrature_points |
-                              update_JxW_values);
-    std::vector<double> values(quadrature.size());
-    double              sum = 0;
-    for (const auto &cell : dof.active_cell_iterators())
-      if (cell->is_locally_owned())
-        {
-          fe_values.reinit(cell);
-          fe_values.get_function_values(phi, values);
-          for (unsigned int q = 0; q < quadrature.size(); ++q)
-            sum += values[q] * w.value(fe_values.quadrature_point(q)) *
-                   fe_values.JxW(q);
-        }
-    return Utilities::MPI::sum(sum, phi.get_mpi_communicator());
+    return integrate_phi(mapping,
+                         fe,
+                         dof,
+                         phi,
+                         QGauss<dim>(fe.degree + 2),
+                         [&](const double value, const Point<dim> &x) {
+                           return value * w.value(x);
+                         });
   }
 
 
