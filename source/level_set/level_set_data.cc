@@ -28,11 +28,23 @@ namespace MeltDEM::LevelSet
                       "(measured on the single vortex at 32^2 Q2 cells: "
                       "every 10 steps halves the shape error of every step).",
                       Patterns::Integer(1));
+    prm.add_parameter(
+      "reinitialization diffusion",
+      reinitialization_diffusion,
+      "The reinitialisation's diffusion along the normal: explicit (forward "
+      "Euler) or implicit (a CG solve of (M + dtau eps K_n) per pseudo-time "
+      "step, whose step may then be 15 times larger). Between "
+      "reinitialisations the flow's strain deforms the profile and the "
+      "interface feels it: a standing wave gains energy the faster, the "
+      "slower the profile relaxes (doc/two_phase.md).",
+      Patterns::Selection("explicit|implicit"));
     prm.add_parameter("reinitialization step",
                       reinitialization_step,
-                      "Pseudo-time step as a fraction of the explicit "
-                      "(forward Euler) limit of the normal diffusion, "
-                      "2 (h_min/p)^2 / (dim c_p eps); at most 0.9.");
+                      "Pseudo-time step as a fraction of its limit: with "
+                      "explicit diffusion its forward-Euler limit 2 "
+                      "(h_min/p)^2 / (dim c_p eps), with implicit diffusion "
+                      "eps (half the linear bound of the explicit "
+                      "compression term); at most 0.9.");
     prm.add_parameter(
       "normals",
       normals,
@@ -81,7 +93,7 @@ namespace MeltDEM::LevelSet
     check_input(reinitialization_step > 0 && reinitialization_step <= 0.9,
                 "parameter '" + section + "/reinitialization step'",
                 to_string(reinitialization_step),
-                "0 < factor <= 0.9 (explicit stability)");
+                "0 < factor <= 0.9 (stability of the explicit terms)");
     for (const auto &[name, value] :
          {std::pair<const char *, double>{"normal filter", normal_filter},
           {"curvature filter", curvature_filter}})

@@ -30,6 +30,7 @@
 
 #include "filtered_projection.h"
 #include "level_set_postprocessors.h"
+#include "normal_diffusion.h"
 #include "volume_correction.h"
 
 namespace MeltDEM::LevelSet
@@ -526,22 +527,43 @@ namespace MeltDEM::LevelSet
       return 2. * spacing * spacing / (dim * c * eps);
     }
 
+    /**
+     * Pseudo-time steps of the conservative reinitialisation (Olsson,
+     * Kreiss and Zahedi, JCP 225 (2007) 785) with the normals n fixed:
+     *   M (phi' - phi) / dtau = int grad w . (phi (1 - phi) n
+     *                               - eps (grad phi^* . n) n),
+     * phi^* = phi (explicit, dtau a fraction of explicit_diffusion_limit())
+     * or phi^* = phi' (implicit diffusion, (M + dtau eps K_n) phi' = ...;
+     * dtau a fraction of eps: a profile relaxes 15 times more per step at
+     * the cost of one CG solve. The linear bound of the explicit compression
+     * against the implicit diffusion is 2 eps; three steps of eps each
+     * roughened the melt pool's surface on a mesh refined at the interface,
+     * eps / 2 did not).
+     */
     void
     reinitialize(const unsigned int steps)
     {
       if (steps == 0)
         return;
-      const double eps  = epsilon();
-      const double dtau = data.reinitialization_step *
-                          explicit_diffusion_limit(node_spacing(), eps);
+      const double eps      = epsilon();
+      const bool   implicit = data.reinitialization_diffusion == "implicit";
+      const double dtau =
+        data.reinitialization_step *
+        (implicit ? eps : explicit_diffusion_limit(node_spacing(), eps));
       QVector n;
       if (data.normal_filter > 0)
         project_normals(&n);
       else
         evaluate_normal(n, data.normals == "profile distance");
+      NormalDiffusionOperator<dim, degree> diffusion;
+      if (implicit)
+        diffusion.reinit(mf, constraints, n, dtau * eps);
       Vector rhs, k;
       rhs.reinit(phi);
-      Eval p(mf);
+      Eval       p(mf);
+      const auto flags =
+        implicit ? EvaluationFlags::values | EvaluationFlags::gradients :
+                   EvaluationFlags::gradients;
       for (unsigned int s = 0; s < steps; ++s)
         {
           phi.update_ghost_values();
@@ -556,17 +578,32 @@ namespace MeltDEM::LevelSet
                 {
                   const VA   v  = p.get_value(q);
                   const auto nq = n(cell, q);
-                  // int grad w . (phi (1 - phi) n - eps (grad phi . n) n)
-                  p.submit_gradient(
-                    (v * (1. - v) - eps * (p.get_gradient(q) * nq)) * nq,
-                    q);
+                  if (implicit)
+                    {
+                      // int w phi + dtau grad w . phi (1 - phi) n
+                      p.submit_value(v, q);
+                      p.submit_gradient(dtau * v * (1. - v) * nq, q);
+                    }
+                  else
+                    // int grad w . (phi (1 - phi) n - eps (grad phi . n) n)
+                    p.submit_gradient(
+                      (v * (1. - v) - eps * (p.get_gradient(q) * nq)) * nq,
+                      q);
                 }
-              p.integrate_scatter(EvaluationFlags::gradients, rhs);
+              p.integrate_scatter(flags, rhs);
             }
           rhs.compress(VectorOperation::add);
-          solve_mass(k, rhs);
-          phi.add(dtau, k);
-          constraints.distribute(phi);
+          if (implicit)
+            {
+              phi.zero_out_ghost_values();
+              diffusion.solve(phi, rhs, data.tolerance);
+            }
+          else
+            {
+              solve_mass(k, rhs);
+              phi.add(dtau, k);
+              constraints.distribute(phi);
+            }
         }
       phi.update_ghost_values();
     }

@@ -10,7 +10,9 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/grid_generator.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include <catch2/catch.hpp>
 
@@ -100,6 +102,86 @@ TEST_CASE("Reinitialisation keeps a resolved disk: mass to round-off, shape "
   CHECK(ls.shape_error(disk) < 1e-3 * M_PI * 0.15 * 0.15); // measured 0
   CHECK(s.min > -1e-6);
   CHECK(s.max < 1 + 1e-6);
+}
+
+namespace
+{
+  /// The distance of a disk scaled by @p factor: phi = 1/(1 + exp(f d /
+  /// eps)), a profile 1/f as thick as the reinitialisation's.
+  class ScaledDiskDistance : public Function<2>
+  {
+  public:
+    ScaledDiskDistance(const Point<2> &c, const double R, const double f)
+      : disk(c, R)
+      , factor(f)
+    {
+    }
+    double
+    value(const Point<2> &x, const unsigned int component) const override
+    {
+      return factor * disk.value(x, component);
+    }
+
+  private:
+    const Ball<2> disk;
+    const double  factor;
+  };
+
+  /// max_i |a_i - b_i| over the DoFs (the same mesh and numbering) inside
+  /// the profile, where 0.01 < b_i < 0.99 (its far tails relax on a much
+  /// longer pseudo time).
+  double
+  max_difference(const LinearAlgebra::distributed::Vector<double> &a,
+                 const LinearAlgebra::distributed::Vector<double> &b)
+  {
+    double m = 0;
+    for (unsigned int i = 0; i < a.locally_owned_size(); ++i)
+      if (b.local_element(i) > 0.01 && b.local_element(i) < 0.99)
+        m = std::max(m, std::abs(a.local_element(i) - b.local_element(i)));
+    return Utilities::MPI::max(m, MPI_COMM_WORLD);
+  }
+} // namespace
+
+TEST_CASE("Implicit diffusion: a disk's doubled profile thickness relaxes "
+          "per pseudo time as with explicit diffusion, in 15 times fewer "
+          "steps, to the same profile",
+          "[level_set]")
+{
+  parallel::distributed::Triangulation<2> mesh(MPI_COMM_WORLD);
+  GridGenerator::hyper_cube(mesh, 0, 1);
+  mesh.refine_global(4);
+  const Point<2> centre(0.5, 0.5);
+  const double   R = 0.25;
+  // the explicit scheme's steady profile (pseudo time 20 eps) from the
+  // same start: int phi, which both keep, is not that of the exact profile
+  LevelSetSolver<2, 2> steady(mesh, LevelSetData());
+  steady.setup();
+  steady.set_signed_distance(ScaledDiskDistance(centre, R, 0.5));
+  steady.reinitialize(600);
+  const auto relaxed = [&](const std::string &diffusion,
+                           const unsigned int steps) {
+    LevelSetData data;
+    data.reinitialization_diffusion = diffusion;
+    LevelSetSolver<2, 2> ls(mesh, data);
+    ls.setup();
+    ls.set_signed_distance(ScaledDiskDistance(centre, R, 0.5));
+    const double V0      = ls.statistics().volume;
+    const double initial = max_difference(ls.solution(), steady.solution());
+    ls.reinitialize(steps);
+    const double V = ls.statistics().volume;
+    CHECK(std::abs(V - V0) < 1e-12 * V0); // conservative either way
+    return max_difference(ls.solution(), steady.solution()) / initial;
+  };
+  // default steps: eps / 30 explicit (node spacing eps), eps / 2 implicit
+  const double explicit_eps = relaxed("explicit", 30);
+  const double implicit_eps = relaxed("implicit", 2);
+  const double implicit_end = relaxed("implicit", 60);
+  INFO("max |phi - steady| inside the profile over its initial value after "
+       "a pseudo time eps: explicit (30 steps) "
+       << explicit_eps << ", implicit (2 steps) " << implicit_eps
+       << "; implicit after 30 eps " << implicit_end);
+  CHECK(std::abs(implicit_eps - explicit_eps) < 0.1 * explicit_eps);
+  CHECK(implicit_end < 1e-2);
 }
 
 namespace

@@ -653,6 +653,53 @@ TEST_CASE("A metal pool under gas (density ratio 2500): the standing "
 
 
 
+TEST_CASE("Melt pool wave damping: with implicit diffusion in the "
+          "reinitialisation within 30% of the viscous normal mode's",
+          "[two_phase]")
+{
+  // parameter_files/two_phase_melt_pool.prm at a0 = 5 um (linear) on its
+  // 32 x 16 cells, to t = 0.8 ms: the two turning points after the start
+  TwoPhase::TwoPhaseSceneData data;
+  data.lower           = "0, 0";
+  data.upper           = "1e-3, 0.5e-3";
+  data.subdivisions    = "2, 1";
+  data.refinements     = 4;
+  data.shape           = "layer";
+  data.layer_height    = 0.25e-3;
+  data.amplitude       = 5e-6;
+  data.density_1       = 4000;
+  data.viscosity_1     = 4e-3;
+  data.density_2       = 1.6;
+  data.viscosity_2     = 2.3e-5;
+  data.surface_tension = 1.5;
+  data.gravity         = "0, -9.81";
+  data.end_time        = 0.8e-3;
+  use_scene_scheme(data);
+  data.level_set.reinitialization_diffusion = "implicit";
+  const auto table                          = IO::read_csv(
+    run_quietly(data, "two_phase_melt_pool_wave") + "/statistics.csv");
+  const std::vector<double> t      = column(table, "time");
+  const std::vector<double> a      = column(table, "wave_amplitude");
+  const auto                trough = std::min_element(a.begin(), a.end());
+  const auto                crest  = std::max_element(trough, a.end());
+  const double t1 = t[trough - a.begin()], t2 = t[crest - a.begin()];
+  const double period  = 2 * (t2 - t1);
+  const double damping = std::log(-*trough / *crest) / (t2 - t1);
+  // the box's viscous normal mode (benchmarks/capillary_wave_theory.py):
+  // period 0.6832 ms, damping 117.7 1/s
+  INFO("trough " << *trough << " m at " << t1 << " s, crest " << *crest
+                 << " m at " << t2 << " s: period " << period << " s, damping "
+                 << damping << " 1/s");
+  // measured: period +7.5%, damping 93.5 1/s (-21%; 33.1 1/s, -72%, with
+  // explicit diffusion, which fails this); one level more at the interface:
+  // +3.8%, -5.9% (doc/two_phase.md, "The melt pool's wave at small amplitude")
+  CHECK(std::abs(period - 0.6832e-3) < 0.1 * 0.6832e-3);
+  CHECK(std::abs(damping - 117.7) < 0.3 * 117.7);
+  CHECK(t2 < data.end_time - 2e-5); // a turning point, not the end
+}
+
+
+
 TEST_CASE("Capillary wave: the first turning point against Prosperetti's "
           "(1981) solution with the interface refined twice",
           "[two_phase]")

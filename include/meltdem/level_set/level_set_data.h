@@ -21,8 +21,12 @@ namespace MeltDEM::LevelSet
     unsigned int reinitialization_steps = 2;
     /// Reinitialise after every this many time steps (>= 1).
     unsigned int reinitialization_interval = 1;
-    /// Pseudo-time step as a fraction of the forward-Euler limit of the
-    /// normal diffusion, 2 (h_min/p)^2 / (dim c_p eps) (c_1 = 12, c_2 = 15).
+    /// Reinitialisation's normal diffusion: "explicit" (forward Euler) or
+    /// "implicit" (one CG solve per pseudo-time step).
+    std::string reinitialization_diffusion = "explicit";
+    /// Pseudo-time step as a fraction of its limit: explicit diffusion,
+    /// 2 (h_min/p)^2 / (dim c_p eps) (c_1 = 12, c_2 = 15); implicit, eps
+    /// (half the linear bound of the explicit compression).
     double reinitialization_step = 0.5;
     /// Normals of the reinitialisation and the curvature: "level set"
     /// (grad phi / |grad phi|) or "profile distance" (-grad d / |grad d| of
