@@ -100,6 +100,29 @@ namespace
     return data.directory;
   }
 
+  /// parameter_files/two_phase_melt_pool.prm's box, fluids and 32 x 16
+  /// cells with a wave of @p amplitude [m], to @p end_time [s].
+  TwoPhase::TwoPhaseSceneData
+  melt_pool_scene(const double amplitude, const double end_time)
+  {
+    TwoPhase::TwoPhaseSceneData data;
+    data.lower           = "0, 0";
+    data.upper           = "1e-3, 0.5e-3";
+    data.subdivisions    = "2, 1";
+    data.refinements     = 4;
+    data.shape           = "layer";
+    data.layer_height    = 0.25e-3;
+    data.amplitude       = amplitude;
+    data.density_1       = 4000;
+    data.viscosity_1     = 4e-3;
+    data.density_2       = 1.6;
+    data.viscosity_2     = 2.3e-5;
+    data.surface_tension = 1.5;
+    data.gravity         = "0, -9.81";
+    data.end_time        = end_time;
+    return data;
+  }
+
   /// The scheme of the two-phase scenes' files (parameter_files/
   /// two_phase_*.prm): Q2 level set, 3 reinitialisation steps, volume
   /// correction, profile-distance normals, normal and curvature filters of
@@ -608,22 +631,9 @@ TEST_CASE("A metal pool under gas (density ratio 2500): the standing "
           "capillary-gravity wave returns after half its period",
           "[two_phase]")
 {
-  // parameter_files/two_phase_melt_pool.prm to t = 0.45 ms
-  TwoPhase::TwoPhaseSceneData data;
-  data.lower                            = "0, 0";
-  data.upper                            = "1e-3, 0.5e-3";
-  data.subdivisions                     = "2, 1";
-  data.refinements                      = 4;
-  data.shape                            = "layer";
-  data.layer_height                     = 0.25e-3;
-  data.amplitude                        = 5e-5;
-  data.density_1                        = 4000;
-  data.viscosity_1                      = 4e-3;
-  data.density_2                        = 1.6;
-  data.viscosity_2                      = 2.3e-5;
-  data.surface_tension                  = 1.5;
-  data.gravity                          = "0, -9.81";
-  data.end_time                         = 0.45e-3;
+  // parameter_files/two_phase_melt_pool.prm to t = 0.45 ms (its former
+  // scheme: unfiltered level-set normals, plain force)
+  TwoPhase::TwoPhaseSceneData data      = melt_pool_scene(5e-5, 0.45e-3);
   data.level_set.degree                 = 2;
   data.level_set.reinitialization_steps = 3;
   // crest height over time: down to the flat surface, back up to the crest
@@ -659,21 +669,7 @@ TEST_CASE("Melt pool wave damping: with implicit diffusion in the "
 {
   // parameter_files/two_phase_melt_pool.prm at a0 = 5 um (linear) on its
   // 32 x 16 cells, to t = 0.8 ms: the two turning points after the start
-  TwoPhase::TwoPhaseSceneData data;
-  data.lower           = "0, 0";
-  data.upper           = "1e-3, 0.5e-3";
-  data.subdivisions    = "2, 1";
-  data.refinements     = 4;
-  data.shape           = "layer";
-  data.layer_height    = 0.25e-3;
-  data.amplitude       = 5e-6;
-  data.density_1       = 4000;
-  data.viscosity_1     = 4e-3;
-  data.density_2       = 1.6;
-  data.viscosity_2     = 2.3e-5;
-  data.surface_tension = 1.5;
-  data.gravity         = "0, -9.81";
-  data.end_time        = 0.8e-3;
+  TwoPhase::TwoPhaseSceneData data = melt_pool_scene(5e-6, 0.8e-3);
   use_scene_scheme(data);
   data.level_set.reinitialization_diffusion = "implicit";
   const auto table                          = IO::read_csv(
