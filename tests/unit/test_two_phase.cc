@@ -687,8 +687,8 @@ TEST_CASE("Melt pool wave damping: with implicit diffusion in the "
                  << " m at " << t2 << " s: period " << period << " s, damping "
                  << damping << " 1/s");
   // measured: period +7.5%, damping 93.5 1/s (-21%; 33.1 1/s, -72%, with
-  // explicit diffusion, which fails this); one level more at the interface:
-  // +3.8%, -5.9% (doc/two_phase.md, "The melt pool's wave at small amplitude")
+  // explicit diffusion, which fails this); on 64 x 32 cells +3.2%, -11%
+  // (doc/two_phase.md, "The melt pool's wave at small amplitude")
   CHECK(std::abs(period - 0.6832e-3) < 0.1 * 0.6832e-3);
   CHECK(std::abs(damping - 117.7) < 0.3 * 117.7);
   CHECK(t2 < data.end_time - 2e-5); // a turning point, not the end
