@@ -147,20 +147,35 @@ namespace MeltDEM::LevelSet
     {
       phi.update_ghost_values();
       dealii::Vector<double> local(fe.n_dofs_per_cell());
-      bool                   changes = false;
+      // whether some nodal phi of @p cell lies in (bound, 1 - bound)
+      const auto reaches = [&](const auto &cell, const double bound) {
+        cell->get_dof_values(phi, local);
+        const auto [lo, hi] = std::minmax_element(local.begin(), local.end());
+        return *hi > bound && *lo < 1 - bound;
+      };
+      // refine where the profile reaches 1e-4 (9.2 eps from the contour),
+      // coarsen only where it is constant to 1e-6 (13.8 eps): cells in
+      // between keep their level, so that an interface that oscillates by
+      // less than 4.6 eps does not refine and coarsen the same cells back
+      // and forth
+      const double refine_bound = 1e-4, keep_bound = 1e-6;
+      const int    fine    = int(base + extra);
+      bool         changes = false;
       for (const auto &cell : dof.active_cell_iterators())
         if (cell->is_locally_owned())
           {
-            cell->get_dof_values(phi, local);
-            const auto [lo, hi] =
-              std::minmax_element(local.begin(), local.end());
-            const bool         near   = *hi > 1e-4 && *lo < 1 - 1e-4;
-            const unsigned int target = base + (near ? extra : 0);
-            if (cell->level() < int(target))
-              cell->set_refine_flag();
-            else if (cell->level() > int(target))
-              cell->set_coarsen_flag();
-            changes |= cell->level() != int(target);
+            if (cell->level() < fine && reaches(cell, refine_bound))
+              {
+                cell->set_refine_flag();
+                changes = true;
+              }
+            else if (cell->level() > int(base) && !reaches(cell, keep_bound))
+              {
+                // (a family coarsens only as a whole: a pass may flag
+                // cells whose siblings keep the family, and change nothing)
+                cell->set_coarsen_flag();
+                changes = true;
+              }
           }
       return Utilities::MPI::logical_or(changes, mesh.get_communicator());
     }

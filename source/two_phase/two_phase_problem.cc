@@ -510,7 +510,9 @@ namespace MeltDEM::TwoPhase
             flow.finish_mesh_change();
             level_set.finish_mesh_change();
             update_material();
-            have_old = false; // the previous velocity lives on the old mesh
+            // have_old stays: the flow carries u^{n-1} to the new mesh too,
+            // so the next level set step still extrapolates the velocity
+            // (second order) instead of holding u^n over the step
             ++mesh_changes;
           }
         if (mesh_changes > changes_before)

@@ -364,6 +364,102 @@ TEST_CASE("Single vortex (T = 2, time reversed): mass conserved, shape error "
   CHECK(errors[1] < 0.06 * M_PI * 0.15 * 0.15); // measured 4.6% of the area
 }
 
+namespace
+{
+  /// Signed distance of the plane y = y0, negative below (phase 1).
+  class PlaneDistance : public Function<2>
+  {
+  public:
+    explicit PlaneDistance(const double y0)
+      : y0(y0)
+    {
+    }
+    double
+    value(const Point<2> &x, const unsigned int) const override
+    {
+      return x[1] - y0;
+    }
+
+  private:
+    const double y0;
+  };
+
+  /// Adapt @p mesh to the interface of @p ls as the two-phase scenes do (at
+  /// most @p extra passes); the number of passes that changed the mesh.
+  unsigned int
+  adapt_to_interface(parallel::distributed::Triangulation<2> &mesh,
+                     LevelSetSolver<2, 2>                    &ls,
+                     const unsigned int                       base,
+                     const unsigned int                       extra)
+  {
+    unsigned int passes = 0;
+    for (; passes < extra && ls.flag_interface_cells(base, extra); ++passes)
+      {
+        ls.prepare_mesh_change();
+        mesh.execute_coarsening_and_refinement();
+        ls.finish_mesh_change();
+      }
+    return passes;
+  }
+
+  /// A number that changes when an active cell of @p mesh is refined or
+  /// coarsened: sum of (level + 1) (x + 1.37 y) over the cell centres.
+  double
+  mesh_signature(const parallel::distributed::Triangulation<2> &mesh)
+  {
+    double s = 0;
+    for (const auto &cell : mesh.active_cell_iterators())
+      if (cell->is_locally_owned())
+        s +=
+          (cell->level() + 1) * (cell->center()[0] + 1.37 * cell->center()[1]);
+    return Utilities::MPI::sum(s, MPI_COMM_WORLD);
+  }
+} // namespace
+
+TEST_CASE("Interface refinement: hysteresis, an interface that oscillates by "
+          "2 eps keeps its mesh",
+          "[level_set]")
+{
+  // 16 x 16 cells, one level more at a plane interface (h_fine = 1/32, eps
+  // = h_fine / 2): the refinement band reaches 9.2 eps from the contour,
+  // the coarsening starts at 13.8 eps
+  parallel::distributed::Triangulation<2> mesh(MPI_COMM_WORLD);
+  GridGenerator::hyper_cube(mesh, 0, 1);
+  mesh.refine_global(4);
+  const LevelSetData data;
+  const double       y0 = 0.5 + 1. / 256; // between nodes: no ties
+  refine_near_interface(mesh, PlaneDistance(y0), 1, data);
+  LevelSetSolver<2, 2> ls(mesh, data);
+  ls.setup();
+  const double eps = ls.epsilon();
+  ls.set_signed_distance(PlaneDistance(y0));
+  adapt_to_interface(mesh, ls, 4, 1); // settle the initial band
+  INFO("eps " << eps << ", " << mesh.n_global_active_cells() << " cells");
+  REQUIRE(std::abs(eps - 1. / 64) < 1e-12);
+  // up and down by one fine cell (2 eps), as a wave would: the first
+  // excursions may move the band by a family of cells (a family is kept
+  // while its nearest node is within 13.8 eps), later cycles must leave the
+  // mesh as it is. A single threshold (refine and coarsen at 1e-4) moves the
+  // band edge across a family's boundary in every half cycle.
+  double settled = 0;
+  for (unsigned int cycle = 0; cycle < 3; ++cycle)
+    for (const double shift : {2 * eps, -2 * eps})
+      {
+        ls.set_signed_distance(PlaneDistance(y0 + shift));
+        adapt_to_interface(mesh, ls, 4, 1);
+        INFO("cycle " << cycle << ", shift " << shift / eps
+                      << " eps: " << mesh.n_global_active_cells() << " cells");
+        if (cycle == 0)
+          settled = mesh_signature(mesh);
+        else
+          CHECK(mesh_signature(mesh) == settled);
+      }
+  // beyond the gap (4.6 eps) the band follows: 6 eps up refines ahead
+  ls.set_signed_distance(PlaneDistance(y0 + 6 * eps));
+  adapt_to_interface(mesh, ls, 4, 1);
+  CHECK(mesh_signature(mesh) != settled);
+}
+
 #include <meltdem/flow/navier_stokes_solver.h>
 #include <meltdem/level_set/capillary_force.h>
 

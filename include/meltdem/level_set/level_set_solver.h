@@ -209,13 +209,19 @@ namespace MeltDEM::LevelSet
     finish_mesh_change();
 
     /**
-     * Flag for the target level @p base + @p extra the cells that the
-     * interface profile crosses (some nodal phi in (1e-4, 1 - 1e-4): only
-     * where phi is constant to 1e-4 may cells coarsen, since interpolation
-     * to the parent does not conserve int phi; measured on Zalesak's disk
-     * with (0.01, 0.99): 3.4% area change, with 1e-4: 3.7e-4), for @p base
-     * the others; one level per call (call it @p extra times to reach the
-     * target). Returns whether any cell was flagged (all ranks).
+     * Flag for refinement toward level @p base + @p extra the cells that the
+     * interface profile crosses (some nodal phi in (1e-4, 1 - 1e-4), 9.2 eps
+     * from the contour), and for coarsening toward @p base the cells where
+     * phi is constant to 1e-6 (13.8 eps): cells in between keep their level.
+     * Coarsening only far out in the tails, since interpolation to the parent
+     * does not conserve int phi (measured on Zalesak's disk with a single
+     * threshold (0.01, 0.99): 3.4% area change, with 1e-4: 3.7e-4). The gap
+     * (hysteresis) keeps an interface that oscillates by less than 4.6 eps
+     * from refining and coarsening the same cells back and forth: on the
+     * melt pool's 5 um wave each such change fed a spurious drift of the
+     * surface (doc/two_phase.md). One level per call (call it @p extra times
+     * to reach the target). Returns whether any cell was flagged (all
+     * ranks).
      */
     bool
     flag_interface_cells(const unsigned int base,
