@@ -171,10 +171,26 @@ namespace MeltDEM::LevelSet
               }
             else if (cell->level() > int(base) && !reaches(cell, keep_bound))
               {
-                // (a family coarsens only as a whole: a pass may flag
-                // cells whose siblings keep the family, and change nothing)
-                cell->set_coarsen_flag();
-                changes = true;
+                // a family coarsens only as a whole: flag only where it
+                // will, so that a pass that flags cells changes the mesh.
+                // phi (MatrixFree's ghost layout) does not hold the inner
+                // DoFs of ghost cells, so siblings owned elsewhere decide
+                // on their rank (where a family is split, a pass may still
+                // flag a family that keeps its children)
+                const auto parent = cell->parent();
+                bool       whole  = true;
+                for (unsigned int c = 0; whole && c < parent->n_children(); ++c)
+                  {
+                    const auto sibling = parent->child(c);
+                    whole =
+                      sibling->is_active() && (!sibling->is_locally_owned() ||
+                                               !reaches(sibling, keep_bound));
+                  }
+                if (whole)
+                  {
+                    cell->set_coarsen_flag();
+                    changes = true;
+                  }
               }
           }
       return Utilities::MPI::logical_or(changes, mesh.get_communicator());

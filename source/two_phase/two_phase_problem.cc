@@ -248,6 +248,8 @@ namespace MeltDEM::TwoPhase
                                         *shape,
                                         data.interface_refinements,
                                         data.level_set);
+        if (data.interface_refinements > 0)
+          rebuild_mesh();
       }
     const auto zero = std::make_shared<Functions::ZeroFunction<dim>>(dim);
     for (const auto id : no_slip)
@@ -346,6 +348,20 @@ namespace MeltDEM::TwoPhase
   TwoPhaseProblem<dim, ls_degree>::time_control() const
   {
     return TimeControl(0, data.end_time, EndTimeRule::spread_evenly);
+  }
+
+
+
+  template <int dim, int ls_degree>
+  void
+  TwoPhaseProblem<dim, ls_degree>::rebuild_mesh()
+  {
+    rebuild_mesh_storage<dim>(
+      mesh,
+      [&](auto &m) {
+        GridGenerator::subdivided_hyper_rectangle(m, cells, lower, upper, true);
+      },
+      data.directory);
   }
 
 
@@ -523,16 +539,7 @@ namespace MeltDEM::TwoPhase
             const auto ls_history   = level_set.time_history();
             flow.prepare_serialization();
             level_set.prepare_serialization();
-            rebuild_mesh_storage<dim>(
-              mesh,
-              [&](auto &m) {
-                GridGenerator::subdivided_hyper_rectangle(m,
-                                                          cells,
-                                                          lower,
-                                                          upper,
-                                                          true);
-              },
-              data.directory);
+            rebuild_mesh();
             flow.setup_from_serialization(flow_history);
             level_set.setup_from_serialization(ls_history);
             update_material();

@@ -454,10 +454,14 @@ TEST_CASE("Interface refinement: hysteresis, an interface that oscillates by "
         else
           CHECK(mesh_signature(mesh) == settled);
       }
+  // a settled band flags nothing (no pass that rebuilds the same mesh:
+  // families are flagged for coarsening only where all children qualify)
+  CHECK_FALSE(ls.flag_interface_cells(4, 1));
   // beyond the gap (4.6 eps) the band follows: 6 eps up refines ahead
   ls.set_signed_distance(PlaneDistance(y0 + 6 * eps));
   adapt_to_interface(mesh, ls, 4, 1);
   CHECK(mesh_signature(mesh) != settled);
+  CHECK_FALSE(ls.flag_interface_cells(4, 1));
 }
 
 #include <meltdem/flow/navier_stokes_solver.h>

@@ -219,9 +219,11 @@ namespace MeltDEM::LevelSet
      * (hysteresis) keeps an interface that oscillates by less than 4.6 eps
      * from refining and coarsening the same cells back and forth: on the
      * melt pool's 5 um wave each such change fed a spurious drift of the
-     * surface (doc/two_phase.md). One level per call (call it @p extra times
-     * to reach the target). Returns whether any cell was flagged (all
-     * ranks).
+     * surface (doc/two_phase.md). A family is flagged for coarsening only
+     * where all its locally owned children qualify, so that a flagged pass
+     * changes the mesh (unless a family is split across ranks). One level
+     * per call (call it @p extra times to reach the target). Returns
+     * whether any cell was flagged (all ranks).
      */
     bool
     flag_interface_cells(const unsigned int base,

@@ -144,6 +144,14 @@ namespace MeltDEM::TwoPhase
 
     void
     write_frame();
+
+    /// Store the mesh's cells as a restart would load them (save and load
+    /// through the scene's directory): after every mesh change and after
+    /// the initial refinement, so that a restart continues bit for bit
+    /// (the partition of a mesh refined in place differs from a loaded
+    /// one's on two ranks, and with it the order of the sums).
+    void
+    rebuild_mesh();
   };
 
   /// The two-phase scene's driver: build the problem, call @p before_output
