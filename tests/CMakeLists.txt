@@ -48,6 +48,7 @@ endforeach()
 
 # checkpoint and restart of the scenes on a mesh, bit for bit
 foreach(_case "flow_restart;flow;forces.csv,statistics.csv;degree"
+              "level_set_restart;level set;statistics.csv;degree"
               "two_phase_restart;two phase;statistics.csv;level_set_degree"
               "coupled_restart;coupled;coupling.csv,statistics.csv,history.csv;degree"
               "coupled_adaptive_restart;coupled;coupling.csv,statistics.csv,history.csv;degree")
