@@ -43,4 +43,36 @@ namespace MeltDEM
                   " GB of memory of the machines this run is on",
                 "fewer refinements or subdivisions, or more machines");
   }
+
+
+
+  template <int dim>
+  void
+  check_flagged_mesh_memory(
+    const dealii::parallel::distributed::Triangulation<dim> &mesh,
+    const std::string                                       &where)
+  {
+    double flagged = 0;
+    for (const auto &cell : mesh.active_cell_iterators())
+      if (cell->is_locally_owned() && cell->refine_flag_set())
+        flagged += 1;
+    const MPI_Comm comm = mesh.get_communicator();
+    check_mesh_memory(mesh.n_global_active_cells() +
+                        ((1 << dim) - 1) *
+                          dealii::Utilities::MPI::sum(flagged, comm),
+                      dim,
+                      where,
+                      comm);
+  }
+
+
+
+  template void
+  check_flagged_mesh_memory<2>(
+    const dealii::parallel::distributed::Triangulation<2> &,
+    const std::string &);
+  template void
+  check_flagged_mesh_memory<3>(
+    const dealii::parallel::distributed::Triangulation<3> &,
+    const std::string &);
 } // namespace MeltDEM

@@ -146,6 +146,9 @@ namespace MeltDEM::Flow
                                           obstacles,
                                           data.obstacle_refinements))
             {
+              check_flagged_mesh_memory(
+                mesh,
+                "parameter 'Flow scene/Obstacles/refinements'");
               mesh.execute_coarsening_and_refinement();
               while (geometry.flag_periodic_mismatch(mesh))
                 mesh.execute_coarsening_and_refinement();

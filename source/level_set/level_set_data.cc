@@ -75,6 +75,15 @@ namespace MeltDEM::LevelSet
                       "int grad w . n of the curvature, in node spacings "
                       "(0: none).",
                       Patterns::Double(0));
+    prm.add_parameter(
+      "refinement band layers",
+      refinement_band_layers,
+      "With interface refinements: cell layers (of the neighbours' size) "
+      "added around the cells where the profile reaches 1e-4 (refined) and "
+      "1e-6 (kept), for flows that reach beyond the profile (a surface "
+      "wave's flow decays over 1/k). 0: the profile's band only. The layers "
+      "do not cross periodic faces.",
+      Patterns::Integer(0, 64));
     prm.add_parameter("tolerance",
                       tolerance,
                       "Relative residual of the mass-matrix solves.");

@@ -29,6 +29,7 @@
 #include <tuple>
 
 #include "filtered_projection.h"
+#include "interface_band.h"
 #include "level_set_postprocessors.h"
 #include "normal_diffusion.h"
 #include "volume_correction.h"
@@ -157,35 +158,38 @@ namespace MeltDEM::LevelSet
       // coarsen only where it is constant to 1e-6 (13.8 eps): cells in
       // between keep their level, so that an interface that oscillates by
       // less than 4.6 eps does not refine and coarsen the same cells back
-      // and forth
-      const double refine_bound = 1e-4, keep_bound = 1e-6;
-      const int    fine    = int(base + extra);
-      bool         changes = false;
+      // and forth. Both bands widen by 'refinement band layers' cells.
+      const double               refine_bound = 1e-4, keep_bound = 1e-6;
+      constexpr int              refine = 2, keep = 1;
+      std::vector<unsigned char> band(mesh.n_active_cells(), 0);
       for (const auto &cell : dof.active_cell_iterators())
         if (cell->is_locally_owned())
+          band[cell->active_cell_index()] = reaches(cell, refine_bound) ?
+                                              refine :
+                                            reaches(cell, keep_bound) ? keep :
+                                                                        0;
+      widen_cell_marks(mesh, band, data.refinement_band_layers);
+      const int fine    = int(base + extra);
+      bool      changes = false;
+      for (const auto &cell : mesh.active_cell_iterators())
+        if (cell->is_locally_owned())
           {
-            if (cell->level() < fine && reaches(cell, refine_bound))
+            if (cell->level() < fine &&
+                band[cell->active_cell_index()] == refine)
               {
                 cell->set_refine_flag();
                 changes = true;
               }
-            else if (cell->level() > int(base) && !reaches(cell, keep_bound))
+            else if (cell->level() > int(base))
               {
                 // a family coarsens only as a whole: flag only where it
-                // will, so that a pass that flags cells changes the mesh.
-                // phi (MatrixFree's ghost layout) does not hold the inner
-                // DoFs of ghost cells, so siblings owned elsewhere decide
-                // on their rank (where a family is split, a pass may still
-                // flag a family that keeps its children)
+                // will, so that a pass that flags cells changes the mesh
+                // (siblings are owned or ghosts, whose marks are exchanged)
                 const auto parent = cell->parent();
                 bool       whole  = true;
                 for (unsigned int c = 0; whole && c < parent->n_children(); ++c)
-                  {
-                    const auto sibling = parent->child(c);
-                    whole =
-                      sibling->is_active() && (!sibling->is_locally_owned() ||
-                                               !reaches(sibling, keep_bound));
-                  }
+                  whole = parent->child(c)->is_active() &&
+                          band[parent->child(c)->active_cell_index()] == 0;
                 if (whole)
                   {
                     cell->set_coarsen_flag();

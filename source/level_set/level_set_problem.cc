@@ -207,10 +207,12 @@ namespace MeltDEM::LevelSet
                           "parameter 'Level set scene/Geometry/refinements'",
                           comm);
         mesh.refine_global(data.refinements);
-        refine_near_interface(mesh,
-                              *shape,
-                              data.interface_refinements,
-                              data.level_set);
+        refine_near_interface(
+          mesh,
+          *shape,
+          data.interface_refinements,
+          data.level_set,
+          "parameter 'Level set scene/Geometry/interface refinements'");
         solver.setup();
         solver.set_signed_distance(*shape);
         const LevelSetStatistics s0 = solver.statistics();

@@ -1,4 +1,5 @@
 #include <meltdem/core/exceptions.h>
+#include <meltdem/core/mesh_limits.h>
 #include <meltdem/level_set/level_set_solver.h>
 
 #include "level_set_implementation.h"
@@ -304,17 +305,47 @@ namespace MeltDEM::LevelSet
   refine_near_interface(parallel::distributed::Triangulation<dim> &mesh,
                         const Function<dim>                       &d,
                         const unsigned int                         levels,
-                        const LevelSetData                        &data)
+                        const LevelSetData                        &data,
+                        const std::string                         &where)
   {
     const double h_fine = GridTools::minimal_cell_diameter(mesh) /
                           std::sqrt(double(dim)) / std::pow(2., levels);
     const double eps = data.interface_width * h_fine / data.degree;
+    // the adaptation's band: the profile to 1e-4 (9.2 eps) and its layers
+    const double band = 10 * eps + data.refinement_band_layers * h_fine;
     for (unsigned int level = 0; level < levels; ++level)
       {
         for (const auto &cell : mesh.active_cell_iterators())
           if (cell->is_locally_owned() &&
-              std::abs(d.value(cell->center())) < cell->diameter() + 10 * eps)
+              std::abs(d.value(cell->center())) < cell->diameter() + band)
             cell->set_refine_flag();
+        if (level == 0)
+          {
+            // before the first level: all levels, from the first one's
+            // cells. A surface of area A flags A 2 (diameter_k + band) /
+            // h_k^dim cells at level k, h_k = h_0 / 2^k
+            double flagged = 0, diameter = 0;
+            for (const auto &cell : mesh.active_cell_iterators())
+              if (cell->is_locally_owned() && cell->refine_flag_set())
+                {
+                  flagged += 1;
+                  diameter = std::max(diameter, cell->diameter());
+                }
+            const MPI_Comm comm = mesh.get_communicator();
+            flagged             = Utilities::MPI::sum(flagged, comm);
+            diameter            = Utilities::MPI::max(diameter, comm);
+            double estimate     = mesh.n_global_active_cells();
+            for (unsigned int k = 0; k < levels; ++k)
+              estimate += ((1 << dim) - 1) * flagged * std::pow(2., k * dim) *
+                          (diameter / std::pow(2., k) + band) /
+                          (diameter + band);
+            check_mesh_memory(estimate,
+                              dim,
+                              where + " (" + std::to_string(levels) +
+                                " levels, cells estimated from the first)",
+                              comm);
+          }
+        check_flagged_mesh_memory(mesh, where);
         mesh.execute_coarsening_and_refinement();
       }
   }
@@ -323,12 +354,14 @@ namespace MeltDEM::LevelSet
   refine_near_interface<2>(parallel::distributed::Triangulation<2> &,
                            const Function<2> &,
                            const unsigned int,
-                           const LevelSetData &);
+                           const LevelSetData &,
+                           const std::string &);
   template void
   refine_near_interface<3>(parallel::distributed::Triangulation<3> &,
                            const Function<3> &,
                            const unsigned int,
-                           const LevelSetData &);
+                           const LevelSetData &,
+                           const std::string &);
 
   template class LevelSetSolver<2, 1>;
   template class LevelSetSolver<2, 2>;

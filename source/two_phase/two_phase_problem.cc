@@ -244,10 +244,12 @@ namespace MeltDEM::TwoPhase
                           "parameter 'Two phase scene/Geometry/refinements'",
                           comm);
         mesh.refine_global(data.refinements);
-        LevelSet::refine_near_interface(mesh,
-                                        *shape,
-                                        data.interface_refinements,
-                                        data.level_set);
+        LevelSet::refine_near_interface(
+          mesh,
+          *shape,
+          data.interface_refinements,
+          data.level_set,
+          "parameter 'Two phase scene/Geometry/interface refinements'");
         if (data.interface_refinements > 0)
           rebuild_mesh();
       }

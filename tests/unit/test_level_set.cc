@@ -464,6 +464,70 @@ TEST_CASE("Interface refinement: hysteresis, an interface that oscillates by "
   CHECK_FALSE(ls.flag_interface_cells(4, 1));
 }
 
+TEST_CASE("Interface refinement: band layers, the refined band widens by "
+          "the stated number of fine cells on either side",
+          "[level_set]")
+{
+  // 16 x 16 cells, one level more at a plane interface (h_fine = 1/32):
+  // the refined cells reach a distance D_0 from the contour, with L layers
+  // D_L = D_0 + L h_fine, up to one fine cell (a coarse cell refines into
+  // two layers). Moved far up, the band leaves only refined cells within
+  // D_L of the new contour (the layers widen the kept band too).
+  const double y0     = 0.4 + 1. / 256;
+  const double h_fine = 1. / 32;
+  // farthest centre of a refined cell below (first) and above the plane y
+  const auto extent = [&](const parallel::distributed::Triangulation<2> &mesh,
+                          const double                                   y) {
+    double below = 0, above = 0;
+    for (const auto &cell : mesh.active_cell_iterators())
+      if (cell->is_locally_owned() && cell->level() == 5)
+        {
+          const double d = cell->center()[1] - y;
+          (d < 0 ? below : above) =
+            std::max(d < 0 ? below : above, std::abs(d));
+        }
+    return std::make_pair(Utilities::MPI::max(below, MPI_COMM_WORLD),
+                          Utilities::MPI::max(above, MPI_COMM_WORLD));
+  };
+  std::pair<double, double> plain;
+  for (const unsigned int layers : {0u, 3u})
+    {
+      parallel::distributed::Triangulation<2> mesh(MPI_COMM_WORLD);
+      GridGenerator::hyper_cube(mesh, 0, 1);
+      mesh.refine_global(4);
+      LevelSetData data;
+      data.refinement_band_layers = layers;
+      refine_near_interface(mesh, PlaneDistance(y0), 1, data);
+      LevelSetSolver<2, 2> ls(mesh, data);
+      ls.setup();
+      ls.set_signed_distance(PlaneDistance(y0));
+      for (unsigned int a = 0; a < 4; ++a)
+        adapt_to_interface(mesh, ls, 4, 1);
+      CHECK_FALSE(ls.flag_interface_cells(4, 1)); // settled
+      const auto [below, above] = extent(mesh, y0);
+      INFO(layers << " layers: refined to " << below / h_fine << " and "
+                  << above / h_fine << " fine cells below and above");
+      if (layers == 0)
+        plain = {below, above};
+      else
+        for (const double widening :
+             {below - plain.first, above - plain.second})
+          {
+            CHECK(widening > (layers - 0.01) * h_fine);
+            CHECK(widening < (layers + 1.01) * h_fine);
+          }
+      // 0.2 up: the cells left behind coarsen beyond the widened kept band
+      // (13.8 eps + L h_fine, again up to the two layers of a family)
+      ls.set_signed_distance(PlaneDistance(y0 + 0.2));
+      for (unsigned int a = 0; a < 4; ++a)
+        adapt_to_interface(mesh, ls, 4, 1);
+      const auto moved = extent(mesh, y0 + 0.2);
+      INFO("moved: " << moved.first / h_fine << " below");
+      CHECK(moved.first < (13.8 / 2 + layers + 2.5) * h_fine);
+      CHECK(moved.first > below);
+    }
+}
+
 #include <meltdem/flow/navier_stokes_solver.h>
 #include <meltdem/level_set/capillary_force.h>
 

@@ -1,6 +1,8 @@
 #ifndef meltdem_core_mesh_limits_h
 #define meltdem_core_mesh_limits_h
 
+#include <deal.II/distributed/tria.h>
+
 #include <string>
 
 #include <mpi.h>
@@ -33,6 +35,20 @@ namespace MeltDEM
                     const int          dim,
                     const std::string &where,
                     const MPI_Comm     comm);
+
+  /**
+   * check_mesh_memory() for the refinement flagged on @p mesh, before
+   * execute_coarsening_and_refinement(): the active cells plus 2^dim - 1 per
+   * cell flagged for refinement (coarsening flags not subtracted; the 2:1
+   * balance may add a few cells more). For the local refinement of a scene
+   * (around an interface or obstacles), whose cell count is not known before
+   * its flags are. Collective.
+   */
+  template <int dim>
+  void
+  check_flagged_mesh_memory(
+    const dealii::parallel::distributed::Triangulation<dim> &mesh,
+    const std::string                                       &where);
 } // namespace MeltDEM
 
 #endif

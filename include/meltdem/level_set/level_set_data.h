@@ -41,6 +41,9 @@ namespace MeltDEM::LevelSet
     double normal_filter = 0;
     /// Helmholtz filter length of the projected curvature, in node spacings.
     double curvature_filter = 0;
+    /// Interface refinement: cell layers added around the cells where the
+    /// profile reaches 1e-4 (refined to the finest level) and 1e-6 (kept).
+    unsigned int refinement_band_layers = 0;
     /// Relative residual of the mass-matrix solves (CG, Jacobi).
     double tolerance = 1e-12;
 

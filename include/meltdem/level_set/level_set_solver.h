@@ -76,17 +76,22 @@ namespace MeltDEM::LevelSet
    * into phase 1) and of kappa = -div n (1/R > 0 for a disk of phase 1).
    */
   /**
-   * Refine @p levels times the cells within a cell diameter + 10 eps of the
-   * zero level of the signed distance @p d, eps being the interface width of
-   * the finest cells (LevelSetData::interface_width h_fine / p; phi = 1e-4 at
-   * 9.2 eps): the initial mesh of a refinement that follows the interface.
+   * Refine @p levels times the cells within a cell diameter + 10 eps + L
+   * h_fine of the zero level of the signed distance @p d, eps being the
+   * interface width of the finest cells (LevelSetData::interface_width h_fine
+   * / p; phi = 1e-4 at 9.2 eps) and L the refinement band layers: the
+   * initial mesh of a refinement that follows the interface. Each level's
+   * cells are checked against the machines' memory before they are made
+   * (check_flagged_mesh_memory(), an InputError naming @p where).
    */
   template <int dim>
   void
-  refine_near_interface(parallel::distributed::Triangulation<dim> &mesh,
-                        const Function<dim>                       &d,
-                        const unsigned int                         levels,
-                        const LevelSetData                        &data);
+  refine_near_interface(
+    parallel::distributed::Triangulation<dim> &mesh,
+    const Function<dim>                       &d,
+    const unsigned int                         levels,
+    const LevelSetData                        &data,
+    const std::string &where = "parameter 'interface refinements'");
 
   /// The state of a level set besides phi (checkpoints).
   struct LevelSetHistory
@@ -219,9 +224,10 @@ namespace MeltDEM::LevelSet
      * (hysteresis) keeps an interface that oscillates by less than 4.6 eps
      * from refining and coarsening the same cells back and forth: on the
      * melt pool's 5 um wave each such change fed a spurious drift of the
-     * surface (doc/two_phase.md). A family is flagged for coarsening only
-     * where all its locally owned children qualify, so that a flagged pass
-     * changes the mesh (unless a family is split across ranks). One level
+     * surface (doc/two_phase.md). Both bands widen by
+     * LevelSetData::refinement_band_layers cells. A family is flagged for
+     * coarsening only where all its children qualify (also those owned by
+     * other ranks), so that a flagged pass changes the mesh. One level
      * per call (call it @p extra times to reach the target). Returns
      * whether any cell was flagged (all ranks).
      */
