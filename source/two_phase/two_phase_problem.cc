@@ -411,6 +411,12 @@ namespace MeltDEM::TwoPhase
         << (data.balanced_force ? " (balanced force)" : "") << "; |g| "
         << gravity.norm() << " m/s^2\n  capillary time-step limit "
         << dt_capillary << " s (dx = " << spacing << " m)\n";
+    if (data.interface_refinements > 0)
+      log << "  refinement at the interface: +" << data.interface_refinements
+          << " level(s) where phi reaches 1e-4 (kept to 1e-6), widened by "
+          << data.level_set.refinement_band_layers
+          << " band layers, adapted every " << data.refinement_interval
+          << " steps\n";
     if (bubble && data.radius < 1.5 * h)
       log << "  note: the bubble's radius " << data.radius
           << " m spans fewer than three cells: its curvature and shape "
