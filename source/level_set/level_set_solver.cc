@@ -345,7 +345,8 @@ namespace MeltDEM::LevelSet
                                 " levels, cells estimated from the first)",
                               comm);
           }
-        check_flagged_mesh_memory(mesh, where);
+        else // (level 0: the estimate above includes its flags)
+          check_flagged_mesh_memory(mesh, where);
         mesh.execute_coarsening_and_refinement();
       }
   }
