@@ -1,5 +1,6 @@
 #include <meltdem/core/checkpoint.h>
 #include <meltdem/core/exceptions.h>
+#include <meltdem/core/mesh_flags.h>
 #include <meltdem/core/mesh_limits.h>
 #include <meltdem/coupling/coupled_problem.h>
 
@@ -64,11 +65,13 @@ namespace MeltDEM::Coupling
         }
     bool changed = false;
     // a cell moves one level per pass
-    for (unsigned int pass = 0; pass < particle_levels &&
-                                geometry->flag_for_obstacles(mesh,
-                                                             all,
-                                                             particle_levels,
-                                                             refinement_margin);
+    for (unsigned int pass = 0;
+         pass < particle_levels &&
+         geometry->flag_for_obstacles(mesh,
+                                      all,
+                                      particle_levels,
+                                      refinement_margin) &&
+         flags_change_mesh(mesh);
          ++pass)
       {
         // then the cells coarser than their periodic neighbour

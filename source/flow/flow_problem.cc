@@ -1,5 +1,6 @@
 #include <meltdem/core/atomic_file.h>
 #include <meltdem/core/exceptions.h>
+#include <meltdem/core/mesh_flags.h>
 #include <meltdem/core/mesh_limits.h>
 #include <meltdem/flow/flow_field_output.h>
 #include <meltdem/flow/flow_problem.h>
@@ -456,7 +457,8 @@ namespace MeltDEM::Flow
              pass < data.obstacle_refinements &&
              geometry.flag_for_obstacles(mesh,
                                          obstacles,
-                                         data.obstacle_refinements);
+                                         data.obstacle_refinements) &&
+             flags_change_mesh(mesh);
              ++pass)
           {
             do

@@ -1,5 +1,6 @@
 #include <meltdem/core/atomic_file.h>
 #include <meltdem/core/exceptions.h>
+#include <meltdem/core/mesh_flags.h>
 #include <meltdem/core/mesh_limits.h>
 #include <meltdem/core/parameter_file.h>
 #include <meltdem/core/progress_reporter.h>
@@ -332,7 +333,8 @@ namespace MeltDEM::LevelSet
         for (unsigned int pass = 0;
              pass < data.interface_refinements &&
              solver.flag_interface_cells(data.refinements,
-                                         data.interface_refinements);
+                                         data.interface_refinements) &&
+             flags_change_mesh(mesh);
              ++pass)
           {
             solver.prepare_mesh_change();

@@ -1,6 +1,7 @@
 // Conservative level set: the reinitialisation keeps a resolved profile
 // and the mass, the curvature of a disk and a sphere, and the single vortex
 // (time reversed): mass conservation and convergence of the shape error.
+#include <meltdem/core/mesh_flags.h>
 #include <meltdem/level_set/level_set_solver.h>
 #include <meltdem/level_set/shapes.h>
 
@@ -393,7 +394,9 @@ namespace
                      const unsigned int                       extra)
   {
     unsigned int passes = 0;
-    for (; passes < extra && ls.flag_interface_cells(base, extra); ++passes)
+    for (; passes < extra && ls.flag_interface_cells(base, extra) &&
+           MeltDEM::flags_change_mesh(mesh);
+         ++passes)
       {
         ls.prepare_mesh_change();
         mesh.execute_coarsening_and_refinement();
@@ -526,6 +529,55 @@ TEST_CASE("Interface refinement: band layers, the refined band widens by "
       CHECK(moved.first < (13.8 / 2 + layers + 2.5) * h_fine);
       CHECK(moved.first > below);
     }
+}
+
+TEST_CASE("Interface refinement: two levels, a plane that oscillates by "
+          "2 fine eps keeps its mesh",
+          "[level_set]")
+{
+  // 16 x 16 cells, two levels more at a plane (h_fine = 1/64, eps =
+  // h_fine / 2), four band layers, the vertex balance of the two-phase
+  // scenes: between the fine band and the coarse cells lies a ring of
+  // middle cells whose families qualify for coarsening but may not
+  // coarsen. After the first excursions, no pass may change the mesh, and
+  // passes whose flags the balance removes are no changes.
+  parallel::distributed::Triangulation<2> mesh(
+    MPI_COMM_WORLD,
+    Triangulation<2>::limit_level_difference_at_vertices);
+  GridGenerator::hyper_cube(mesh, 0, 1);
+  mesh.refine_global(4);
+  LevelSetData data;
+  data.refinement_band_layers = 4;
+  const double y0             = 0.5 + 1. / 512;
+  refine_near_interface(mesh, PlaneDistance(y0), 2, data);
+  LevelSetSolver<2, 2> ls(mesh, data);
+  ls.setup();
+  const double eps = ls.epsilon();
+  REQUIRE(std::abs(eps - 1. / 128) < 1e-12);
+  ls.set_signed_distance(PlaneDistance(y0));
+  for (unsigned int a = 0; a < 3; ++a)
+    adapt_to_interface(mesh, ls, 4, 2);
+  double       settled = 0;
+  unsigned int changes = 0;
+  for (unsigned int cycle = 0; cycle < 4; ++cycle)
+    for (const double shift : {2 * eps, -2 * eps})
+      {
+        ls.set_signed_distance(PlaneDistance(y0 + shift));
+        const unsigned int passes = adapt_to_interface(mesh, ls, 4, 2);
+        INFO("cycle " << cycle << ", shift " << shift / eps
+                      << " eps: " << passes << " passes, "
+                      << mesh.n_global_active_cells() << " cells");
+        if (cycle == 0)
+          settled = mesh_signature(mesh);
+        else
+          {
+            changes += passes;
+            CHECK(mesh_signature(mesh) == settled);
+          }
+      }
+  CHECK(changes == 0);
+  CHECK_FALSE(
+    (ls.flag_interface_cells(4, 2) && MeltDEM::flags_change_mesh(mesh)));
 }
 
 #include <meltdem/flow/navier_stokes_solver.h>
