@@ -1,4 +1,5 @@
 #include <meltdem/core/mesh_flags.h>
+#include <meltdem/core/mesh_limits.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -6,7 +7,8 @@ namespace MeltDEM
 {
   template <int dim>
   bool
-  flags_change_mesh(dealii::parallel::distributed::Triangulation<dim> &mesh)
+  flags_change_mesh(dealii::parallel::distributed::Triangulation<dim> &mesh,
+                    const std::string                                 &where)
   {
     mesh.prepare_coarsening_and_refinement();
     bool flagged = false;
@@ -17,13 +19,18 @@ namespace MeltDEM
           flagged = true;
           break;
         }
-    return dealii::Utilities::MPI::logical_or(flagged, mesh.get_communicator());
+    if (!dealii::Utilities::MPI::logical_or(flagged, mesh.get_communicator()))
+      return false;
+    check_flagged_mesh_memory(mesh, where);
+    return true;
   }
 
 
 
   template bool
-  flags_change_mesh<2>(dealii::parallel::distributed::Triangulation<2> &);
+  flags_change_mesh<2>(dealii::parallel::distributed::Triangulation<2> &,
+                       const std::string &);
   template bool
-  flags_change_mesh<3>(dealii::parallel::distributed::Triangulation<3> &);
+  flags_change_mesh<3>(dealii::parallel::distributed::Triangulation<3> &,
+                       const std::string &);
 } // namespace MeltDEM

@@ -65,13 +65,15 @@ namespace MeltDEM::Coupling
         }
     bool changed = false;
     // a cell moves one level per pass
+    const std::string where = "parameter 'Coupled scene/cells per diameter' "
+                              "(adapting the mesh to the moving particles)";
     for (unsigned int pass = 0;
          pass < particle_levels &&
          geometry->flag_for_obstacles(mesh,
                                       all,
                                       particle_levels,
                                       refinement_margin) &&
-         flags_change_mesh(mesh);
+         flags_change_mesh(mesh, where);
          ++pass)
       {
         // then the cells coarser than their periodic neighbour

@@ -453,12 +453,15 @@ namespace MeltDEM::Flow
         SectionTimer::Scope scope(&timer, "mesh adaptation");
         const unsigned long changes_before = mesh_changes;
         // a cell moves one level per pass: as many passes as levels
+        const std::string where =
+          "parameter 'Flow scene/Obstacles/refinements' "
+          "(adapting the mesh to the moving obstacles)";
         for (unsigned int pass = 0;
              pass < data.obstacle_refinements &&
              geometry.flag_for_obstacles(mesh,
                                          obstacles,
                                          data.obstacle_refinements) &&
-             flags_change_mesh(mesh);
+             flags_change_mesh(mesh, where);
              ++pass)
           {
             do

@@ -330,11 +330,14 @@ namespace MeltDEM::LevelSet
         (step + 1) % data.refinement_interval == 0)
       {
         SectionTimer::Scope scope(&timer, "mesh adaptation");
+        const std::string   where =
+          "parameter 'Level set scene/Geometry/interface refinements' "
+          "(adapting the mesh to the moving interface)";
         for (unsigned int pass = 0;
              pass < data.interface_refinements &&
              solver.flag_interface_cells(data.refinements,
                                          data.interface_refinements) &&
-             flags_change_mesh(mesh);
+             flags_change_mesh(mesh, where);
              ++pass)
           {
             solver.prepare_mesh_change();

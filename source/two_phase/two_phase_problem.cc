@@ -521,11 +521,14 @@ namespace MeltDEM::TwoPhase
       {
         SectionTimer::Scope scope(&timer, "mesh adaptation");
         const unsigned long changes_before = mesh_changes;
+        const std::string   where =
+          "parameter 'Two phase scene/Geometry/interface refinements' "
+          "(adapting the mesh to the moving interface)";
         for (unsigned int pass = 0;
              pass < data.interface_refinements &&
              level_set.flag_interface_cells(data.refinements,
                                             data.interface_refinements) &&
-             flags_change_mesh(mesh);
+             flags_change_mesh(mesh, where);
              ++pass)
           {
             flow.prepare_mesh_change();

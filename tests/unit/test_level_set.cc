@@ -395,7 +395,7 @@ namespace
   {
     unsigned int passes = 0;
     for (; passes < extra && ls.flag_interface_cells(base, extra) &&
-           MeltDEM::flags_change_mesh(mesh);
+           MeltDEM::flags_change_mesh(mesh, "the test");
          ++passes)
       {
         ls.prepare_mesh_change();
@@ -576,8 +576,8 @@ TEST_CASE("Interface refinement: two levels, a plane that oscillates by "
           }
       }
   CHECK(changes == 0);
-  CHECK_FALSE(
-    (ls.flag_interface_cells(4, 2) && MeltDEM::flags_change_mesh(mesh)));
+  CHECK_FALSE((ls.flag_interface_cells(4, 2) &&
+               MeltDEM::flags_change_mesh(mesh, "the test")));
 }
 
 #include <meltdem/flow/navier_stokes_solver.h>

@@ -3,6 +3,8 @@
 
 #include <deal.II/distributed/tria.h>
 
+#include <string>
+
 namespace MeltDEM
 {
   /**
@@ -12,11 +14,15 @@ namespace MeltDEM
    * difference at vertices allows it, across ranks), then looks for a flag
    * left on any rank. A pass whose flags the smoothing removes in full
    * leaves the mesh as it is, so a caller neither executes nor counts it.
-   * Collective.
+   * A change that would make more cells than the machines can hold is
+   * refused (check_flagged_mesh_memory(), InputError naming @p where), so
+   * that an adaptation during a run stops with a message before it runs out
+   * of memory. Collective.
    */
   template <int dim>
   bool
-  flags_change_mesh(dealii::parallel::distributed::Triangulation<dim> &mesh);
+  flags_change_mesh(dealii::parallel::distributed::Triangulation<dim> &mesh,
+                    const std::string                                 &where);
 } // namespace MeltDEM
 
 #endif
