@@ -8,8 +8,9 @@
 # CASE melt_pool (two_phase_melt_pool.prm, -> melt_pool_wave.*): the period
 # and damping rate against the box's viscous normal mode; AMPLITUDE [m]
 # replaces the scene's 50 um (small amplitude: linear theory applies).
-# A mesh is R (the scene's coarse cells refined R times) or R+L (and L levels
-# more where the interface is), e.g. "4 5 4+1 4+2".
+# A mesh is R (the scene's coarse cells refined R times), R+L (and L levels
+# more where the interface is) or R+L:B (and the refined band widened by B
+# cell layers, 'Level set/refinement band layers'), e.g. "4 5 4+1 4+2:4".
 # (benchmarks/capillary_wave_measures.py, capillary_wave_theory.py)
 set -euo pipefail
 build=$(realpath "${1:-build}")
@@ -29,16 +30,18 @@ trap 'rm -rf "$work"' EXIT
 csv="$work/$name.csv"
 echo "mesh,interface_levels,cells,h,steps,seconds,relative_volume_change,a0,rms_error,period,period_reference,period_error,damping,damping_reference,damping_error" > "$csv"
 for mesh in $meshes; do
-  if [[ $mesh =~ ^([0-9]+)(\+([0-9]+))?$ ]]; then
-    ref=${BASH_REMATCH[1]} levels=${BASH_REMATCH[3]:-0}
+  if [[ $mesh =~ ^([0-9]+)(\+([0-9]+)(:([0-9]+))?)?$ ]]; then
+    ref=${BASH_REMATCH[1]} levels=${BASH_REMATCH[3]:-0} layers=${BASH_REMATCH[5]:-0}
   else
-    echo "run_capillary_wave.sh: mesh '$mesh' is neither R nor R+L" >&2
+    echo "run_capillary_wave.sh: mesh '$mesh' is neither R, R+L nor R+L:B" >&2
     exit 2
   fi
   sed -e "/set interface refinements/d" \
       -e "s/set refinements          = .*/set refinements          = $ref\n    set interface refinements = $levels/" \
       -e "s|set directory    = .*|set directory    = $work/run|" \
       -e "s/set vtu interval = .*/set vtu interval = 0/" \
+      -e "/set refinement band layers/d" \
+      -e "s/^  set degree  *= \(.*\)/  set degree = \1\n  set refinement band layers = $layers/" \
       "$here/../parameter_files/$prm" > "$work/run.prm"
   if [ -n "$amplitude" ]; then
     sed -i "s/set amplitude    = .*/set amplitude    = $amplitude/" "$work/run.prm"
