@@ -53,9 +53,9 @@ namespace MeltDEM::Flow::Postprocessors
              const double                           time)
   {
     using D = FlowDiscretization<dim, degree>;
-    UEvaluation<dim, degree>        u(discretization.mf, D::u_plain);
-    double                          energy = 0, divergence = 0, max_u = 0;
-    double                          integral_u[dim + 1] = {}; // int u, |Omega|
+    UEvaluation<dim, degree> u(discretization.mf, D::u_plain);
+    double energy = 0, dissipation = 0, divergence = 0, max_u = 0;
+    double integral_u[dim + 1]            = {}; // int u, |Omega|
     const DistributedVector<double> plain = discretization.plain_copy(velocity);
     for (unsigned int cell = 0; cell < discretization.mf.n_cell_batches();
          ++cell)
@@ -65,8 +65,11 @@ namespace MeltDEM::Flow::Postprocessors
                           EvaluationFlags::values | EvaluationFlags::gradients);
         for (unsigned int q = 0; q < u.n_q_points; ++q)
           {
-            const auto u2 = u.get_value(q).norm_square();
-            const auto e  = coefficients.rho(cell, q) * u2 * u.JxW(q);
+            const auto u2  = u.get_value(q).norm_square();
+            const auto e   = coefficients.rho(cell, q) * u2 * u.JxW(q);
+            const auto eps = u.get_symmetric_gradient(q);
+            const auto w   = 2. * coefficients.mu(cell, q) *
+                           scalar_product(eps, eps) * u.JxW(q);
             const auto d  = u.get_divergence(q);
             const auto g  = d * d * u.JxW(q);
             const auto uq = u.get_value(q);
@@ -78,6 +81,7 @@ namespace MeltDEM::Flow::Postprocessors
                   integral_u[c] += uq[c][l] * u.JxW(q)[l];
                 integral_u[dim] += u.JxW(q)[l];
                 energy += e[l];
+                dissipation += w[l];
                 divergence += g[l];
                 max_u = std::max(max_u, u2[l]);
               }
@@ -85,10 +89,11 @@ namespace MeltDEM::Flow::Postprocessors
       }
     const MPI_Comm comm = discretization.mesh.get_communicator();
     FlowStatistics s;
-    s.time           = time;
-    s.kinetic_energy = 0.5 * Utilities::MPI::sum(energy, comm);
-    s.divergence_l2  = std::sqrt(Utilities::MPI::sum(divergence, comm));
-    s.max_velocity   = std::sqrt(Utilities::MPI::max(max_u, comm));
+    s.time                = time;
+    s.kinetic_energy      = 0.5 * Utilities::MPI::sum(energy, comm);
+    s.viscous_dissipation = Utilities::MPI::sum(dissipation, comm);
+    s.divergence_l2       = std::sqrt(Utilities::MPI::sum(divergence, comm));
+    s.max_velocity        = std::sqrt(Utilities::MPI::max(max_u, comm));
     double total_u[dim + 1];
     Utilities::MPI::sum(integral_u, comm, total_u);
     for (int c = 0; c < dim; ++c)

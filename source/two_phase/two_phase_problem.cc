@@ -443,6 +443,7 @@ namespace MeltDEM::TwoPhase
                           "rise_velocity",
                           dim == 2 ? "circularity" : "sphericity",
                           "kinetic_energy",
+                          "viscous_dissipation",
                           "divergence_l2",
                           "max_velocity",
                           "iterations"})
@@ -629,6 +630,7 @@ namespace MeltDEM::TwoPhase
                            rise,
                            c,
                            f.kinetic_energy,
+                           f.viscous_dissipation,
                            f.divergence_l2,
                            f.max_velocity,
                            double(step > 0 ? last_info.iterations : 0)})

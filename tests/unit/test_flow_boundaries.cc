@@ -232,6 +232,12 @@ TEST_CASE("BDF2 Navier-Stokes in a fully periodic box: the Taylor-Green "
   CHECK(error < 2e-3 * norm);
   // E = 1/2 rho int |u|^2 = 1/2 rho 2 F^2 = rho F^2 over [0, 2]^2
   CHECK(std::abs(stats.kinetic_energy - rho * F * F) < 2e-3 * rho * F * F);
+  // the energy's loss rate: int 2 mu eps : eps = mu int |grad u|^2 (the
+  // field is periodic and solenoidal) = 4 pi^2 mu F^2 = -dE/dt
+  const double dissipation = 4 * M_PI * M_PI * rho * nu * F * F;
+  INFO("viscous dissipation " << stats.viscous_dissipation << " vs "
+                              << dissipation);
+  CHECK(std::abs(stats.viscous_dissipation - dissipation) < 2e-3 * dissipation);
 }
 
 TEST_CASE("Mesh changes carry the whole BDF2 state: refining and coarsening "

@@ -36,8 +36,12 @@ namespace MeltDEM::Flow
   {
     double time           = 0; ///< t [s]
     double kinetic_energy = 0; ///< 1/2 int rho |u|^2 [J] (3D; J/m in 2D)
-    double divergence_l2  = 0; ///< ||div u||_L2
-    double max_velocity   = 0; ///< max |u| at the quadrature points [m/s]
+    /// int 2 mu eps(u) : eps(u) dx, the rate at which viscosity turns the
+    /// flow's energy into heat [W] (3D; W/m in 2D): with the kinetic
+    /// energy it gives an oscillation's energy budget
+    double viscous_dissipation = 0;
+    double divergence_l2       = 0; ///< ||div u||_L2
+    double max_velocity        = 0; ///< max |u| at the quadrature points [m/s]
     /// (1/|Omega|) int u over the whole domain, obstacles included [m/s]:
     /// the superficial velocity (flow rate per area) of a periodic box
     std::array<double, 3> mean_velocity = {{0, 0, 0}};
