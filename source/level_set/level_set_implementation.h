@@ -182,9 +182,10 @@ namespace MeltDEM::LevelSet
               }
             else if (cell->level() > int(base))
               {
-                // a family coarsens only as a whole: flag only where it
-                // will, so that a pass that flags cells changes the mesh
-                // (siblings are owned or ghosts, whose marks are exchanged)
+                // a family coarsens only as a whole: flag only where all
+                // siblings qualify (owned or ghosts, whose marks are
+                // exchanged); the vertex balance may still remove the
+                // flags, which the callers' flags_change_mesh() detects
                 const auto parent = cell->parent();
                 bool       whole  = true;
                 for (unsigned int c = 0; whole && c < parent->n_children(); ++c)

@@ -227,8 +227,10 @@ namespace MeltDEM::LevelSet
      * surface (doc/two_phase.md). Both bands widen by
      * LevelSetData::refinement_band_layers cells. A family is flagged for
      * coarsening only where all its children qualify (also those owned by
-     * other ranks), so that a flagged pass changes the mesh. One level
-     * per call (call it @p extra times to reach the target). Returns
+     * other ranks); the vertex balance may still remove such flags (the
+     * ring of middle cells of two or more levels), so callers go on only
+     * if flags_change_mesh() (core/mesh_flags.h) finds flags left. One
+     * level per call (call it @p extra times to reach the target). Returns
      * whether any cell was flagged (all ranks).
      */
     bool
