@@ -145,11 +145,10 @@ namespace MeltDEM::Flow
         for (unsigned int level = 0; level < data.obstacle_refinements; ++level)
           if (geometry.flag_for_obstacles(mesh,
                                           obstacles,
-                                          data.obstacle_refinements))
+                                          data.obstacle_refinements) &&
+              flags_change_mesh(mesh,
+                                "parameter 'Flow scene/Obstacles/refinements'"))
             {
-              check_flagged_mesh_memory(
-                mesh,
-                "parameter 'Flow scene/Obstacles/refinements'");
               mesh.execute_coarsening_and_refinement();
               while (geometry.flag_periodic_mismatch(mesh))
                 mesh.execute_coarsening_and_refinement();
