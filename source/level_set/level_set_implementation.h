@@ -159,15 +159,14 @@ namespace MeltDEM::LevelSet
       // between keep their level, so that an interface that oscillates by
       // less than 4.6 eps does not refine and coarsen the same cells back
       // and forth. Both bands widen by 'refinement band layers' cells.
-      const double               refine_bound = 1e-4, keep_bound = 1e-6;
       constexpr int              refine = 2, keep = 1;
       std::vector<unsigned char> band(mesh.n_active_cells(), 0);
       for (const auto &cell : dof.active_cell_iterators())
         if (cell->is_locally_owned())
-          band[cell->active_cell_index()] = reaches(cell, refine_bound) ?
-                                              refine :
-                                            reaches(cell, keep_bound) ? keep :
-                                                                        0;
+          band[cell->active_cell_index()] =
+            reaches(cell, refine_band_bound) ? refine :
+            reaches(cell, keep_band_bound)   ? keep :
+                                               0;
       widen_cell_marks(mesh, band, data.refinement_band_layers);
       const int fine    = int(base + extra);
       bool      changes = false;

@@ -414,7 +414,8 @@ namespace MeltDEM::TwoPhase
         << dt_capillary << " s (dx = " << spacing << " m)\n";
     if (data.interface_refinements > 0)
       log << "  refinement at the interface: +" << data.interface_refinements
-          << " level(s) where phi reaches 1e-4 (kept to 1e-6), widened by "
+          << " level(s) where phi reaches " << LevelSet::refine_band_bound
+          << " (kept to " << LevelSet::keep_band_bound << "), widened by "
           << data.level_set.refinement_band_layers
           << " band layers, adapted every " << data.refinement_interval
           << " steps\n";

@@ -93,6 +93,12 @@ namespace MeltDEM::LevelSet
     const LevelSetData                        &data,
     const std::string &where = "parameter 'interface refinements'");
 
+  /// The bounds of LevelSetSolver::flag_interface_cells(): a cell refines
+  /// where its nodal phi reaches refine_band_bound (9.2 eps from the
+  /// contour) and keeps its level where it reaches keep_band_bound (13.8
+  /// eps).
+  constexpr double refine_band_bound = 1e-4, keep_band_bound = 1e-6;
+
   /// The state of a level set besides phi (checkpoints).
   struct LevelSetHistory
   {
