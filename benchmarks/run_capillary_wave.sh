@@ -11,6 +11,8 @@
 # A mesh is R (the scene's coarse cells refined R times), R+L (and L levels
 # more where the interface is) or R+L:B (and the refined band widened by B
 # cell layers, 'Level set/refinement band layers'), e.g. "4 5 4+1 4+2:4".
+# Beside each run's amplitude series, budget_MESH.csv: its energy budget per
+# half period (benchmarks/capillary_wave_budget.py).
 # (benchmarks/capillary_wave_measures.py, capillary_wave_theory.py)
 set -euo pipefail
 build=$(realpath "${1:-build}")
@@ -53,6 +55,8 @@ for mesh in $meshes; do
   IFS=, read -r cells h eps steps seconds dv rest < <(tail -1 "$work/run/result.csv")
   measures=$(/usr/bin/python3 "$here/capillary_wave_measures.py" "$case" "$work/run/statistics.csv")
   echo "$mesh,$levels,$cells,$h,$steps,$seconds,$dv,$measures" | tee -a "$csv"
+  # the energy budget per half period (capillary_wave_budget.py)
+  /usr/bin/python3 "$here/capillary_wave_budget.py" "$case" "$work/run/statistics.csv" > "$out/${name}_runs/budget_$mesh.csv"
 done
 mv "$csv" "$out/$name.csv"
 /usr/bin/python3 "$here/plot_capillary_wave.py" "$case" "$out/$name.csv" "$out/${name}_runs" "$out/$name.png"

@@ -54,8 +54,9 @@ namespace MeltDEM::Flow::Postprocessors
   {
     using D = FlowDiscretization<dim, degree>;
     UEvaluation<dim, degree> u(discretization.mf, D::u_plain);
-    double energy = 0, dissipation = 0, divergence = 0, max_u = 0;
-    double integral_u[dim + 1]            = {}; // int u, |Omega|
+    double energy = 0, dissipation = 0, divergence = 0, max_u = 0, power = 0;
+    const bool                      with_force = coefficients.force.size(0) > 0;
+    double                          integral_u[dim + 1] = {}; // int u, |Omega|
     const DistributedVector<double> plain = discretization.plain_copy(velocity);
     for (unsigned int cell = 0; cell < discretization.mf.n_cell_batches();
          ++cell)
@@ -73,6 +74,9 @@ namespace MeltDEM::Flow::Postprocessors
             const auto d  = u.get_divergence(q);
             const auto g  = d * d * u.JxW(q);
             const auto uq = u.get_value(q);
+            const auto p  = with_force ?
+                              (coefficients.force(cell, q) * uq) * u.JxW(q) :
+                              VectorizedArray<double>(0.);
             for (unsigned int l = 0;
                  l < discretization.mf.n_active_entries_per_cell_batch(cell);
                  ++l)
@@ -83,6 +87,7 @@ namespace MeltDEM::Flow::Postprocessors
                 energy += e[l];
                 dissipation += w[l];
                 divergence += g[l];
+                power += p[l];
                 max_u = std::max(max_u, u2[l]);
               }
           }
@@ -92,6 +97,7 @@ namespace MeltDEM::Flow::Postprocessors
     s.time                = time;
     s.kinetic_energy      = 0.5 * Utilities::MPI::sum(energy, comm);
     s.viscous_dissipation = Utilities::MPI::sum(dissipation, comm);
+    s.force_power         = Utilities::MPI::sum(power, comm);
     s.divergence_l2       = std::sqrt(Utilities::MPI::sum(divergence, comm));
     s.max_velocity        = std::sqrt(Utilities::MPI::max(max_u, comm));
     double total_u[dim + 1];

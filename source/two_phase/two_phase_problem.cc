@@ -445,6 +445,7 @@ namespace MeltDEM::TwoPhase
                           dim == 2 ? "circularity" : "sphericity",
                           "kinetic_energy",
                           "viscous_dissipation",
+                          "force_power",
                           "divergence_l2",
                           "max_velocity",
                           "iterations"})
@@ -632,6 +633,7 @@ namespace MeltDEM::TwoPhase
                            c,
                            f.kinetic_energy,
                            f.viscous_dissipation,
+                           f.force_power,
                            f.divergence_l2,
                            f.max_velocity,
                            double(step > 0 ? last_info.iterations : 0)})

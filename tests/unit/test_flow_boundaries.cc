@@ -240,6 +240,83 @@ TEST_CASE("BDF2 Navier-Stokes in a fully periodic box: the Taylor-Green "
   CHECK(std::abs(stats.viscous_dissipation - dissipation) < 2e-3 * dissipation);
 }
 
+namespace
+{
+  /// rho = 1, mu = nu and the force per volume f = c u_TG(x) + (0, -g) of a
+  /// material field (what a level set's surface tension and gravity are).
+  class ForcedMaterial : public MaterialField<2>
+  {
+  public:
+    ForcedMaterial(const double nu, const double c, const double g)
+      : nu(nu)
+      , c(c)
+      , g(g)
+    {
+    }
+    void
+    reinit(const Quadrature<2> &) override
+    {
+    }
+    void
+    values(const Triangulation<2>::cell_iterator &,
+           const bool,
+           const std::vector<Point<2>> &x,
+           std::vector<double>         &rho,
+           std::vector<double>         &mu) const override
+    {
+      rho.assign(x.size(), 1.);
+      mu.assign(x.size(), nu);
+    }
+    bool
+    has_force() const override
+    {
+      return true;
+    }
+    void
+    force(const Triangulation<2>::cell_iterator &,
+          const std::vector<Point<2>> &x,
+          const std::vector<Tensor<2, 2>> &,
+          std::vector<Tensor<1, 2>> &f) const override
+    {
+      const TaylorGreen u(nu);
+      f.resize(x.size());
+      for (unsigned int q = 0; q < x.size(); ++q)
+        f[q] = Tensor<1, 2>({c * u.value(x[q], 0), c * u.value(x[q], 1) - g});
+    }
+
+  private:
+    const double nu, c, g;
+  };
+} // namespace
+
+TEST_CASE("Force power: int f . u of a material field's force on the "
+          "Taylor-Green vortex",
+          "[flow][boundaries]")
+{
+  // f = c u_TG + (0, -g) on [0, 2]^2: int f . u = c int |u|^2 = 2 c (the
+  // vortex's mean vertical velocity is zero, so gravity does no work)
+  const double                            nu = 0.05, c = 3, g = 9.81;
+  parallel::distributed::Triangulation<2> mesh(
+    MPI_COMM_WORLD,
+    Triangulation<2>::limit_level_difference_at_vertices,
+    parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
+  GridGenerator::hyper_cube(mesh, 0, 2, true);
+  make_periodic(mesh, {{0, 1, 0}, {2, 3, 1}});
+  mesh.refine_global(4);
+  NavierStokesData data;
+  data.viscosity = nu;
+  NavierStokesSolver<2, 2> solver(mesh, data);
+  solver.set_material_field(std::make_shared<ForcedMaterial>(nu, c, g));
+  solver.set_periodic(0, 1, 0);
+  solver.set_periodic(2, 3, 1);
+  solver.setup();
+  solver.set_initial_velocity(TaylorGreen(nu), 0);
+  const double power = solver.statistics().force_power;
+  INFO("force power " << power << " vs " << 2 * c);
+  // measured 5e-5 relative (the Q2 interpolant of u on 16^2 cells)
+  CHECK(std::abs(power - 2 * c) < 1e-4 * 2 * c);
+}
+
 TEST_CASE("Mesh changes carry the whole BDF2 state: refining and coarsening "
           "back mid-run changes nothing",
           "[flow][boundaries]")

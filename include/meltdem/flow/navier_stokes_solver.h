@@ -40,8 +40,13 @@ namespace MeltDEM::Flow
     /// flow's energy into heat [W] (3D; W/m in 2D): with the kinetic
     /// energy it gives an oscillation's energy budget
     double viscous_dissipation = 0;
-    double divergence_l2       = 0; ///< ||div u||_L2
-    double max_velocity        = 0; ///< max |u| at the quadrature points [m/s]
+    /// int f . u dx, the power of the material field's force f (surface
+    /// tension and gravity of a two-phase flow) on the flow [W] (3D; W/m in
+    /// 2D): what the force gives the kinetic energy, to compare with the
+    /// loss of the surface's and the height's energy
+    double force_power   = 0;
+    double divergence_l2 = 0; ///< ||div u||_L2
+    double max_velocity  = 0; ///< max |u| at the quadrature points [m/s]
     /// (1/|Omega|) int u over the whole domain, obstacles included [m/s]:
     /// the superficial velocity (flow rate per area) of a periodic box
     std::array<double, 3> mean_velocity = {{0, 0, 0}};
