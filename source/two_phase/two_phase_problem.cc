@@ -448,7 +448,8 @@ namespace MeltDEM::TwoPhase
                           "force_power",
                           "divergence_l2",
                           "max_velocity",
-                          "iterations"})
+                          "iterations",
+                          "cells"})
       columns.push_back(c);
     if (!pressure_points.empty())
       columns.push_back("pressure_difference");
@@ -636,7 +637,8 @@ namespace MeltDEM::TwoPhase
                            f.force_power,
                            f.divergence_l2,
                            f.max_velocity,
-                           double(step > 0 ? last_info.iterations : 0)})
+                           double(step > 0 ? last_info.iterations : 0),
+                           double(mesh.n_global_active_cells())})
       row.push_back(v);
     if (!pressure_points.empty())
       row.push_back(pressure_difference);
