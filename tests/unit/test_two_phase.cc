@@ -692,6 +692,25 @@ TEST_CASE("Melt pool wave damping: with implicit diffusion in the "
   CHECK(std::abs(period - 0.6832e-3) < 0.1 * 0.6832e-3);
   CHECK(std::abs(damping - 117.7) < 0.3 * 117.7);
   CHECK(t2 < data.end_time - 2e-5); // a turning point, not the end
+  // the flow step's energy balance from the trough to the kinetic energy's
+  // peak (a quarter period, the surface's energy turned into motion):
+  // dE_k = int (P - D) dt, P = force_power, D = viscous_dissipation
+  // (trapezoidal in time)
+  const std::vector<double> ek = column(table, "kinetic_energy");
+  const std::vector<double> P  = column(table, "force_power");
+  const std::vector<double> D  = column(table, "viscous_dissipation");
+  const auto                i1 = trough - a.begin();
+  const auto                peak =
+    std::max_element(ek.begin() + i1, ek.begin() + (crest - a.begin())) -
+    ek.begin();
+  double work = 0;
+  for (auto i = i1; i < peak; ++i)
+    work += 0.5 * (P[i] - D[i] + P[i + 1] - D[i + 1]) * (t[i + 1] - t[i]);
+  const double gained = ek[peak] - ek[i1];
+  INFO("kinetic energy from the trough to its peak "
+       << gained << ", int (P - D) dt " << work);
+  // measured 3.1e-5 relative; the power one step late misses by 3.7e-4
+  CHECK(std::abs(gained - work) < 1e-4 * gained);
 }
 
 
