@@ -191,24 +191,46 @@ TEST_CASE("Hanging nodes on a periodic face stop the setup with a message",
 }
 
 
+namespace
+{
+  /// The Taylor-Green vortex's box [0, 2]^2, periodic in x and y, 16^2
+  /// cells; periodic() sets the flow's periodicity on it (before setup()).
+  struct TaylorGreenBox
+  {
+    parallel::distributed::Triangulation<2> mesh;
+
+    TaylorGreenBox()
+      : mesh(MPI_COMM_WORLD,
+             Triangulation<2>::limit_level_difference_at_vertices,
+             parallel::distributed::Triangulation<
+               2>::construct_multigrid_hierarchy)
+    {
+      GridGenerator::hyper_cube(mesh, 0, 2, true);
+      make_periodic(mesh, {{0, 1, 0}, {2, 3, 1}});
+      mesh.refine_global(4);
+    }
+
+    static void
+    periodic(NavierStokesSolver<2, 2> &solver)
+    {
+      solver.set_periodic(0, 1, 0);
+      solver.set_periodic(2, 3, 1);
+    }
+  };
+} // namespace
+
 TEST_CASE("BDF2 Navier-Stokes in a fully periodic box: the Taylor-Green "
           "vortex decays at the exact rate",
           "[flow][boundaries]")
 {
-  const double rho = 1, nu = 0.05, T = 0.4, dt = 0.0125;
-  parallel::distributed::Triangulation<2> mesh(
-    MPI_COMM_WORLD,
-    Triangulation<2>::limit_level_difference_at_vertices,
-    parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
-  GridGenerator::hyper_cube(mesh, 0, 2, true);
-  make_periodic(mesh, {{0, 1, 0}, {2, 3, 1}});
-  mesh.refine_global(4);
+  const double     rho = 1, nu = 0.05, T = 0.4, dt = 0.0125;
+  TaylorGreenBox   box;
+  auto            &mesh = box.mesh;
   NavierStokesData data;
   data.density   = rho;
   data.viscosity = rho * nu;
   NavierStokesSolver<2, 2> solver(mesh, data);
-  solver.set_periodic(0, 1, 0);
-  solver.set_periodic(2, 3, 1);
+  TaylorGreenBox::periodic(solver);
   solver.setup();
   solver.set_initial_velocity(TaylorGreen(nu), 0);
   const unsigned int steps = std::lround(T / dt);
@@ -295,20 +317,14 @@ TEST_CASE("Force power: int f . u of a material field's force on the "
 {
   // f = c u_TG + (0, -g) on [0, 2]^2: int f . u = c int |u|^2 = 2 c (the
   // vortex's mean vertical velocity is zero, so gravity does no work)
-  const double                            nu = 0.05, c = 3, g = 9.81;
-  parallel::distributed::Triangulation<2> mesh(
-    MPI_COMM_WORLD,
-    Triangulation<2>::limit_level_difference_at_vertices,
-    parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
-  GridGenerator::hyper_cube(mesh, 0, 2, true);
-  make_periodic(mesh, {{0, 1, 0}, {2, 3, 1}});
-  mesh.refine_global(4);
+  const double     nu = 0.05, c = 3, g = 9.81;
+  TaylorGreenBox   box;
+  auto            &mesh = box.mesh;
   NavierStokesData data;
   data.viscosity = nu;
   NavierStokesSolver<2, 2> solver(mesh, data);
   solver.set_material_field(std::make_shared<ForcedMaterial>(nu, c, g));
-  solver.set_periodic(0, 1, 0);
-  solver.set_periodic(2, 3, 1);
+  TaylorGreenBox::periodic(solver);
   solver.setup();
   solver.set_initial_velocity(TaylorGreen(nu), 0);
   const double power = solver.statistics().force_power;
