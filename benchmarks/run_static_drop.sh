@@ -5,7 +5,9 @@
 # against Young-Laplace sigma/R = 4 Pa, with the wall time; CSV and PNG:
 #   benchmarks/run_static_drop.sh [BUILD_DIR=build] [OUT_DIR=benchmarks/results] [REFINEMENTS="4 5 6"]
 # "filtered" is the scene's file as it stands (normal and curvature filter
-# 1), "unfiltered" the same with both filters 0 (the scheme before them).
+# 1), "unfiltered" the same with both filters 0 (the scheme before them),
+# "wide" the scene's file with the profile twice as wide (interface width 2,
+# eps = h: the pressure space resolves the balanced force's profile).
 set -euo pipefail
 build=$(realpath "${1:-build}")
 out=${2:-benchmarks/results}
@@ -16,16 +18,19 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 csv="$work/static_drop.csv"
 echo "variant,refinement,cells_per_diameter,steps,seconds,max_velocity,capillary_number,pressure_jump,error_jump" > "$csv"
-for variant in unfiltered filtered; do
-  filter=1
+for variant in unfiltered filtered wide; do
+  filter=1 width=1
   [ "$variant" = unfiltered ] && filter=0
+  [ "$variant" = wide ] && width=2
   for ref in $refinements; do
     sed -e "s/set refinements          = .*/set refinements          = $ref/" \
         -e "s/set normal filter          = .*/set normal filter          = $filter/" \
         -e "s/set curvature filter       = .*/set curvature filter       = $filter/" \
+        -e "s/set interface width        = .*/set interface width        = $width/" \
         -e "s|set directory       = .*|set directory       = $work/run|" \
         "$here/../parameter_files/two_phase_static_drop.prm" > "$work/run.prm"
     grep -q "set normal filter          = $filter" "$work/run.prm"
+    grep -q "set interface width        = $width" "$work/run.prm"
     rm -rf "$work/run"
     "$build/meltdem" "$work/run.prm" > "$work/run.log"
     # mu = 0.1, sigma = 1, R = 0.25 in the scene's file
