@@ -1,6 +1,8 @@
 #include <meltdem/core/exceptions.h>
 #include <meltdem/core/parameter_file.h>
 
+#include <deal.II/base/utilities.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -407,6 +409,35 @@ namespace MeltDEM
 
 
   template <int dim>
+  std::set<types::boundary_id>
+  parse_box_faces(const std::string &text, const std::string &parameter)
+  {
+    std::set<types::boundary_id> ids;
+    for (const auto &item : Utilities::split_string_list(text, ','))
+      {
+        int id = -1;
+        try
+          {
+            id = Utilities::string_to_int(item);
+          }
+        catch (...)
+          {
+          }
+        check_input(id >= 0 && id < 2 * dim,
+                    "parameter '" + parameter + "'",
+                    "'" + item + "'",
+                    "box face ids 0 ... " + std::to_string(2 * dim - 1));
+        check_input(ids.insert(id).second,
+                    "parameter '" + parameter + "'",
+                    "face " + item + " named twice",
+                    "each face once");
+      }
+    return ids;
+  }
+
+
+
+  template <int dim>
   std::vector<unsigned int>
   parse_subdivisions(const std::string &text, const std::string &parameter)
   {
@@ -484,6 +515,10 @@ namespace MeltDEM
   parse_subdivisions<2>(const std::string &, const std::string &);
   template std::vector<unsigned int>
   parse_subdivisions<3>(const std::string &, const std::string &);
+  template std::set<types::boundary_id>
+  parse_box_faces<2>(const std::string &, const std::string &);
+  template std::set<types::boundary_id>
+  parse_box_faces<3>(const std::string &, const std::string &);
   template AngularVector<2>
   parse_axial_vector<2>(const std::string &, const std::string &);
   template AngularVector<3>

@@ -58,34 +58,6 @@ namespace MeltDEM::TwoPhase
     private:
       const double height, amplitude, x_lo, length;
     };
-
-    /// Box face ids of a comma-separated list.
-    template <int dim>
-    std::set<types::boundary_id>
-    parse_faces(const std::string &text, const std::string &parameter)
-    {
-      std::set<types::boundary_id> ids;
-      for (const auto &item : Utilities::split_string_list(text, ','))
-        {
-          int id = -1;
-          try
-            {
-              id = Utilities::string_to_int(item);
-            }
-          catch (...)
-            {
-            }
-          check_input(id >= 0 && id < 2 * dim,
-                      "parameter '" + parameter + "'",
-                      "'" + item + "'",
-                      "box face ids 0 ... " + std::to_string(2 * dim - 1));
-          check_input(ids.insert(id).second,
-                      "parameter '" + parameter + "'",
-                      "face " + item + " named twice",
-                      "each face once");
-        }
-      return ids;
-    }
   } // namespace
 
 
@@ -147,9 +119,9 @@ namespace MeltDEM::TwoPhase
                   "not above the lower corner",
                   "upper > lower in every direction");
     const auto no_slip =
-      parse_faces<dim>(data.no_slip, S + "Geometry/no slip boundaries");
+      parse_box_faces<dim>(data.no_slip, S + "Geometry/no slip boundaries");
     const auto free_slip =
-      parse_faces<dim>(data.free_slip, S + "Geometry/free slip boundaries");
+      parse_box_faces<dim>(data.free_slip, S + "Geometry/free slip boundaries");
     for (const auto id : free_slip)
       check_input(no_slip.count(id) == 0,
                   "parameter '" + S + "Geometry/free slip boundaries'",

@@ -5,6 +5,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/point.h>
+#include <deal.II/base/types.h>
 
 #include <set>
 #include <string>
@@ -80,6 +81,14 @@ namespace MeltDEM
   template <int dim>
   std::vector<unsigned int>
   parse_subdivisions(const std::string &text, const std::string &parameter);
+
+  /**
+   * Read a list of faces of a box mesh made with colorize = true: distinct
+   * face ids 0 ... 2 dim - 1, comma-separated (empty: none).
+   */
+  template <int dim>
+  std::set<types::boundary_id>
+  parse_box_faces(const std::string &text, const std::string &parameter);
 
   /**
    * Read an axial vector parameter (angular velocity): three values in 3D;
