@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -343,6 +344,30 @@ namespace MeltDEM
 
 
 
+  double
+  to_number(const std::string &entry)
+  {
+    std::size_t end   = 0;
+    double      value = 0;
+    try
+      {
+        value = std::stod(entry, &end);
+      }
+    catch (...)
+      {
+        end = 0;
+      }
+    // std::stod also reads hexadecimal ("0x10" = 16), "inf" and "nan":
+    // decimal only
+    const bool decimal =
+      entry.find_first_not_of("0123456789+-.eE") == std::string::npos;
+    return decimal && end == entry.size() && !entry.empty() ?
+             value :
+             std::numeric_limits<double>::quiet_NaN();
+  }
+
+
+
   namespace
   {
     std::vector<double>
@@ -351,18 +376,8 @@ namespace MeltDEM
       std::vector<double> values;
       for (const auto &entry : split_list(text))
         {
-          std::size_t end   = 0;
-          double      value = 0;
-          try
-            {
-              value = std::stod(entry, &end);
-            }
-          catch (...)
-            {
-              end = 0;
-            }
-          check_input(end == entry.size() && !entry.empty() &&
-                        std::isfinite(value),
+          const double value = to_number(entry);
+          check_input(std::isfinite(value),
                       "parameter '" + parameter + "'",
                       "'" + entry + "' in '" + text + "' is not a number",
                       "a comma separated list of numbers");

@@ -13,30 +13,6 @@
 
 namespace MeltDEM::DEM
 {
-  namespace
-  {
-    /// The number @p item spells in full, or NaN.
-    double
-    to_number(const std::string &item)
-    {
-      std::size_t used  = 0;
-      double      value = 0;
-      try
-        {
-          value = std::stod(item, &used);
-        }
-      catch (const std::exception &)
-        {
-          used = 0;
-        }
-      return used == item.size() && !item.empty() ?
-               value :
-               std::numeric_limits<double>::quiet_NaN();
-    }
-  } // namespace
-
-
-
   void
   LayerDensityData::add_parameters(ParameterHandler &prm)
   {

@@ -17,18 +17,8 @@ namespace MeltDEM::DEM
       std::vector<double> values;
       for (const auto &entry : split_list(text))
         {
-          std::size_t end = 0;
-          double      v   = 0;
-          try
-            {
-              v = std::stod(entry, &end);
-            }
-          catch (...)
-            {
-              end = 0;
-            }
-          check_input(end == entry.size() && !entry.empty() &&
-                        std::isfinite(v) && v >= 0,
+          const double v = to_number(entry);
+          check_input(std::isfinite(v) && v >= 0,
                       "parameter '" + parameter + "'",
                       "'" + entry + "' is not a number >= 0",
                       "a comma separated list of numbers >= 0");

@@ -480,20 +480,11 @@ namespace MeltDEM::DEM
           const std::vector<std::string> times =
             Utilities::split_string_list(parts[0], ',');
           MotionSegment<dim> s;
-          bool               numbers = times.size() == 2;
-          try
+          const bool         numbers = times.size() == 2;
+          if (numbers)
             {
-              if (numbers)
-                {
-                  std::size_t end0 = 0, end1 = 0;
-                  s.start = std::stod(times[0], &end0);
-                  s.end   = std::stod(times[1], &end1);
-                  numbers = end0 == times[0].size() && end1 == times[1].size();
-                }
-            }
-          catch (const std::exception &)
-            {
-              numbers = false;
+              s.start = to_number(times[0]);
+              s.end   = to_number(times[1]);
             }
           check_input(numbers && std::isfinite(s.start) &&
                         std::isfinite(s.end) && s.start < s.end,

@@ -81,22 +81,8 @@ namespace MeltDEM::IO
         std::vector<double> row;
         for (std::size_t c = 0; c < entries.size(); ++c)
           {
-            std::size_t end   = 0;
-            double      value = 0;
-            try
-              {
-                value = std::stod(entries[c], &end);
-              }
-            catch (...)
-              {
-                end = 0;
-              }
-            // std::stod also reads hexadecimal ("0x10" = 16): decimal only
-            const bool decimal =
-              entries[c].find_first_not_of("0123456789+-.eE") ==
-              std::string::npos;
-            check_input(!entries[c].empty() && end == entries[c].size() &&
-                          decimal && std::isfinite(value),
+            const double value = to_number(entries[c]);
+            check_input(std::isfinite(value),
                         where + ", column '" + table.columns[c] + "'",
                         "'" + entries[c] + "' is not a finite number",
                         "a number such as 1.5e-4");

@@ -106,6 +106,12 @@ namespace MeltDEM
   resolve_input_path(const std::string &path,
                      const std::string &parameter_file);
 
+  /// The decimal number @p entry spells in full (std::stod accepting all of
+  /// it), or NaN for an empty entry, trailing characters, hexadecimal, "inf",
+  /// "nan" or no number at all.
+  double
+  to_number(const std::string &entry);
+
   /// Split a comma separated list into trimmed entries (empty list for an
   /// empty or blank string).
   std::vector<std::string>
