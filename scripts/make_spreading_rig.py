@@ -11,9 +11,17 @@ plate drops by one layer thickness while the blade lifts, returns and lowers.
 Layer 0 is the base (levelling) layer, spread with the plate one thickness
 below the transfer plates (a gap of 200 um under the blade), as in the study.
 
+With --dosing piston the powder comes as in the study's rig instead: a
+reservoir (a pocket in front of transfer plate 1, after a wall at x = 0 that
+stands up to the domain's top) is filled once at the start and its floor, a
+piston, raises 2,200 um of powder for the base layer and 600 um before each
+further layer.
+
 usage: make_spreading_rig.py [--layers N] [--set PS1|PS2|PS3]
-           [--plate-length L] [--depth W] [--directory DIR] > rig.prm
+           [--plate-length L] [--depth W] [--dosing rain|piston]
+           [--directory DIR] > rig.prm
 """
+import math
 import argparse
 import csv
 import os
@@ -46,6 +54,16 @@ p.add_argument("--gap", type=float, default=0.0,
                     "plate [m], each followed by a 100 um wall strip next to "
                     "the plate; powder falling in leaves the domain "
                     "(study: 500 um; 0: no slots)")
+p.add_argument("--dosing", default="rain", choices=["rain", "piston"],
+               help="rain: a dose rains onto transfer plate 1 before each "
+                    "layer; piston: a reservoir filled at the start, whose "
+                    "piston raises --extrusions per layer (the study's rig)")
+p.add_argument("--reservoir-length", type=float, default=None,
+               help="piston: reservoir length along the track [m] (default "
+                    "0.945 x plate length, the study's 9.86 / 10.43 mm)")
+p.add_argument("--extrusions", type=float, nargs=2, default=(2.2e-3, 6e-4),
+               help="piston: powder raised for the base layer and for each "
+                    "further layer [m] (study: 2,200 and 600 um)")
 p.add_argument("--directory", default="output/powder_spreading_rig")
 a = p.parse_args()
 
@@ -60,7 +78,24 @@ R = 2.5e-3           # blade radius
 tip = 1e-4           # blade tip above the transfer plates
 delta = 1e-4         # layer thickness (plate drop per layer)
 v = 0.1              # blade speed
-t1_end = a.transfer_lengths[0]  # transfer plate 1: x < t1_end (dose at 0-2.5 mm)
+piston = a.dosing == "piston"
+if a.base_passes < 1:
+    p.error("--base-passes must be at least 1")
+if a.gap < 0:
+    p.error("--gap must be 0 or positive")
+nb = a.base_passes
+n = nb + a.layers    # base passes and the layers measured
+# piston: the reservoir x = 0..Lr in front of transfer plate 1; its floor
+# starts deep enough for every extrusion and ends `margin` below the rim
+Lr = (0.945 * a.plate_length if a.reservoir_length is None
+      else a.reservoir_length) if piston else 0.0
+E0, E = a.extrusions
+margin = 2e-4
+D = E0 + (n - 1) * E + margin if piston else 0.0
+if piston and (Lr <= 0 or E0 <= 0 or E <= 0):
+    p.error("--reservoir-length and --extrusions must be positive")
+t1_start = Lr
+t1_end = Lr + a.transfer_lengths[0]  # transfer plate 1 (rain: dose at 0-2.5 mm)
 strip = 1e-4 if a.gap > 0 else 0.0  # wall strip between a slot and the plate
 bp_start = t1_end + a.gap + strip
 bp_end = bp_start + a.plate_length
@@ -69,7 +104,8 @@ t2_end = t2_start + a.transfer_lengths[1]
 x_blade0 = -2.7e-3   # lowest point of the blade at rest (front behind x = -0.2 mm)
 x_blade1 = t2_end + 0.5e-3
 cross = (x_blade1 - x_blade0) / v
-settle = 0.025       # the dose falls and settles
+# rain: the dose falls and settles; piston: the raised powder settles
+settle = 0.01 if piston else 0.025
 lift, back = 3e-3, 0.01
 # one layer: dose, settle, cross, measure, lift + plate drop, return, lower
 t_cross0 = settle
@@ -80,16 +116,22 @@ t_back1 = t_lift1 + back
 t_lower1 = t_back1 + back
 period = t_lower1
 drop_time = 2 * back
-if a.base_passes < 1:
-    p.error("--base-passes must be at least 1")
-if a.gap < 0:
-    p.error("--gap must be 0 or positive")
-nb = a.base_passes
-n = nb + a.layers    # base passes and the layers measured
+# piston: fill the reservoir in waves from a box over it, then raise the base
+# layer's powder; the later raises run while the blade returns
+fill_height = 1.5e-3           # height of the box the reservoir is filled from
+fill_interval = 0.025
+fill_packing = 0.5             # assumed poured packing, 15% filled above it
+fill_waves = (math.ceil(1.15 * fill_packing * D / (0.3 * fill_height))
+              if piston else n)
+t_fill = (fill_waves - 1) * fill_interval + 0.04
+raise0 = 0.06                  # the base layer's 2.2 mm raise [s]
+t0 = t_fill + raise0 if piston else 0.0
 
-blade, plate, measures = [], [], []
+blade, plate, measures, pushes = [], [], [], []
+if piston:
+    pushes.append(f"{t_fill:.6g}, {t0:.6g} : 0, 0, {E0 / raise0:.6g}")
 for k in range(n):
-    o = k * period
+    o = t0 + k * period
     blade += [f"{o + t_cross0:.6g}, {o + t_cross1:.6g} : {v}, 0, 0",
               f"{o + t_measure:.6g}, {o + t_lift1:.6g} : 0, 0, {lift / back:.6g}",
               f"{o + t_lift1:.6g}, {o + t_back1:.6g} : {-(x_blade1 - x_blade0) / back:.6g}, 0, 0",
@@ -99,7 +141,10 @@ for k in range(n):
     if nb <= k + 1 < n:
         plate.append(f"{o + t_measure:.6g}, {o + t_measure + drop_time:.6g} : "
                      f"0, 0, {-delta / drop_time:.6g}")
-end_time = (n - 1) * period + t_measure + 0.001
+    if piston and k + 1 < n:
+        pushes.append(f"{o + t_measure:.6g}, {o + t_lower1:.6g} : "
+                      f"0, 0, {E / (t_lower1 - t_measure):.6g}")
+end_time = t0 + (n - 1) * period + t_measure + 0.001
 # powder-powder and powder-wall contacts: the same parameter set
 pairs = "".join(f"""  subsection pair 0 {b}
     set restitution      = 0.9
@@ -112,15 +157,21 @@ pairs = "".join(f"""  subsection pair 0 {b}
 sep = ";\\\n                          "
 
 
-def fixed_box(index, comment, x_lower, x_upper):
-    """A fixed wall: a box across the width from x_lower to x_upper, top at 0."""
+bottom = -D - 0.01   # the boxes' lower faces, below everything
+
+
+def fixed_box(index, comment, x_lower, x_upper, z_upper=0.0, motion=None):
+    """A wall: a box across the width from x_lower to x_upper, from below
+    everything up to z_upper, fixed or moved by motion segments."""
     lines = "".join(f"    # {c}\n" for c in comment)
+    moves = "" if motion is None else \
+        f"\n    set motion segments = {sep.join(motion)}"
     return f"""  subsection wall {index}
 {lines}    set type         = box
     set side         = outside
     set material     = 1
-    set lower corner = {x_lower}, -1, -0.01
-    set upper corner = {x_upper:.6g}, 2, 0
+    set lower corner = {x_lower}, -1, {bottom:.6g}
+    set upper corner = {x_upper:.6g}, 2, {z_upper:.6g}{moves}
   end"""
 
 
@@ -130,11 +181,46 @@ strips = "" if a.gap == 0 else "\n" + fixed_box(
     f"{t1_end + a.gap:.6g}", bp_start) + "\n" + fixed_box(
     5, ["the wall strip after the measuring plate, then the second slot"],
     f"{bp_end:.6g}", bp_end + strip)
+z_top = 0.0045       # the domain's top
+reservoir = "" if not piston else "\n" + fixed_box(
+    6 if a.gap > 0 else 4,
+    ["the reservoir's back wall, up to the domain's top (the study's domain",
+     "boundary at x = 0): the blade at rest lies behind it"],
+    "-0.01", 0.0, z_top + 0.01) + "\n" + fixed_box(
+    7 if a.gap > 0 else 5,
+    [f"the piston: the reservoir's floor, from {1e6 * D:.0f} um below the rim; it",
+     f"raises {1e6 * E0:g} um of powder for the base layer, {1e6 * E:g} um before each further"],
+    "0", Lr, -D, pushes)
+differs = ("the reservoir is filled once,\n# not replaced by a settled column before each layer" if piston else
+           "the dose rains in\n# instead of being raised by a piston")
+n_walls = 4 + (2 if a.gap > 0 else 0) + (2 if piston else 0)
+if piston:
+    dosing = f"""# Dosing as in the study's rig: the reservoir (x = 0..{1e3 * Lr:.3g} mm) is filled at the
+# start in {fill_waves} waves, then its piston raises {1e6 * E0:g} um of powder before the
+# base layer and {1e6 * E:g} um before each further layer, while the blade returns.
+# The round blade (R = 2.5 mm, lowest point 100 um above the transfer plates) crosses"""
+    insertion = f"""  # the reservoir's powder, rained in once from a box over it
+  set method            = random
+  set lower corner      = 0, 0, 5e-5
+  set upper corner      = {Lr:.6g}, {a.depth:g}, {5e-5 + fill_height:.6g}
+  set volume fraction   = 0.3
+  set waves             = {fill_waves}
+  set wave interval     = {fill_interval:g}"""
+else:
+    dosing = """# Per layer: a dose rains onto transfer plate 1 in front of the round blade
+# (R = 2.5 mm, lowest point 100 um above the transfer plates); the blade crosses"""
+    insertion = f"""  # one dose per layer, rained onto transfer plate 1 in front of the blade
+  set method            = random
+  set lower corner      = 0, 0, 5e-5
+  set upper corner      = 0.0025, {a.depth:g}, {5e-5 + a.dose_height:.6g}
+  set volume fraction   = 0.3
+  set waves             = {n}
+  set wave interval     = {period:.6g}"""
 
 print(f"""# Multi-layer spreading rig (generated by scripts/make_spreading_rig.py
 # --layers {a.layers} --set {a.set} --plate-length {a.plate_length:g}
 # --transfer-lengths {a.transfer_lengths[0]:g} {a.transfer_lengths[1]:g} --depth {a.depth:g} --dose-height {a.dose_height:g}
-# --rolling '{a.rolling}' --base-passes {a.base_passes} --gap {a.gap:g}),
+# --rolling '{a.rolling}' --base-passes {a.base_passes} --gap {a.gap:g} --dosing {a.dosing}{f" --reservoir-length {Lr:g} --extrusions {E0:g} {E:g}" if piston else ""}),
 # after Gaboriault et al., arXiv 2509.26402 (their DEM inputs: the public
 # repository chaos-polymtl/powder_spreading), shortened along the track:
 # measuring plate {1e3 * a.plate_length:g} mm (study 10.4 mm), transfer plates {1e3 * a.transfer_lengths[0]:g} mm and
@@ -144,15 +230,13 @@ print(f"""# Multi-layer spreading rig (generated by scripts/make_spreading_rig.p
 # 4000x, e = 0.9, parameter set {a.set}: sliding friction {mu}, rolling friction
 # {mu_r} ({a.rolling} model), surface energy {gamma:g} J/m^2; walls with the
 # particles' properties.
-# Per layer: a dose rains onto transfer plate 1 in front of the round blade
-# (R = 2.5 mm, lowest point 100 um above the transfer plates); the blade crosses
+{dosing}
 # at 0.1 m/s; the particles over the measuring plate are measured; the plate
 # drops by 100 um while the blade lifts, returns and lowers. Layer 0 is the
 # base layer, spread 200 um above the plate (as in the study) in {a.base_passes} blade pass(es). Output:
 # layer_density.csv/.png (layer relative density per layer against the
 # measured one), particles.pvd.
-# Differences from the study (doc/powder_spreading.md): the dose rains in
-# instead of being raised by a piston, a cohesion cut-off at 1% of the
+# Differences from the study (doc/powder_spreading.md): {differs}, a cohesion cut-off at 1% of the
 # pull-off force (study: 10%; no measurable effect on a layer),
 # {"no slots beside the measuring plate (study: 500 um)" if a.gap == 0 else f"slots of {1e6 * a.gap:g} um beside the measuring plate (study: 500 um)"}.
 subsection Problem
@@ -165,8 +249,8 @@ subsection Time
 end
 subsection Domain
   # from behind the blade at rest: powder that runs under it stays inside
-  set lower corner        = {x_blade0 - 1e-4:.6g}, 0, -0.0015
-  set upper corner        = {t2_end + 1e-3:.6g}, {a.depth:g}, 0.0045
+  set lower corner        = {x_blade0 - 1e-4:.6g}, 0, {min(-0.0015, -D - 5e-4):.6g}
+  set upper corner        = {t2_end + 1e-3:.6g}, {a.depth:g}, {z_top:g}
   set periodic directions = y
 end
 subsection Body force
@@ -198,8 +282,8 @@ subsection Contact detection
   set skin = 1e-5
 end
 subsection Walls
-  set number of walls = {6 if a.gap > 0 else 4}
-{fixed_box(0, ["transfer plate 1 (the dose lands on it)"], "-0.01", t1_end)}
+  set number of walls = {n_walls}
+{fixed_box(0, ["transfer plate 1" + (" (the dose lands on it)" if not piston else ", after the reservoir")], "-0.01" if not piston else f"{t1_start:.6g}", t1_end)}
   subsection wall 1
     # the measuring (build) plate, one layer below the transfer plates at the
     # start and lowered by one layer after each
@@ -220,16 +304,10 @@ subsection Walls
     set axis            = 0, 1, 0
     set radius          = {R:g}
     set motion segments = {sep.join(blade)}
-  end{strips}
+  end{strips}{reservoir}
 end
 subsection Insertion
-  # one dose per layer, rained onto transfer plate 1 in front of the blade
-  set method            = random
-  set lower corner      = 0, 0, 5e-5
-  set upper corner      = 0.0025, {a.depth:g}, {5e-5 + a.dose_height:.6g}
-  set volume fraction   = 0.3
-  set waves             = {n}
-  set wave interval     = {period:.6g}
+{insertion}
   set size distribution = discrete
   set diameters         = 52.622e-6, 57.767e-6, 63.414e-6, 69.614e-6, 76.420e-6, 83.891e-6, 92.092e-6, 101.096e-6
   set fractions         = 0.14617, 0.16884, 0.16858, 0.15202, 0.12952, 0.10540, 0.07893, 0.05054
