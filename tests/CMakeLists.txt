@@ -111,6 +111,12 @@ meltdem_script_test(coupling/momentum_balance momentum_balance
 # no force spike from an unresolved gap at the start of a coupled run
 meltdem_script_test(coupling/unresolved_gap_start unresolved_gap_start
   ${CMAKE_CURRENT_SOURCE_DIR}/app/coupled_restart.prm 1)
+# the DEM's walls are solids of the flow: two sliding walls drive a shear
+# flow that turns a disk at half its rate, on 1 and 2 ranks
+foreach(_nproc 1 2)
+  meltdem_script_test(coupling/wall_driven_shear wall_driven_shear
+    ${CMAKE_CURRENT_SOURCE_DIR}/app/wall_driven_shear_2d.prm ${_nproc})
+endforeach()
 # a disk between a liquid and a gas (two phases) floats where Archimedes
 # says, and at rest on the interface gets its weight back
 foreach(_nproc 1 2)

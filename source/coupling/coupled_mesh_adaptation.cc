@@ -11,9 +11,10 @@
 #include <cmath>
 #include <limits>
 
-// The refinement that follows the particles (doc/coupling.md): the levels
-// from 'cells per diameter', the flagging against all particles and the
-// mesh change with the flow state carried over.
+// The flow mesh against the particles (doc/coupling.md): the check that it
+// resolves them, and the refinement that follows them (the levels from
+// 'cells per diameter', the flagging against all particles and the mesh
+// change with the flow state carried over).
 namespace MeltDEM::Coupling
 {
   template <int dim>
@@ -27,6 +28,28 @@ namespace MeltDEM::Coupling
                      geometry->cells[d]);
     return h / std::pow(2., data.refinements);
   }
+
+
+  template <int dim>
+  void
+  CoupledProblem<dim>::check_resolution() const
+  {
+    const double smallest = smallest_radius();
+    // the mask's band lies inside the sphere: a radius below its width
+    // leaves no fully covered point, and below about a cell none at all
+    const double width = data.flow.mask_width * flow.cell_size();
+    if (smallest < width)
+      throw SimulationError(
+        "at t = " + to_string(dem.time()) + " s a particle of radius " +
+        to_string(smallest) + " m is smaller than the flow's mask width " +
+        to_string(width) +
+        " m (Flow/mask width times the cell size): the flow cannot resolve "
+        "it. Refine the flow mesh ('Coupled scene/refinements' or "
+        "'subdivisions') to at least " +
+        std::to_string(static_cast<int>(std::ceil(width / smallest))) +
+        " times as many cells per direction, or use larger particles.");
+  }
+
 
 
   template <int dim>
@@ -215,6 +238,10 @@ namespace MeltDEM::Coupling
   CoupledProblem<2>::adapt_mesh(const bool);
   template bool
   CoupledProblem<3>::adapt_mesh(const bool);
+  template void
+  CoupledProblem<2>::check_resolution() const;
+  template void
+  CoupledProblem<3>::check_resolution() const;
   template void
   CoupledProblem<2>::setup_particle_refinement();
   template void

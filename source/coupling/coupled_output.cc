@@ -52,6 +52,7 @@ namespace MeltDEM::Coupling
           row.push_back(total[d]);
         row.push_back(largest_damping);
         row.push_back(obstacle_courant);
+        row.push_back(largest_load_ratio);
         if (!phases)
           for (int d = 0; d < dim; ++d)
             row.push_back(data.flow.density * domain_volume * depth *

@@ -127,11 +127,26 @@ namespace MeltDEM::Coupling
                           comm);
         mesh.refine_global(data.refinements);
       }
+    if (data.walls_in_flow && !data.dem.walls.empty())
+      {
+        wall_solids =
+          std::make_unique<WallSolids<dim>>(data.dem.walls,
+                                            data.dem.materials.size(),
+                                            0.);
+        flow.set_solids(wall_solids->solids());
+      }
+    // a face inside a wall moves with it
+    const auto face = [&](const std::shared_ptr<Function<dim>> &f) {
+      return wall_solids ?
+               WallSolids<dim>::face_velocity(flow.obstacle_set(), f) :
+               f;
+    };
     for (const auto id : geometry->walls)
       flow.set_dirichlet(id,
-                         std::make_shared<Functions::ZeroFunction<dim>>(dim));
+                         face(std::make_shared<Functions::ZeroFunction<dim>>(
+                           dim)));
     for (const auto id : geometry->inflow_ids)
-      flow.set_dirichlet(id, geometry->inflow());
+      flow.set_dirichlet(id, face(geometry->inflow()));
     for (const auto d : geometry->periodic_directions)
       flow.set_periodic(2 * d, 2 * d + 1, d);
     if (data.gap_relief > 0)
@@ -321,6 +336,8 @@ namespace MeltDEM::Coupling
   CoupledProblem<dim>::start()
   {
     dem.start();
+    if (wall_solids)
+      wall_solids->set_time(dem.time());
     setup_particle_refinement();
     {
       SectionTimer::Scope scope(&timer, "flow setup");
@@ -357,6 +374,9 @@ namespace MeltDEM::Coupling
       }
     if (!geometry->periodic_directions.empty())
       log << ", periodic directions " << data.dem.periodic_directions;
+    if (wall_solids)
+      log << "; the DEM's walls are solids of the flow, at the end of each "
+             "flow step";
     if (phases)
       {
         log << "\n  liquid below " << data.liquid.level << " m: rho "
@@ -418,6 +438,7 @@ namespace MeltDEM::Coupling
       columns.push_back("hydrodynamic_force_" + std::string(1, "xyz"[d]));
     columns.push_back("largest_damping_mass_coefficient");
     columns.push_back("obstacle_courant_number");
+    columns.push_back("largest_hydrodynamic_force_over_weight");
     // the momentum balance of the whole system (doc/coupling.md)
     // (with two phases the fluid's momentum int rho u is not summed)
     for (const std::string name :
@@ -486,28 +507,6 @@ namespace MeltDEM::Coupling
 
   template <int dim>
   void
-  CoupledProblem<dim>::check_resolution() const
-  {
-    const double smallest = smallest_radius();
-    // the mask's band lies inside the sphere: a radius below its width
-    // leaves no fully covered point, and below about a cell none at all
-    const double width = data.flow.mask_width * flow.cell_size();
-    if (smallest < width)
-      throw SimulationError(
-        "at t = " + to_string(dem.time()) + " s a particle of radius " +
-        to_string(smallest) + " m is smaller than the flow's mask width " +
-        to_string(width) +
-        " m (Flow/mask width times the cell size): the flow cannot resolve "
-        "it. Refine the flow mesh ('Coupled scene/refinements' or "
-        "'subdivisions') to at least " +
-        std::to_string(static_cast<int>(std::ceil(width / smallest))) +
-        " times as many cells per direction, or use larger particles.");
-  }
-
-
-
-  template <int dim>
-  void
   CoupledProblem<dim>::advance(const double dt)
   {
     const double t0      = dem.time();
@@ -566,6 +565,8 @@ namespace MeltDEM::Coupling
           geometry->periodic_images(states, relief_reach(), image_origin);
         bodies.insert(bodies.end(), images.begin(), images.end());
       }
+      if (wall_solids)
+        wall_solids->set_time(t0 + dt);
       flow.set_obstacles(exchange.distribute(bodies, relief_reach()));
       // the inner fluid's momentum at the levels of the flow's BDF2 step,
       // all on the masks of this step, so that its rate is the one the
@@ -637,12 +638,18 @@ namespace MeltDEM::Coupling
       std::vector<double>             masses(loads.size());
       std::vector<AngularVector<dim>> spins(loads.size());
       largest_damping      = 0;
+      largest_load_ratio   = 0;
       inner_fluid_momentum = Tensor<1, dim>();
       damping_withheld     = Tensor<1, dim>();
       for (std::size_t i = 0; i < loads.size(); ++i)
         {
           // 2D: the DEM's disks have a thickness (their diameter if none)
           const double r = p.radius[i];
+          if (geometry->gravity.norm() > 0)
+            largest_load_ratio =
+              std::max(largest_load_ratio,
+                       loads[i].force.norm() * p.inverse_mass[i] /
+                         geometry->gravity.norm());
           const double depth =
             p.disk_thickness() > 0 ? p.disk_thickness() : 2 * r;
           // the acceleration the flow step saw: its BDF formula applied to
@@ -699,7 +706,8 @@ namespace MeltDEM::Coupling
         }
       // this step becomes the history of the next
       history.advance(ids, velocities, spins, forces, masses);
-      largest_damping = Utilities::MPI::max(largest_damping, comm);
+      largest_damping    = Utilities::MPI::max(largest_damping, comm);
+      largest_load_ratio = Utilities::MPI::max(largest_load_ratio, comm);
       if (largest_damping > 2 * largest_reported)
         {
           log << "  t = " << t0 + dt << " s: damping mass up to "

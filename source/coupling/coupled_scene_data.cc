@@ -141,6 +141,14 @@ namespace MeltDEM::Coupling
       "u = (G (y - y_c), 0, 0), y_c the centre of the Domain box, and the "
       "fluid starts in that Couette flow (an exact solution without "
       "particles). 0: walls and fluid at rest.");
+    prm.add_parameter(
+      "walls in the flow",
+      walls_in_flow,
+      "The DEM's walls (Walls) are solids for the flow too: the flow "
+      "penalises the fluid inside them towards their prescribed motion, as "
+      "it does inside the particles (a blade drives the fluid ahead of it). "
+      "Walls on or outside the Domain box's faces change nothing. false: "
+      "contacts only, the fluid passes through them.");
     prm.leave_subsection();
   }
 } // namespace MeltDEM::Coupling

@@ -271,9 +271,11 @@ namespace MeltDEM::DEM
   std::string
   CylinderWall<dim>::description() const
   {
-    return "cylinder through " + format<dim>(point) + ", axis " +
-           format<dim>(axis) + ", radius " + MeltDEM::to_string(radius) + ", " +
-           side_name(side);
+    // in 2D a circle: the axis is the plane's normal
+    return (dim == 2 ? "cylinder (circle) through " + format<dim>(point) :
+                       "cylinder through " + format<dim>(point) + ", axis " +
+                         format<dim>(axis)) +
+           ", radius " + MeltDEM::to_string(radius) + ", " + side_name(side);
   }
 
 
@@ -414,7 +416,8 @@ namespace MeltDEM::DEM
     prm.add_parameter("center", center, "sphere: centre.", vector_pattern());
     prm.add_parameter("axis",
                       axis,
-                      "cylinder: axis direction.",
+                      "cylinder: axis direction (3D; in 2D the cylinder is "
+                      "a circle in the plane and this is ignored).",
                       vector_pattern());
     prm.add_parameter("radius", radius, "cylinder, sphere: radius [m], > 0.");
     prm.add_parameter(
@@ -601,7 +604,10 @@ namespace MeltDEM::DEM
             wall_side,
             material,
             motion);
-        const Tensor<1, dim> a = parse_vector<dim>(axis, section + "/axis");
+        // in 2D the axis is the plane's normal whatever the parameter says
+        const Tensor<1, dim> a = dim == 2 ?
+                                   Tensor<1, dim>(Point<dim>::unit_vector(0)) :
+                                   parse_vector<dim>(axis, section + "/axis");
         check_input(a.norm() > 0,
                     where("axis"),
                     "the axis is zero",

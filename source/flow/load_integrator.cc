@@ -152,6 +152,9 @@ namespace MeltDEM::Flow
             for (const unsigned int i : near)
               for (unsigned int q = 0; q < u.n_q_points; ++q)
                 {
+                  // the solids' motion is prescribed: no load of their own
+                  if (obstacles.is_solid(i))
+                    break;
                   const Point<dim> x   = Kernels::lane_point<dim>(u, q, v);
                   const double     chi = obstacles.indicator(i, x);
                   if (chi == 0)

@@ -150,6 +150,14 @@ namespace MeltDEM::Flow
 
   template <int dim, int degree>
   void
+  NavierStokesSolver<dim, degree>::set_solids(
+    const std::vector<const SolidRegion<dim> *> &solids)
+  {
+    impl->obstacles.set_solids(solids);
+  }
+
+  template <int dim, int degree>
+  void
   NavierStokesSolver<dim, degree>::set_gap_relief(
     const double                                              cells,
     const std::vector<typename ObstacleSet<dim>::ReliefWall> &walls)

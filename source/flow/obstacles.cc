@@ -69,6 +69,16 @@ namespace MeltDEM::Flow
 
   template <int dim>
   void
+  ObstacleSet<dim>::set_solids(
+    const std::vector<const SolidRegion<dim> *> &solid_list)
+  {
+    solids = solid_list;
+  }
+
+
+
+  template <int dim>
+  void
   ObstacleSet<dim>::find_relief_partners()
   {
     relief_obstacles.assign(obstacles.size(), {});
@@ -86,8 +96,9 @@ namespace MeltDEM::Flow
           }
         candidates(BoundingBox<dim>(std::make_pair(lo, hi)), near);
         for (const unsigned int j : near)
-          if (j != i && o.centre.distance(obstacles[j].centre) <
-                          reach + obstacles[j].radius)
+          if (j != i && !is_solid(j) &&
+              o.centre.distance(obstacles[j].centre) <
+                reach + obstacles[j].radius)
             relief_obstacles[i].push_back(j);
         for (unsigned int k = 0; k < relief_walls.size(); ++k)
           if ((o.centre - relief_walls[k].point) * relief_walls[k].normal <
@@ -113,15 +124,26 @@ namespace MeltDEM::Flow
 
   template <int dim>
   double
-  ObstacleSet<dim>::indicator(const unsigned int i, const Point<dim> &x) const
+  ObstacleSet<dim>::heaviside(const double d) const
   {
-    const double d = x.distance(obstacles[i].centre) - obstacles[i].radius;
     if (band <= 0 ? d > 0 : d >= 0)
       return 0;
-    // the band lies inside the sphere: -w < d < 0
+    // the band lies inside the body: -w < d < 0
+    return d <= -band ? 1. :
+                        0.5 * (1 - std::sin(M_PI * (d + 0.5 * band) / band));
+  }
+
+
+
+  template <int dim>
+  double
+  ObstacleSet<dim>::indicator(const unsigned int i, const Point<dim> &x) const
+  {
+    if (is_solid(i))
+      return heaviside(solids[i - obstacles.size()]->signed_distance(x));
     double chi =
-      d <= -band ? 1. : 0.5 * (1 - std::sin(M_PI * (d + 0.5 * band) / band));
-    if (relief > 0)
+      heaviside(x.distance(obstacles[i].centre) - obstacles[i].radius);
+    if (chi > 0 && relief > 0)
       {
         for (const unsigned int j : relief_obstacles[i])
           chi *= relief_factor(x.distance(obstacles[j].centre) -
@@ -141,6 +163,17 @@ namespace MeltDEM::Flow
                                std::vector<unsigned int> &indices) const
   {
     indices.clear();
+    if (!solids.empty())
+      {
+        // |grad d| <= 1: no point of the box lies deeper than d(centre)
+        // minus half its diagonal
+        const auto      &corners = box.get_boundary_points();
+        const Point<dim> centre  = 0.5 * (corners.first + corners.second);
+        const double     half    = 0.5 * corners.first.distance(corners.second);
+        for (unsigned int k = 0; k < solids.size(); ++k)
+          if (solids[k]->signed_distance(centre) < half)
+            indices.push_back(obstacles.size() + k);
+      }
     if (obstacles.empty())
       return;
     // a centre within reach of the box lies in the box grown by the reach
@@ -209,12 +242,27 @@ namespace MeltDEM::Flow
         if (chi > 0)
           {
             sum += chi;
-            obstacle_velocity += chi * obstacles[i].velocity_at(x);
+            obstacle_velocity +=
+              chi * (is_solid(i) ? solids[i - obstacles.size()]->velocity(x) :
+                                   obstacles[i].velocity_at(x));
           }
       }
     if (sum > 0)
       obstacle_velocity /= sum;
     return sum;
+  }
+
+
+
+  template <int dim>
+  double
+  ObstacleSet<dim>::solids_mask(const Point<dim> &x,
+                                Tensor<1, dim>   &solid_velocity) const
+  {
+    std::vector<unsigned int> all(solids.size());
+    for (unsigned int k = 0; k < solids.size(); ++k)
+      all[k] = obstacles.size() + k;
+    return mask(x, all, solid_velocity);
   }
 
 

@@ -10,6 +10,7 @@
 #include <meltdem/coupling/held_loads.h>
 #include <meltdem/coupling/lubrication_loads.h>
 #include <meltdem/coupling/repulsion_loads.h>
+#include <meltdem/coupling/wall_solids.h>
 #include <meltdem/dem/dem_problem.h>
 #include <meltdem/flow/flow_geometry.h>
 #include <meltdem/flow/flow_scene_data.h>
@@ -159,6 +160,9 @@ namespace MeltDEM::Coupling
     std::unique_ptr<LubricationLoads<dim>>    lubrication;
     std::unique_ptr<RepulsionLoads<dim>>      repulsion;
     std::unique_ptr<HeldLoads<dim>>           held;
+    /// with "Coupled scene/walls in the flow": the DEM's walls as the
+    /// flow's solids, at the end of the flow step
+    std::unique_ptr<WallSolids<dim>> wall_solids;
     /// with "Coupled scene/Two phase": the liquid's level set and the
     /// flow's material from it
     std::unique_ptr<FluidPhases<dim>> phases;
@@ -174,6 +178,9 @@ namespace MeltDEM::Coupling
     /// the largest damping mass D / (rho_f V) of the last flow step (all
     /// ranks)
     double largest_damping = 0;
+    /// the largest |F_h| / (m |g|) of the last flow step's hydrodynamic
+    /// loads (all ranks; 0 without gravity)
+    double largest_load_ratio = 0;
     /// the largest damping mass the log has reported
     double largest_reported = 0;
     /// |Omega| of the flow mesh [m^dim]

@@ -88,6 +88,10 @@ namespace MeltDEM::Coupling
     /// u = (G (y - y_c), 0, 0), y_c the box's centre, and the fluid starts
     /// in that Couette flow; 0: walls and fluid at rest.
     double shear_rate = 0;
+    /// The DEM's walls are solids of the flow too (WallSolids): penalised
+    /// like the particles, moving with their prescribed motion; false:
+    /// contacts only, the fluid passes through them.
+    bool walls_in_flow = true;
 
     /// Declare "Coupled scene" (the other sections are declared by their
     /// modules).

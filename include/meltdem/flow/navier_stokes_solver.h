@@ -169,6 +169,15 @@ namespace MeltDEM::Flow
     set_obstacles(const std::vector<RigidBodyState<dim>> &states);
 
     /**
+     * Solids with a prescribed motion, penalised like the obstacles
+     * (ObstacleSet::set_solids(); not owned). They are read whenever the
+     * coefficients are evaluated (set_obstacles(), mesh changes): move them
+     * to the end of the step before set_obstacles().
+     */
+    void
+    set_solids(const std::vector<const SolidRegion<dim> *> &solids);
+
+    /**
      * Gap relief (ObstacleSet): the masks keep a fluid gap of @p cells
      * times the smallest cell open to each other and to @p walls (before
      * set_obstacles(); 0: none).

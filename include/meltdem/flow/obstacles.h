@@ -14,6 +14,26 @@ namespace MeltDEM::Flow
   using namespace dealii;
 
   /**
+   * A solid with a prescribed motion that the flow sees through the same
+   * penalty as the obstacles (a DEM wall in a coupled run): its signed
+   * distance d(x) [m], negative inside the solid, and its velocity u(x)
+   * [m/s]. ObstacleSet assumes |grad d| <= 1, so that a point farther than
+   * d(x) from x lies outside the solid.
+   */
+  template <int dim>
+  class SolidRegion
+  {
+  public:
+    virtual ~SolidRegion() = default;
+
+    virtual double
+    signed_distance(const Point<dim> &x) const = 0;
+
+    virtual Tensor<1, dim>
+    velocity(const Point<dim> &x) const = 0;
+  };
+
+  /**
    * A set of obstacles entering the flow by Brinkman volume penalisation.
    * The indicator of obstacle i is a smoothed Heaviside of the signed
    * distance d = |x - c_i| - R_i over a band of width w inside the sphere,
@@ -40,6 +60,12 @@ namespace MeltDEM::Flow
    * the mask keeps a fluid gap of at least delta open, and the lubrication
    * model of the coupling supplies what the gap below it adds
    * (doc/coupling.md, "Gap relief").
+   *
+   * Solids (set_solids()): solid k enters as index n + k (n the number of
+   * obstacles) with chi of the same smoothed Heaviside of its signed
+   * distance d, the band again inside the solid, and u_s its velocity. They
+   * carry no load of their own: loads are those of the obstacles
+   * (is_solid()).
    */
   template <int dim>
   class ObstacleSet
@@ -67,6 +93,19 @@ namespace MeltDEM::Flow
     void
     set_relief_walls(const std::vector<ReliefWall> &walls);
 
+    /// The solids the flow sees beside the obstacles (kept over reinit();
+    /// not owned: they must outlive this set and stay at the time the
+    /// coefficients were evaluated for).
+    void
+    set_solids(const std::vector<const SolidRegion<dim> *> &solids);
+
+    /// Whether index @p i of candidates() is a solid, not an obstacle.
+    bool
+    is_solid(const unsigned int i) const
+    {
+      return i >= obstacles.size();
+    }
+
     /// The gap relief's distance delta [m] (0: none).
     double
     relief_distance() const
@@ -86,11 +125,12 @@ namespace MeltDEM::Flow
       return band;
     }
 
-    /// chi of obstacle @p i at @p x, in [0, 1].
+    /// chi of obstacle (or solid, is_solid()) @p i at @p x, in [0, 1].
     double
     indicator(const unsigned int i, const Point<dim> &x) const;
 
-    /// Indices of the obstacles whose band can reach into @p box.
+    /// Indices of the obstacles and solids whose band can reach into
+    /// @p box.
     void
     candidates(const BoundingBox<dim>    &box,
                std::vector<unsigned int> &indices) const;
@@ -108,6 +148,10 @@ namespace MeltDEM::Flow
          const std::vector<unsigned int> &near,
          Tensor<1, dim>                  &obstacle_velocity) const;
 
+    /// The same over the solids alone (all of them).
+    double
+    solids_mask(const Point<dim> &x, Tensor<1, dim> &solid_velocity) const;
+
   private:
     /// Fill relief_obstacles and relief_wall_ids.
     void
@@ -117,10 +161,15 @@ namespace MeltDEM::Flow
     double
     relief_factor(const double distance) const;
 
-    std::vector<RigidBodyState<dim>> obstacles;
-    double                           band   = 0;
-    double                           relief = 0;
-    std::vector<ReliefWall>          relief_walls;
+    /// The smoothed Heaviside of the signed distance @p d (band inside).
+    double
+    heaviside(const double d) const;
+
+    std::vector<RigidBodyState<dim>>      obstacles;
+    double                                band   = 0;
+    double                                relief = 0;
+    std::vector<ReliefWall>               relief_walls;
+    std::vector<const SolidRegion<dim> *> solids;
     /// Per obstacle, the obstacles and walls within relief + band of it.
     std::vector<std::vector<unsigned int>> relief_obstacles, relief_wall_ids;
     Point<dim>                             origin;
