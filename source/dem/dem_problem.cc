@@ -634,6 +634,14 @@ namespace MeltDEM::DEM
         << m.mean_height << " +- " << m.height_deviation << " m, uncovered "
         << 100 * m.uncovered_fraction << "% of the substrate, " << m.particles
         << " particles (layer_metrics.csv, layer_profile.csv)\n";
+    if (data.layer.measured_packing > 0)
+      log << "  measured packing fraction " << data.layer.measured_packing
+          << " +- " << data.layer.measured_uncertainty
+          << (data.layer.measured_source.empty() ?
+                "" :
+                " (" + data.layer.measured_source + ")")
+          << ": this layer's differs by "
+          << m.packing_fraction - data.layer.measured_packing << "\n";
     if (data.layer.plot)
       {
         const std::string script =

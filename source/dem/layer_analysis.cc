@@ -37,6 +37,18 @@ namespace MeltDEM::DEM
       "plot",
       plot,
       "Also write layer_profile.png (runs /usr/bin/python3 with matplotlib).");
+    prm.add_parameter("measured packing fraction",
+                      measured_packing,
+                      "A measured packing fraction that the log prints "
+                      "beside the layer's, with the difference (0: none).",
+                      Patterns::Double(0, 1));
+    prm.add_parameter("measured uncertainty",
+                      measured_uncertainty,
+                      "Its uncertainty (+-), printed with it.",
+                      Patterns::Double(0, 1));
+    prm.add_parameter("measured source",
+                      measured_source,
+                      "Where it comes from (printed with it).");
   }
 
 

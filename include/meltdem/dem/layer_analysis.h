@@ -22,6 +22,11 @@ namespace MeltDEM::DEM
     double bin_width    = 1e-4; ///< profile bins along x [m]
     double resolution   = 5e-6; ///< sampling grid spacing [m]
     bool   plot = true; ///< PNG of the profile (needs python3-matplotlib)
+    /// A measured packing fraction to print beside the layer's (0: none),
+    /// its uncertainty and where it comes from.
+    double      measured_packing     = 0;
+    double      measured_uncertainty = 0;
+    std::string measured_source;
 
     void
     add_parameters(ParameterHandler &prm);
