@@ -69,6 +69,17 @@ namespace
     const double a, b;
   };
 
+  /// The unit box periodic in x, faces 2 and 3 at y = 0 and 1, refined
+  /// @p refinements times.
+  void
+  make_channel(parallel::distributed::Triangulation<2> &mesh,
+               const unsigned int                       refinements)
+  {
+    GridGenerator::hyper_cube(mesh, 0, 1, true);
+    make_periodic(mesh, {{0, 1, 0}});
+    mesh.refine_global(refinements);
+  }
+
   /// The mean of u_x over the strip a < y < b of the unit box.
   double
   strip_mean(const NavierStokesSolver<2, 2>                &solver,
@@ -148,9 +159,7 @@ TEST_CASE(
         MPI_COMM_WORLD,
         Triangulation<2>::limit_level_difference_at_vertices,
         parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
-      GridGenerator::hyper_cube(mesh, 0, 1, true);
-      make_periodic(mesh, {{0, 1, 0}});
-      mesh.refine_global(refinements);
+      make_channel(mesh, refinements);
       NavierStokesData data;
       data.viscosity = mu;
       data.density   = 1;
@@ -209,9 +218,7 @@ TEST_CASE("A solid along a no-slip face: the face moves with it "
     MPI_COMM_WORLD,
     Triangulation<2>::limit_level_difference_at_vertices,
     parallel::distributed::Triangulation<2>::construct_multigrid_hierarchy);
-  GridGenerator::hyper_cube(mesh, 0, 1, true);
-  make_periodic(mesh, {{0, 1, 0}});
-  mesh.refine_global(5);
+  make_channel(mesh, 5);
   NavierStokesData data;
   data.viscosity = mu;
   data.penalty   = h * h / mu / 4096;
