@@ -259,10 +259,20 @@ namespace MeltDEM::Flow
   ObstacleSet<dim>::solids_mask(const Point<dim> &x,
                                 Tensor<1, dim>   &solid_velocity) const
   {
-    std::vector<unsigned int> all(solids.size());
-    for (unsigned int k = 0; k < solids.size(); ++k)
-      all[k] = obstacles.size() + k;
-    return mask(x, all, solid_velocity);
+    double sum     = 0;
+    solid_velocity = 0;
+    for (const auto *solid : solids)
+      {
+        const double chi = heaviside(solid->signed_distance(x));
+        if (chi > 0)
+          {
+            sum += chi;
+            solid_velocity += chi * solid->velocity(x);
+          }
+      }
+    if (sum > 0)
+      solid_velocity /= sum;
+    return sum;
   }
 
 
